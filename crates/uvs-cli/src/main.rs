@@ -1,0 +1,239 @@
+//! `uvs-cli`: the command line of uvs.
+//!
+//! `uvs-cli demo` runs the math core end to end on a synthetic cell: the TX90 moves its flange
+//! marker through a set of positions, a stereo rig whose pose nobody told it observes the marker,
+//! and the camera-to-base transform is recovered by triangulation and SVD registration; then the
+//! arm follows a target moving on a circle, seen by the same rig, through IK. (The full
+//! simulator with dynamics, people and rig moves replaces it as `simulate` in a later issue.)
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
+use std::process::ExitCode;
+use std::time::Instant;
+use uvs_core::camera::PinholeCamera;
+use uvs_core::ik::{IkSettings, IkSolver, IkStatus};
+use uvs_core::kinematics::Kinematics;
+use uvs_core::registration::rigid_transform;
+use uvs_core::robot::RobotModel;
+use uvs_core::stereo::StereoRig;
+use uvs_sim::sensor::StereoSensor;
+
+#[derive(Parser)]
+#[command(
+    name = "uvs-cli",
+    version,
+    about = "Uncalibrated stereo visual servoing"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Calibrate a synthetic stereo rig from the arm's own motion, then track a moving target.
+    Demo(DemoArgs),
+}
+
+#[derive(clap::Args)]
+struct DemoArgs {
+    /// Seed of the pixel noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Number of calibration positions of the flange marker.
+    #[arg(long, default_value_t = 30)]
+    pairs: usize,
+    /// Pixel noise standard deviation (px).
+    #[arg(long, default_value_t = 0.3)]
+    noise_px: f64,
+    /// Duration of the tracking phase (s).
+    #[arg(long, default_value_t = 10.0)]
+    duration: f64,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Demo(args) => demo(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn percentile(values: &mut [f64], p: f64) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    values[((values.len() - 1) as f64 * p).round() as usize]
+}
+
+fn demo(args: &DemoArgs) -> Result<()> {
+    if args.pairs < 3 {
+        bail!("--pairs must be at least 3 (got {})", args.pairs);
+    }
+    if !(args.noise_px.is_finite() && args.noise_px >= 0.0) {
+        bail!(
+            "--noise-px must be a finite number >= 0 (got {})",
+            args.noise_px
+        );
+    }
+    if !(args.duration.is_finite() && args.duration > 0.0) {
+        bail!(
+            "--duration must be a positive number of seconds (got {})",
+            args.duration
+        );
+    }
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    let mut ik = IkSolver::new(&model, IkSettings::default())?;
+
+    // The cell: two 640×480 webcams (60° HFOV, f = 554 px) 0.2 m apart on a tripod 1.8 m in
+    // front of the robot, looking back at it. Only the simulator knows where the tripod is.
+    let cam = PinholeCamera::from_hfov(640, 480, 60f64.to_radians())?;
+    let rig = StereoRig::new(cam, cam, Matrix3::identity(), Vector3::new(-0.2, 0.0, 0.0))?;
+    let look = Vector3::new(-1.0, 0.05, -0.25).normalize();
+    let base_T_cam_true = Isometry3::from_parts(
+        Translation3::new(2.0, -0.1, 1.1),
+        UnitQuaternion::face_towards(&look, &Vector3::z()),
+    );
+    let mut sensor =
+        StereoSensor::new(rig, base_T_cam_true, args.noise_px, args.seed).context("pixel noise")?;
+    let sigma = args.noise_px.max(1e-3);
+
+    // Phase 1: collect (marker in camera, marker in base) pairs over a 0.4 m cube.
+    let flange_down = UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0);
+    let marker_flange = Vector3::new(0.0, 0.0, 0.05);
+    let centre = Vector3::new(0.65, 0.0, 0.75);
+    let mut q = vec![0.0, 0.3, 1.6, 0.0, 1.2, 0.0];
+    let (mut p_cam, mut p_base) = (Vec::new(), Vec::new());
+    let side = (args.pairs as f64).cbrt().ceil() as usize;
+    let mut q_next = q.clone();
+    'grid: for i in 0..side {
+        for j in 0..side {
+            for k in 0..side {
+                if p_cam.len() == args.pairs {
+                    break 'grid;
+                }
+                let f = |n: usize| {
+                    if side > 1 {
+                        n as f64 / (side - 1) as f64 - 0.5
+                    } else {
+                        0.0
+                    }
+                };
+                let target = Isometry3::from_parts(
+                    Translation3::from(centre + 0.4 * Vector3::new(f(i), f(j), f(k))),
+                    flange_down,
+                );
+                let report = ik.solve(&model, &target, &q, &mut q_next)?;
+                if report.status != IkStatus::Converged {
+                    continue;
+                }
+                q.clone_from(&q_next);
+                kin.forward(&model, &q)?;
+                let marker_base = (kin.tip_pose() * Point3::from(marker_flange)).coords;
+                if let Some(obs) = sensor.observe(&marker_base) {
+                    let tri = rig.triangulate(&obs.left, &obs.right, sigma)?;
+                    p_cam.push(tri.p);
+                    p_base.push(marker_base);
+                }
+            }
+        }
+    }
+    let fit = rigid_transform(&p_cam, &p_base).context("registration of the calibration pairs")?;
+    let base_T_cam = fit.b_T_a;
+    let rot_err_deg = base_T_cam
+        .rotation
+        .angle_to(&base_T_cam_true.rotation)
+        .to_degrees();
+    let trans_err_mm =
+        (base_T_cam.translation.vector - base_T_cam_true.translation.vector).norm() * 1e3;
+    // Workspace error: RMS mapping error over a grid of points filling the working volume.
+    let mut sq = 0.0;
+    let mut count = 0;
+    for x in [0.3, 0.5, 0.7, 0.9] {
+        for y in [-0.4, -0.2, 0.0, 0.2, 0.4] {
+            for z in [0.3, 0.6, 0.9, 1.2] {
+                let p = Point3::new(x, y, z);
+                let via_estimate = base_T_cam * (base_T_cam_true.inverse() * p);
+                sq += (via_estimate - p).norm_squared();
+                count += 1;
+            }
+        }
+    }
+    let workspace_mm = (sq / count as f64).sqrt() * 1e3;
+
+    // Phase 2: track a target on a 0.15 m circle at 0.25 m/s, seen at 30 Hz.
+    let (radius, speed, frame_dt) = (0.15, 0.25, 1.0 / 30.0);
+    let omega = speed / radius;
+    let circle_centre = Vector3::new(0.7, 0.0, 0.7);
+    let frames = (args.duration / frame_dt).round() as usize;
+    let (mut errors_mm, mut solve_us, mut iterations) = (Vec::new(), Vec::new(), Vec::new());
+    let mut lost = 0;
+    for n in 0..frames {
+        let t = n as f64 * frame_dt;
+        let target_true =
+            circle_centre + radius * Vector3::new(0.0, (omega * t).cos(), (omega * t).sin());
+        let Some(obs) = sensor.observe(&target_true) else {
+            lost += 1;
+            continue;
+        };
+        let tri = rig.triangulate(&obs.left, &obs.right, sigma)?;
+        let target_base = (base_T_cam * Point3::from(tri.p)).coords;
+        let goal = Isometry3::from_parts(Translation3::from(target_base), flange_down);
+        let start = Instant::now();
+        let report = ik.solve(&model, &goal, &q, &mut q_next)?;
+        solve_us.push(start.elapsed().as_secs_f64() * 1e6);
+        iterations.push(report.iterations as f64);
+        q.clone_from(&q_next);
+        kin.forward(&model, &q)?;
+        errors_mm.push((kin.tip_pose().translation.vector - target_true).norm() * 1e3);
+    }
+    let rms_mm =
+        (errors_mm.iter().map(|e| e * e).sum::<f64>() / errors_mm.len().max(1) as f64).sqrt();
+
+    println!(
+        "uvs demo — TX90, stereo rig 640x480 f=554 px b=0.2 m, noise {} px, seed {}",
+        args.noise_px, args.seed
+    );
+    println!();
+    println!("calibration from the arm's own motion (triangulation + SVD registration, eqs. 1-12)");
+    println!("  pairs used                  {:>10}", p_cam.len());
+    println!(
+        "  spread of the pairs (m)     {:>10.3} {:.3} {:.3}",
+        fit.singular_values_a.x, fit.singular_values_a.y, fit.singular_values_a.z
+    );
+    println!("  rotation error (deg)        {rot_err_deg:>10.3}");
+    println!("  translation error (mm)      {trans_err_mm:>10.2}");
+    println!("  workspace RMS error (mm)    {workspace_mm:>10.2}");
+    println!(
+        "  fit RMS residual (mm)       {:>10.2}",
+        fit.rms_residual * 1e3
+    );
+    println!();
+    println!("tracking a target on a {radius} m circle at {speed} m/s, {frames} camera frames");
+    println!("  frames without the target   {lost:>10}");
+    println!("  flange-target error rms (mm){rms_mm:>10.2}");
+    println!(
+        "  flange-target error p95 (mm){:>10.2}",
+        percentile(&mut errors_mm, 0.95)
+    );
+    println!(
+        "  IK iterations p50 / max     {:>10} / {}",
+        percentile(&mut iterations, 0.5),
+        percentile(&mut iterations, 1.0)
+    );
+    println!(
+        "  IK solve time p50 / p99 (us){:>10.1} / {:.1}",
+        percentile(&mut solve_us, 0.5),
+        percentile(&mut solve_us, 0.99)
+    );
+    Ok(())
+}

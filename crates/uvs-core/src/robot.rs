@@ -1,0 +1,698 @@
+//! The immutable robot model: a serial chain read from URDF text.
+//!
+//! A [`RobotModel`] holds what never changes while the robot runs: the chain of joints from a base
+//! link to a tip link (fixed joints included, so every link of the chain has a pose), each joint's
+//! placement in its parent link, axis, limits, and each link's mass and collision capsules. The
+//! mutable results of an algorithm live in a workspace such as [`crate::kinematics::Kinematics`].
+//!
+//! Reading the file is the caller's job (uvs-core does no I/O): [`RobotModel::from_urdf_str`] takes
+//! the text and the name of its source, and every error names that source and the joint or link.
+
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
+use std::collections::HashMap;
+use thiserror::Error;
+
+/// The TX90 description shipped with uvs (`data/robots/tx90.urdf`).
+pub const TX90_URDF: &str = include_str!("../../../data/robots/tx90.urdf");
+
+/// Why a URDF could not become a [`RobotModel`]. Every variant names the source (file name or
+/// whatever the caller passed) and the offending joint or link.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum RobotError {
+    /// The text is not a URDF the parser understands (malformed XML, missing attribute…).
+    #[error("{source_name}: not a valid URDF: {reason}")]
+    Parse {
+        /// Source the text came from.
+        source_name: String,
+        /// The parser's explanation.
+        reason: String,
+    },
+    /// A link named as base or tip does not exist.
+    #[error("{source_name}: no link named '{link}' (links: {available})")]
+    NoSuchLink {
+        /// Source the text came from.
+        source_name: String,
+        /// The missing link.
+        link: String,
+        /// Comma-separated list of the links that exist.
+        available: String,
+    },
+    /// The tip cannot be reached from the base by following joints from parent to child.
+    #[error("{source_name}: tip link '{tip}' is not reachable from base link '{base}'")]
+    TipNotReachable {
+        /// Source the text came from.
+        source_name: String,
+        /// Base link.
+        base: String,
+        /// Tip link.
+        tip: String,
+    },
+    /// No tip was given and the tree below the base branches, so the chain is ambiguous.
+    #[error(
+        "{source_name}: the tree branches at link '{link}'; choose a tip link among: {candidates}"
+    )]
+    AmbiguousTip {
+        /// Source the text came from.
+        source_name: String,
+        /// First link (from the base) with more than one child.
+        link: String,
+        /// Comma-separated leaf links below the base.
+        candidates: String,
+    },
+    /// No base was given and the URDF has several root links.
+    #[error("{source_name}: several root links ({roots}); choose a base link")]
+    AmbiguousBase {
+        /// Source the text came from.
+        source_name: String,
+        /// Comma-separated root links.
+        roots: String,
+    },
+    /// The joint graph is not a tree (a link with two parents, or no root at all).
+    #[error("{source_name}: not a tree: {reason}")]
+    NotATree {
+        /// Source the text came from.
+        source_name: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A joint's axis is zero or not finite.
+    #[error(
+        "{source_name}: joint '{joint}' has an invalid axis {axis:?} (must be finite and non-zero)"
+    )]
+    BadAxis {
+        /// Source the text came from.
+        source_name: String,
+        /// Offending joint.
+        joint: String,
+        /// The axis as written.
+        axis: [f64; 3],
+    },
+    /// A joint's limits are not usable.
+    #[error("{source_name}: joint '{joint}' has invalid limits: {reason}")]
+    BadLimits {
+        /// Source the text came from.
+        source_name: String,
+        /// Offending joint.
+        joint: String,
+        /// What is wrong (e.g. "lower 1.2 > upper 0.5").
+        reason: String,
+    },
+    /// A number in a joint's origin is not finite.
+    #[error("{source_name}: joint '{joint}' has a non-finite origin")]
+    BadOrigin {
+        /// Source the text came from.
+        source_name: String,
+        /// Offending joint.
+        joint: String,
+    },
+    /// A joint type uvs does not support on a serial chain (floating, planar, spherical, mimic).
+    #[error("{source_name}: joint '{joint}' is of unsupported type {kind}")]
+    UnsupportedJoint {
+        /// Source the text came from.
+        source_name: String,
+        /// Offending joint.
+        joint: String,
+        /// Its type.
+        kind: String,
+    },
+    /// The chain from base to tip has no moving joint.
+    #[error("{source_name}: the chain from '{base}' to '{tip}' has no moving joint")]
+    NoMovingJoint {
+        /// Source the text came from.
+        source_name: String,
+        /// Base link.
+        base: String,
+        /// Tip link.
+        tip: String,
+    },
+}
+
+/// How a joint moves its child link relative to its parent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis (URDF `revolute` and `continuous`), coordinate in rad.
+    Revolute,
+    /// Translation along the axis (URDF `prismatic`), coordinate in m.
+    Prismatic,
+    /// No motion (URDF `fixed`); has no coordinate.
+    Fixed,
+}
+
+/// Limits of one moving joint, in the joint's unit (rad or m, per s, N·m or N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLimits {
+    /// Lowest position; `-inf` for a continuous joint.
+    pub lower: f64,
+    /// Highest position; `+inf` for a continuous joint.
+    pub upper: f64,
+    /// Largest speed (> 0). A URDF velocity of 0 means "not given" and becomes `+inf`.
+    pub velocity: f64,
+    /// Largest effort (≥ 0); 0 if not given.
+    pub effort: f64,
+}
+
+/// One URDF joint on the chain (fixed joints included).
+#[derive(Debug, Clone)]
+pub struct Joint {
+    /// The joint's name in the URDF.
+    pub name: String,
+    /// How it moves.
+    pub kind: JointKind,
+    /// `parent_T_joint`: the joint frame in the parent link's frame at zero coordinate
+    /// (URDF `<origin>`). The child link's frame is the joint frame moved by the coordinate.
+    pub origin: Isometry3<f64>,
+    /// Unit axis in the joint frame (URDF `<axis>`, normalised).
+    pub axis: Unit<Vector3<f64>>,
+    /// Index of this joint's coordinate in `q`, `None` for a fixed joint.
+    pub q_index: Option<usize>,
+    /// Limits (meaningful for moving joints only).
+    pub limits: JointLimits,
+}
+
+/// A capsule: the points within `radius` of the segment `a`–`b`, in its link's frame (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Capsule {
+    /// One end of the segment, in the link frame (m).
+    pub a: Vector3<f64>,
+    /// The other end, in the link frame (m).
+    pub b: Vector3<f64>,
+    /// Radius (m).
+    pub radius: f64,
+}
+
+/// One link of the chain.
+#[derive(Debug, Clone)]
+pub struct Link {
+    /// The link's name in the URDF.
+    pub name: String,
+    /// Mass (kg), 0 if the URDF gives none.
+    pub mass: f64,
+    /// Centre of mass in the link frame (m).
+    pub com: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, in the link frame's axes (kg·m²).
+    pub inertia: Matrix3<f64>,
+    /// Collision geometry as capsules in the link frame. A URDF `<capsule>` is itself; a
+    /// `<cylinder>` becomes the capsule of the same axis, radius and segment length (which
+    /// contains it); a `<sphere>` a capsule of zero length; a `<box>` the capsule along its longest
+    /// side that contains it. Meshes are not represented (counted in `skipped_meshes`).
+    pub capsules: Vec<Capsule>,
+    /// Number of collision meshes that were not turned into capsules.
+    pub skipped_meshes: usize,
+}
+
+/// An immutable serial-chain robot model.
+///
+/// `links[0]` is the base; joint `i` (`joints[i]`) connects `links[i]` (parent) to `links[i + 1]`
+/// (child); the last link is the tip. Moving joints own one coordinate each, in chain order.
+#[derive(Debug, Clone)]
+pub struct RobotModel {
+    name: String,
+    links: Vec<Link>,
+    joints: Vec<Joint>,
+    /// `moving[k]` = index in `joints` of the joint that owns coordinate `k`.
+    moving: Vec<usize>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    velocity: Vec<f64>,
+}
+
+fn pose_of(origin: &urdf_rs::Pose) -> Isometry3<f64> {
+    let xyz = origin.xyz.0;
+    let rpy = origin.rpy.0;
+    Isometry3::from_parts(
+        Translation3::new(xyz[0], xyz[1], xyz[2]),
+        UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+    )
+}
+
+fn finite_pose(origin: &urdf_rs::Pose) -> bool {
+    origin
+        .xyz
+        .0
+        .iter()
+        .chain(origin.rpy.0.iter())
+        .all(|v| v.is_finite())
+}
+
+fn capsules_of(link: &urdf_rs::Link) -> (Vec<Capsule>, usize) {
+    let mut capsules = Vec::new();
+    let mut skipped = 0;
+    for c in &link.collision {
+        let placement = pose_of(&c.origin);
+        // (half length along the local axis, radius, axis in the geometry's frame)
+        let (half, radius, axis) = match &c.geometry {
+            urdf_rs::Geometry::Capsule { radius, length }
+            | urdf_rs::Geometry::Cylinder { radius, length } => {
+                (0.5 * length, *radius, Vector3::z())
+            }
+            urdf_rs::Geometry::Sphere { radius } => (0.0, *radius, Vector3::z()),
+            urdf_rs::Geometry::Box { size } => {
+                let h = [0.5 * size.0[0], 0.5 * size.0[1], 0.5 * size.0[2]];
+                let longest = (0..3).max_by(|&i, &j| h[i].total_cmp(&h[j])).unwrap_or(2);
+                let others: f64 = (0..3).filter(|&i| i != longest).map(|i| h[i] * h[i]).sum();
+                let mut axis = Vector3::zeros();
+                axis[longest] = 1.0;
+                (h[longest], others.sqrt(), axis)
+            }
+            urdf_rs::Geometry::Mesh { .. } => {
+                skipped += 1;
+                continue;
+            }
+        };
+        if !(half.is_finite() && radius.is_finite() && half >= 0.0 && radius >= 0.0) {
+            skipped += 1;
+            continue;
+        }
+        capsules.push(Capsule {
+            a: (placement * nalgebra::Point3::from(-axis * half)).coords,
+            b: (placement * nalgebra::Point3::from(axis * half)).coords,
+            radius,
+        });
+    }
+    (capsules, skipped)
+}
+
+fn link_of(link: &urdf_rs::Link) -> Link {
+    let inertial = &link.inertial;
+    let placement = pose_of(&inertial.origin);
+    let i = &inertial.inertia;
+    let local = Matrix3::new(
+        i.ixx, i.ixy, i.ixz, //
+        i.ixy, i.iyy, i.iyz, //
+        i.ixz, i.iyz, i.izz,
+    );
+    let r = placement.rotation.to_rotation_matrix();
+    let (capsules, skipped_meshes) = capsules_of(link);
+    Link {
+        name: link.name.clone(),
+        mass: inertial.mass.value,
+        com: placement.translation.vector,
+        inertia: r.matrix() * local * r.matrix().transpose(),
+        capsules,
+        skipped_meshes,
+    }
+}
+
+impl RobotModel {
+    /// The Stäubli TX90 shipped with uvs (base `base_link`, tip `flange`).
+    pub fn tx90() -> Self {
+        // The embedded file is checked by this crate's tests, so this cannot fail at run time.
+        #[allow(clippy::expect_used)]
+        Self::from_urdf_str(TX90_URDF, "tx90.urdf", Some("base_link"), Some("flange"))
+            .expect("the embedded TX90 URDF is valid")
+    }
+
+    /// Build the chain from `base` to `tip` out of URDF text.
+    ///
+    /// `source_name` only labels errors (pass the file name). With `base = None` the root above
+    /// the tip is used (or the unique root link when no tip is given either); with `tip = None` the chain follows the only child of each link down to a
+    /// leaf, and it is an error if the tree branches on the way.
+    pub fn from_urdf_str(
+        urdf: &str,
+        source_name: &str,
+        base: Option<&str>,
+        tip: Option<&str>,
+    ) -> Result<Self, RobotError> {
+        let src = || source_name.to_string();
+        let robot = urdf_rs::read_from_string(urdf).map_err(|e| RobotError::Parse {
+            source_name: src(),
+            reason: e.to_string(),
+        })?;
+        let link_names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+        let available = || link_names.join(", ");
+        let link_by_name: HashMap<&str, &urdf_rs::Link> =
+            robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+
+        // Parent joint of every child link; children of every link.
+        let mut parent_joint: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+        let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
+        for j in &robot.joints {
+            for l in [&j.parent.link, &j.child.link] {
+                if !link_by_name.contains_key(l.as_str()) {
+                    return Err(RobotError::NotATree {
+                        source_name: src(),
+                        reason: format!("joint '{}' refers to a missing link '{}'", j.name, l),
+                    });
+                }
+            }
+            if let Some(other) = parent_joint.insert(j.child.link.as_str(), j) {
+                return Err(RobotError::NotATree {
+                    source_name: src(),
+                    reason: format!(
+                        "link '{}' is the child of both '{}' and '{}'",
+                        j.child.link, other.name, j.name
+                    ),
+                });
+            }
+            children.entry(j.parent.link.as_str()).or_default().push(j);
+        }
+
+        let check_link = |name: &str| -> Result<(), RobotError> {
+            if link_by_name.contains_key(name) {
+                Ok(())
+            } else {
+                Err(RobotError::NoSuchLink {
+                    source_name: src(),
+                    link: name.to_string(),
+                    available: available(),
+                })
+            }
+        };
+
+        let base_name: &str = match base {
+            Some(b) => {
+                check_link(b)?;
+                b
+            }
+            None if tip.is_some() => {
+                // Walk up from the tip: its root is the only base that can reach it.
+                let mut at = tip.unwrap_or_default();
+                check_link(at)?;
+                let mut steps = 0;
+                while let Some(j) = parent_joint.get(at) {
+                    at = j.parent.link.as_str();
+                    steps += 1;
+                    if steps > robot.joints.len() {
+                        return Err(RobotError::NotATree {
+                            source_name: src(),
+                            reason: format!("a cycle of joints passes through link '{at}'"),
+                        });
+                    }
+                }
+                at
+            }
+            None => {
+                let roots: Vec<&str> = link_names
+                    .iter()
+                    .copied()
+                    .filter(|l| !parent_joint.contains_key(l))
+                    .collect();
+                match roots.as_slice() {
+                    [one] => one,
+                    [] => {
+                        return Err(RobotError::NotATree {
+                            source_name: src(),
+                            reason: "no root link (the joints form a cycle)".into(),
+                        });
+                    }
+                    many => {
+                        return Err(RobotError::AmbiguousBase {
+                            source_name: src(),
+                            roots: many.join(", "),
+                        });
+                    }
+                }
+            }
+        };
+
+        // The joints from base to tip, in chain order.
+        let mut chain: Vec<&urdf_rs::Joint> = Vec::new();
+        match tip {
+            Some(t) => {
+                check_link(t)?;
+                let mut at = t;
+                while at != base_name {
+                    match parent_joint.get(at) {
+                        Some(j) => {
+                            chain.push(j);
+                            at = j.parent.link.as_str();
+                        }
+                        None => {
+                            return Err(RobotError::TipNotReachable {
+                                source_name: src(),
+                                base: base_name.to_string(),
+                                tip: t.to_string(),
+                            });
+                        }
+                    }
+                    if chain.len() > robot.joints.len() {
+                        return Err(RobotError::NotATree {
+                            source_name: src(),
+                            reason: format!("a cycle of joints passes through link '{at}'"),
+                        });
+                    }
+                }
+                chain.reverse();
+            }
+            None => {
+                let mut at = base_name;
+                loop {
+                    let kids = children.get(at).map(Vec::as_slice).unwrap_or(&[]);
+                    match kids {
+                        [] => break,
+                        [j] => {
+                            chain.push(j);
+                            at = j.child.link.as_str();
+                        }
+                        _ => {
+                            let mut leaves = Vec::new();
+                            let mut stack = vec![base_name];
+                            while let Some(l) = stack.pop() {
+                                match children.get(l) {
+                                    Some(ks) if !ks.is_empty() => {
+                                        stack.extend(ks.iter().map(|k| k.child.link.as_str()))
+                                    }
+                                    _ => leaves.push(l),
+                                }
+                            }
+                            leaves.sort_unstable();
+                            return Err(RobotError::AmbiguousTip {
+                                source_name: src(),
+                                link: at.to_string(),
+                                candidates: leaves.join(", "),
+                            });
+                        }
+                    }
+                    if chain.len() > robot.joints.len() {
+                        return Err(RobotError::NotATree {
+                            source_name: src(),
+                            reason: format!("a cycle of joints passes through link '{at}'"),
+                        });
+                    }
+                }
+            }
+        }
+        let tip_name = chain.last().map_or(base_name, |j| j.child.link.as_str());
+
+        let mut links = vec![link_of(link_by_name[base_name])];
+        let mut joints = Vec::with_capacity(chain.len());
+        let mut moving = Vec::new();
+        let (mut lower, mut upper, mut velocity) = (Vec::new(), Vec::new(), Vec::new());
+        for j in chain {
+            let joint_err = |reason: String| RobotError::BadLimits {
+                source_name: src(),
+                joint: j.name.clone(),
+                reason,
+            };
+            if !finite_pose(&j.origin) {
+                return Err(RobotError::BadOrigin {
+                    source_name: src(),
+                    joint: j.name.clone(),
+                });
+            }
+            if j.mimic.is_some() {
+                return Err(RobotError::UnsupportedJoint {
+                    source_name: src(),
+                    joint: j.name.clone(),
+                    kind: "mimic".into(),
+                });
+            }
+            let (kind, continuous) = match j.joint_type {
+                urdf_rs::JointType::Revolute => (JointKind::Revolute, false),
+                urdf_rs::JointType::Continuous => (JointKind::Revolute, true),
+                urdf_rs::JointType::Prismatic => (JointKind::Prismatic, false),
+                urdf_rs::JointType::Fixed => (JointKind::Fixed, false),
+                ref other => {
+                    return Err(RobotError::UnsupportedJoint {
+                        source_name: src(),
+                        joint: j.name.clone(),
+                        kind: format!("{other:?}").to_lowercase(),
+                    });
+                }
+            };
+            let raw_axis = j.axis.xyz.0;
+            let axis_v = Vector3::from(raw_axis);
+            let axis = if kind == JointKind::Fixed {
+                Vector3::z_axis()
+            } else {
+                let n = axis_v.norm();
+                if !n.is_finite() || n < 1e-9 {
+                    return Err(RobotError::BadAxis {
+                        source_name: src(),
+                        joint: j.name.clone(),
+                        axis: raw_axis,
+                    });
+                }
+                Unit::new_normalize(axis_v)
+            };
+            let l = &j.limit;
+            let limits = if kind == JointKind::Fixed {
+                JointLimits {
+                    lower: 0.0,
+                    upper: 0.0,
+                    velocity: 0.0,
+                    effort: 0.0,
+                }
+            } else {
+                for (what, v) in [
+                    ("lower", l.lower),
+                    ("upper", l.upper),
+                    ("velocity", l.velocity),
+                    ("effort", l.effort),
+                ] {
+                    if v.is_nan() {
+                        return Err(joint_err(format!("{what} is NaN")));
+                    }
+                }
+                if l.velocity < 0.0 {
+                    return Err(joint_err(format!("velocity {} < 0", l.velocity)));
+                }
+                if l.effort < 0.0 {
+                    return Err(joint_err(format!("effort {} < 0", l.effort)));
+                }
+                let (lo, hi) = if continuous {
+                    (f64::NEG_INFINITY, f64::INFINITY)
+                } else {
+                    if l.lower > l.upper {
+                        return Err(joint_err(format!("lower {} > upper {}", l.lower, l.upper)));
+                    }
+                    (l.lower, l.upper)
+                };
+                JointLimits {
+                    lower: lo,
+                    upper: hi,
+                    velocity: if l.velocity == 0.0 {
+                        f64::INFINITY
+                    } else {
+                        l.velocity
+                    },
+                    effort: l.effort,
+                }
+            };
+            let q_index = if kind == JointKind::Fixed {
+                None
+            } else {
+                moving.push(joints.len());
+                lower.push(limits.lower);
+                upper.push(limits.upper);
+                velocity.push(limits.velocity);
+                Some(moving.len() - 1)
+            };
+            joints.push(Joint {
+                name: j.name.clone(),
+                kind,
+                origin: pose_of(&j.origin),
+                axis,
+                q_index,
+                limits,
+            });
+            links.push(link_of(link_by_name[j.child.link.as_str()]));
+        }
+        if moving.is_empty() {
+            return Err(RobotError::NoMovingJoint {
+                source_name: src(),
+                base: base_name.to_string(),
+                tip: tip_name.to_string(),
+            });
+        }
+        Ok(Self {
+            name: robot.name.clone(),
+            links,
+            joints,
+            moving,
+            lower,
+            upper,
+            velocity,
+        })
+    }
+
+    /// The robot's name in the URDF.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Number of coordinates (moving joints).
+    pub fn dof(&self) -> usize {
+        self.moving.len()
+    }
+
+    /// Links of the chain, base first, tip last.
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// Joints of the chain (fixed ones included); joint `i` moves `links[i + 1]`.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    /// Index in [`Self::joints`] of the joint that owns coordinate `k`.
+    pub fn moving_joint(&self, k: usize) -> Option<&Joint> {
+        self.moving.get(k).map(|&i| &self.joints[i])
+    }
+
+    /// Names of the moving joints, in coordinate order.
+    pub fn joint_names(&self) -> impl Iterator<Item = &str> {
+        self.moving.iter().map(|&i| self.joints[i].name.as_str())
+    }
+
+    /// Index of a link by name.
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.links.iter().position(|l| l.name == name)
+    }
+
+    /// Index of the tip link (the last one).
+    pub fn tip_index(&self) -> usize {
+        self.links.len() - 1
+    }
+
+    /// Lower position limits, per coordinate.
+    pub fn lower_limits(&self) -> &[f64] {
+        &self.lower
+    }
+
+    /// Upper position limits, per coordinate.
+    pub fn upper_limits(&self) -> &[f64] {
+        &self.upper
+    }
+
+    /// Velocity limits (> 0, possibly `+inf`), per coordinate.
+    pub fn velocity_limits(&self) -> &[f64] {
+        &self.velocity
+    }
+
+    /// Whether every coordinate of `q` is finite and within its limits.
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        q.len() == self.dof()
+            && q.iter()
+                .zip(self.lower.iter().zip(&self.upper))
+                .all(|(v, (lo, hi))| v.is_finite() && *v >= *lo && *v <= *hi)
+    }
+
+    /// Clamp each coordinate into its limits (in place). NaN stays NaN: check finiteness first.
+    pub fn clamp_to_limits(&self, q: &mut [f64]) {
+        for (v, (lo, hi)) in q.iter_mut().zip(self.lower.iter().zip(&self.upper)) {
+            *v = v.clamp(*lo, *hi);
+        }
+    }
+
+    /// An upper bound on the distance from the first moving joint to the tip (m): the sum of the
+    /// joint offsets below it plus the prismatic strokes. Targets farther than this are out of
+    /// reach whatever the joints do.
+    pub fn reach_bound(&self) -> f64 {
+        let first = self.moving.first().copied().unwrap_or(0);
+        self.joints
+            .iter()
+            .enumerate()
+            .skip(first + 1)
+            .map(|(_, j)| j.origin.translation.vector.norm())
+            .sum::<f64>()
+            + self
+                .moving
+                .iter()
+                .map(|&i| &self.joints[i])
+                .filter(|j| j.kind == JointKind::Prismatic)
+                .map(|j| j.limits.lower.abs().max(j.limits.upper.abs()))
+                .sum::<f64>()
+    }
+}

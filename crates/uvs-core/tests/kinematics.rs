@@ -1,0 +1,409 @@
+//! Robot model, forward kinematics and Jacobians, each against an independent truth:
+//! published TX90 geometry, analytic chains, and central finite differences.
+
+use nalgebra::{Matrix6xX, UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng, rngs::StdRng};
+use uvs_core::kinematics::{Kinematics, KinematicsError};
+use uvs_core::robot::{JointKind, RobotError, RobotModel};
+use uvs_core::so3;
+
+fn random_q(model: &RobotModel, rng: &mut StdRng) -> Vec<f64> {
+    model
+        .lower_limits()
+        .iter()
+        .zip(model.upper_limits())
+        .map(|(lo, hi)| {
+            let (lo, hi) = (lo.max(-std::f64::consts::PI), hi.min(std::f64::consts::PI));
+            rng.random_range(lo..hi)
+        })
+        .collect()
+}
+
+#[test]
+fn tx90_flange_at_zero_is_the_published_point() {
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    kin.forward(&model, &[0.0; 6]).expect("valid q");
+    let p = kin.tip_pose().translation.vector;
+    assert!((p - Vector3::new(0.05, 0.05, 1.428)).norm() < 1e-12, "{p}");
+    assert!(kin.tip_pose().rotation.angle() < 1e-12);
+    assert_eq!(model.dof(), 6);
+    assert_eq!(
+        model.links().last().map(|l| l.name.as_str()),
+        Some("flange")
+    );
+    let names: Vec<&str> = model.joint_names().collect();
+    assert_eq!(
+        names,
+        [
+            "joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"
+        ]
+    );
+}
+
+#[test]
+fn tx90_model_carries_the_published_limits_masses_and_capsules() {
+    let model = RobotModel::tx90();
+    let deg = |d: f64| d.to_radians();
+    let expected = [
+        (-180.0, 180.0, 400.0),
+        (-130.0, 147.5, 400.0),
+        (-145.0, 145.0, 430.0),
+        (-270.0, 270.0, 540.0),
+        (-115.0, 140.0, 475.0),
+        (-270.0, 270.0, 760.0),
+    ];
+    for (k, (lo, hi, v)) in expected.iter().enumerate() {
+        assert!((model.lower_limits()[k] - deg(*lo)).abs() < 1e-6);
+        assert!((model.upper_limits()[k] - deg(*hi)).abs() < 1e-6);
+        assert!((model.velocity_limits()[k] - deg(*v)).abs() < 1e-5);
+    }
+    let masses: Vec<f64> = model.links().iter().map(|l| l.mass).collect();
+    assert_eq!(
+        &masses[..7],
+        &[10.73, 16.93, 12.99, 7.50, 4.54, 0.569, 0.031]
+    );
+    for link in &model.links()[..7] {
+        assert_eq!(link.capsules.len(), 1, "link {}", link.name);
+        // Positive-definite inertia of a solid body: principal moments obey the triangle rule.
+        let eig = link.inertia.symmetric_eigenvalues();
+        assert!(eig.iter().all(|v| *v > 0.0), "{}", link.name);
+        let s: f64 = eig.iter().sum();
+        assert!(eig.iter().all(|v| *v <= s - v + 1e-12), "{}", link.name);
+    }
+}
+
+#[test]
+fn tx90_capsules_cover_the_kinematic_skeleton() {
+    // Every joint origin lies inside the union of the capsules of the links next to it, at any
+    // configuration: the capsules leave no gap along the arm.
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(7);
+    for _ in 0..200 {
+        let q = random_q(&model, &mut rng);
+        kin.forward(&model, &q).expect("valid q");
+        for i in 1..7 {
+            let p = kin.link_poses()[i].translation.vector;
+            let inside = [i - 1, i].iter().any(|&l| {
+                model.links()[l].capsules.iter().any(|c| {
+                    let pose = &kin.link_poses()[l];
+                    let a = pose * nalgebra::Point3::from(c.a);
+                    let b = pose * nalgebra::Point3::from(c.b);
+                    let ab = b - a;
+                    let t = ((nalgebra::Point3::from(p) - a).dot(&ab)
+                        / ab.norm_squared().max(1e-18))
+                    .clamp(0.0, 1.0);
+                    (a + ab * t - nalgebra::Point3::from(p)).norm() <= c.radius
+                })
+            });
+            assert!(
+                inside,
+                "joint origin of link {} not covered",
+                model.links()[i].name
+            );
+        }
+    }
+}
+
+/// Central-difference Jacobian of a point fixed to `link`, through the configuration space.
+fn finite_difference_jacobian(
+    model: &RobotModel,
+    q: &[f64],
+    link: usize,
+    p_link: &Vector3<f64>,
+) -> Matrix6xX<f64> {
+    let h = 1e-6;
+    let mut kin = Kinematics::new(model);
+    let mut out = Matrix6xX::zeros(model.dof());
+    for k in 0..model.dof() {
+        let mut qp = q.to_vec();
+        let mut qm = q.to_vec();
+        qp[k] += h;
+        qm[k] -= h;
+        kin.forward(model, &qp).expect("valid q");
+        let tp = kin.link_poses()[link];
+        kin.forward(model, &qm).expect("valid q");
+        let tm = kin.link_poses()[link];
+        let v = ((tp * nalgebra::Point3::from(*p_link)) - (tm * nalgebra::Point3::from(*p_link)))
+            / (2.0 * h);
+        let w = so3::rotation_error(&tp.rotation, &tm.rotation) / (2.0 * h);
+        out.fixed_view_mut::<3, 1>(0, k).copy_from(&v);
+        out.fixed_view_mut::<3, 1>(3, k).copy_from(&w);
+    }
+    out
+}
+
+#[test]
+fn tip_jacobian_equals_finite_differences_at_1000_configurations() {
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(1);
+    let tol = f64::EPSILON.sqrt();
+    let mut worst: f64 = 0.0;
+    for _ in 0..1000 {
+        let q = random_q(&model, &mut rng);
+        kin.forward(&model, &q).expect("valid q");
+        let j = kin.tip_jacobian(&model).clone();
+        let fd = finite_difference_jacobian(&model, &q, model.tip_index(), &Vector3::zeros());
+        let err = (j - fd).abs().max();
+        worst = worst.max(err);
+        assert!(err < tol, "q = {q:?}: |J - FD| = {err:e}");
+    }
+    eprintln!("worst |J - FD| over 1000 configurations: {worst:e} (tolerance {tol:e})");
+}
+
+#[test]
+fn point_jacobian_of_any_link_point_equals_finite_differences() {
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(2);
+    let mut out = Matrix6xX::zeros(model.dof());
+    for _ in 0..300 {
+        let q = random_q(&model, &mut rng);
+        let link = rng.random_range(0..model.links().len());
+        let p = Vector3::new(
+            rng.random_range(-0.3..0.3),
+            rng.random_range(-0.3..0.3),
+            rng.random_range(-0.3..0.3),
+        );
+        kin.forward(&model, &q).expect("valid q");
+        kin.point_jacobian(&model, link, &p, &mut out)
+            .expect("valid link");
+        let fd = finite_difference_jacobian(&model, &q, link, &p);
+        let err = (&out - fd).abs().max();
+        assert!(err < f64::EPSILON.sqrt(), "link {link}: {err:e}");
+        // Joints below the link do not move it.
+        for k in link..model.dof() {
+            assert!(out.column(k).norm() == 0.0, "link {link} column {k}");
+        }
+    }
+    assert_eq!(
+        kin.point_jacobian(&model, 99, &Vector3::zeros(), &mut out),
+        Err(KinematicsError::NoSuchLink {
+            index: 99,
+            links: 8
+        })
+    );
+}
+
+#[test]
+fn jacobian_times_qdot_is_the_tip_velocity() {
+    // v = J q̇ along a random direction, against the motion of the tip over a small time step.
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(3);
+    for _ in 0..200 {
+        let q = random_q(&model, &mut rng);
+        let qdot: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
+        kin.forward(&model, &q).expect("valid q");
+        let twist = kin.tip_jacobian(&model) * nalgebra::DVector::from_column_slice(&qdot);
+        let h = 1e-6;
+        let step = |s: f64| -> Vec<f64> { q.iter().zip(&qdot).map(|(a, b)| a + s * b).collect() };
+        kin.forward(&model, &step(h)).expect("valid q");
+        let tp = *kin.tip_pose();
+        kin.forward(&model, &step(-h)).expect("valid q");
+        let tm = *kin.tip_pose();
+        let v = (tp.translation.vector - tm.translation.vector) / (2.0 * h);
+        let w = so3::rotation_error(&tp.rotation, &tm.rotation) / (2.0 * h);
+        assert!((twist.fixed_rows::<3>(0) - v).norm() < 1e-7);
+        assert!((twist.fixed_rows::<3>(3) - w).norm() < 1e-7);
+    }
+}
+
+#[test]
+fn forward_rejects_bad_configurations() {
+    let model = RobotModel::tx90();
+    let mut kin = Kinematics::new(&model);
+    assert_eq!(
+        kin.forward(&model, &[0.0; 5]),
+        Err(KinematicsError::WrongLength {
+            got: 5,
+            expected: 6
+        })
+    );
+    let err = kin.forward(&model, &[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0]);
+    assert!(matches!(
+        err,
+        Err(KinematicsError::NonFinite { index: 2, .. })
+    ));
+    let err = kin.forward(&model, &[0.0, 0.0, 0.0, f64::INFINITY, 0.0, 0.0]);
+    assert!(matches!(
+        err,
+        Err(KinematicsError::NonFinite { index: 3, .. })
+    ));
+}
+
+/// A small chain with every supported joint type: a prismatic lift, a continuous turntable, a
+/// fixed bracket and a revolute arm with a rotated origin and a non-unit axis.
+const MIXED: &str = r#"<?xml version="1.0"?>
+<robot name="mixed">
+  <link name="world"/>
+  <link name="carriage"/>
+  <link name="turntable"/>
+  <link name="bracket"/>
+  <link name="arm"/>
+  <link name="tool"/>
+  <joint name="lift" type="prismatic">
+    <parent link="world"/><child link="carriage"/>
+    <origin xyz="0.1 0 0.2" rpy="0 0 0"/><axis xyz="0 0 2"/>
+    <limit lower="0" upper="0.5" velocity="0.3" effort="100"/>
+  </joint>
+  <joint name="turn" type="continuous">
+    <parent link="carriage"/><child link="turntable"/>
+    <axis xyz="0 0 1"/><limit velocity="1" effort="10"/>
+  </joint>
+  <joint name="mount" type="fixed">
+    <parent link="turntable"/><child link="bracket"/>
+    <origin xyz="0.3 0 0" rpy="0 0 1.5707963267948966"/>
+  </joint>
+  <joint name="swing" type="revolute">
+    <parent link="bracket"/><child link="arm"/>
+    <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="2" effort="5"/>
+  </joint>
+  <joint name="tip" type="fixed">
+    <parent link="arm"/><child link="tool"/><origin xyz="0.25 0 0"/>
+  </joint>
+</robot>"#;
+
+#[test]
+fn loader_handles_prismatic_continuous_and_fixed_joints() {
+    let model = RobotModel::from_urdf_str(MIXED, "mixed.urdf", None, None).expect("loads");
+    assert_eq!(model.dof(), 3);
+    let kinds: Vec<JointKind> = model.joints().iter().map(|j| j.kind).collect();
+    use JointKind::*;
+    assert_eq!(kinds, [Prismatic, Revolute, Fixed, Revolute, Fixed]);
+    assert_eq!(model.lower_limits()[1], f64::NEG_INFINITY);
+    assert_eq!(model.upper_limits()[1], f64::INFINITY);
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(4);
+    for _ in 0..100 {
+        let (z, yaw, swing) = (
+            rng.random_range(0.0..0.5),
+            rng.random_range(-6.0..6.0),
+            rng.random_range(-1.0..1.0),
+        );
+        kin.forward(&model, &[z, yaw, swing]).expect("valid q");
+        // Analytic: the bracket sits 0.3 m out along the turntable's x; the arm frame is the
+        // bracket frame rotated +90° about z then +90° about x, so it swings in a vertical plane
+        // containing the radial direction; the tool is 0.25 m along the arm's x.
+        let radial = Vector3::new(yaw.cos(), yaw.sin(), 0.0);
+        let tangential = Vector3::new(-yaw.sin(), yaw.cos(), 0.0);
+        let bracket = Vector3::new(0.1, 0.0, 0.2 + z) + 0.3 * radial;
+        let tool = bracket + 0.25 * (swing.cos() * tangential + swing.sin() * Vector3::z());
+        assert!((kin.tip_pose().translation.vector - tool).norm() < 1e-12);
+        let expected_rot = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw)
+            * UnitQuaternion::from_euler_angles(0.0, 0.0, std::f64::consts::FRAC_PI_2)
+            * UnitQuaternion::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0)
+            * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), swing);
+        assert!(kin.tip_pose().rotation.angle_to(&expected_rot) < 1e-12);
+        let fd = finite_difference_jacobian(
+            &model,
+            &[z, yaw, swing],
+            model.tip_index(),
+            &Vector3::zeros(),
+        );
+        assert!((kin.tip_jacobian(&model) - fd).abs().max() < 1e-7);
+    }
+    // A sub-chain between named links.
+    let sub = RobotModel::from_urdf_str(MIXED, "mixed.urdf", Some("turntable"), Some("arm"))
+        .expect("sub-chain loads");
+    assert_eq!(sub.dof(), 1);
+    assert_eq!(
+        sub.links().first().map(|l| l.name.as_str()),
+        Some("turntable")
+    );
+}
+
+fn with_joint(original: &str, replacement: &str) -> String {
+    MIXED.replace(original, replacement)
+}
+
+fn load_err(xml: &str, base: Option<&str>, tip: Option<&str>) -> RobotError {
+    RobotModel::from_urdf_str(xml, "cell.urdf", base, tip).expect_err("must be refused")
+}
+
+#[test]
+fn loader_errors_name_the_file_and_the_joint_or_link() {
+    let e = load_err("<robot name='x'><link name='a'/>", None, None);
+    assert!(matches!(e, RobotError::Parse { .. }), "{e}");
+    assert!(e.to_string().starts_with("cell.urdf: "), "{e}");
+
+    let e = load_err(MIXED, None, Some("gripper"));
+    assert!(
+        matches!(&e, RobotError::NoSuchLink { link, .. } if link == "gripper"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("cell.urdf") && e.to_string().contains("gripper"));
+
+    let e = load_err(MIXED, Some("arm"), Some("carriage"));
+    assert!(matches!(e, RobotError::TipNotReachable { .. }), "{e}");
+    assert!(e.to_string().contains("'carriage'") && e.to_string().contains("'arm'"));
+
+    let branching = MIXED.replace(
+        "</robot>",
+        r#"<link name="camera"/><joint name="cam_mount" type="fixed"><parent link="turntable"/><child link="camera"/></joint></robot>"#,
+    );
+    let e = load_err(&branching, None, None);
+    assert!(
+        matches!(&e, RobotError::AmbiguousTip { link, candidates, .. }
+        if link == "turntable" && candidates.contains("camera") && candidates.contains("tool")),
+        "{e}"
+    );
+    // Choosing the tip resolves it.
+    assert!(RobotModel::from_urdf_str(&branching, "cell.urdf", None, Some("tool")).is_ok());
+
+    let e = load_err(
+        &with_joint(r#"<axis xyz="0 0 2"/>"#, r#"<axis xyz="0 0 0"/>"#),
+        None,
+        None,
+    );
+    assert!(
+        matches!(&e, RobotError::BadAxis { joint, .. } if joint == "lift"),
+        "{e}"
+    );
+    let e = load_err(
+        &with_joint(r#"<axis xyz="0 0 2"/>"#, r#"<axis xyz="0 NaN 1"/>"#),
+        None,
+        None,
+    );
+    assert!(
+        matches!(&e, RobotError::BadAxis { joint, .. } if joint == "lift"),
+        "{e}"
+    );
+
+    let e = load_err(
+        &with_joint(r#"lower="-1" upper="1""#, r#"lower="1" upper="-1""#),
+        None,
+        None,
+    );
+    assert!(
+        matches!(&e, RobotError::BadLimits { joint, .. } if joint == "swing"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("lower 1 > upper -1"), "{e}");
+
+    let e = load_err(
+        &with_joint(r#"type="continuous""#, r#"type="floating""#),
+        None,
+        None,
+    );
+    assert!(
+        matches!(&e, RobotError::UnsupportedJoint { joint, .. } if joint == "turn"),
+        "{e}"
+    );
+
+    let e = load_err(MIXED, Some("arm"), Some("tool"));
+    assert!(matches!(e, RobotError::NoMovingJoint { .. }), "{e}");
+
+    let two_roots = MIXED.replace("</robot>", r#"<link name="floor"/></robot>"#);
+    let e = load_err(&two_roots, None, None);
+    assert!(
+        matches!(&e, RobotError::AmbiguousBase { roots, .. } if roots.contains("floor")),
+        "{e}"
+    );
+    // With a tip, the base is the root above it.
+    let m = RobotModel::from_urdf_str(&two_roots, "cell.urdf", None, Some("tool")).expect("loads");
+    assert_eq!(m.links()[0].name, "world");
+}

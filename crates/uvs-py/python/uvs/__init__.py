@@ -1,0 +1,10 @@
+"""uvs: uncalibrated stereo visual servoing, with a Rust core.
+
+Arrays in and out are float64 numpy arrays; shapes are checked and a wrong one raises
+``ValueError`` naming the argument. Units are SI (m, rad). Transforms are 4x4 homogeneous
+matrices named for their frames: ``base_T_cam`` maps camera-frame points to the base frame.
+"""
+
+from ._uvs import IkResult, RobotModel, rigid_transform, triangulate
+
+__all__ = ["IkResult", "RobotModel", "rigid_transform", "triangulate"]

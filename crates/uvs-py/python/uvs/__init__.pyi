@@ -1,0 +1,68 @@
+from os import PathLike
+from typing import Literal
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = npt.ArrayLike
+F64 = npt.NDArray[np.float64]
+
+class IkResult:
+    """Outcome of ``RobotModel.ik``."""
+
+    q: F64
+    """Joint configuration found, (dof,); always within the joint limits."""
+    status: Literal["converged", "max_iterations", "unreachable"]
+    iterations: int
+    position_error: float
+    """Tip position error at ``q`` (m)."""
+    rotation_error: float
+    """Tip rotation error at ``q`` (rad)."""
+
+class RobotModel:
+    """An immutable serial-chain robot model with forward and inverse kinematics."""
+
+    @staticmethod
+    def from_urdf(
+        path: str | PathLike[str], base: str | None = None, tip: str | None = None
+    ) -> RobotModel:
+        """Load the chain from ``base`` to ``tip`` of a URDF file."""
+    @staticmethod
+    def tx90() -> RobotModel:
+        """The Staubli TX90 shipped with uvs (base ``base_link``, tip ``flange``)."""
+    @property
+    def dof(self) -> int: ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def link_names(self) -> list[str]: ...
+    @property
+    def limits(self) -> F64:
+        """(dof, 2): lower and upper position limits."""
+    @property
+    def velocity_limits(self) -> F64:
+        """(dof,): velocity limits."""
+    def fk(self, q: ArrayLike) -> F64:
+        """(4, 4) tip pose in the base frame."""
+    def link_poses(self, q: ArrayLike) -> F64:
+        """(L, 4, 4) pose of every link of the chain in the base frame."""
+    def jacobian(self, q: ArrayLike) -> F64:
+        """(6, dof) tip Jacobian: rows linear then angular velocity, base frame."""
+    def ik(
+        self,
+        T: ArrayLike,
+        q0: ArrayLike,
+        *,
+        max_iterations: int | None = None,
+        position_tolerance: float | None = None,
+        rotation_tolerance: float | None = None,
+        position_weight: float | None = None,
+        rotation_weight: float | None = None,
+    ) -> IkResult:
+        """Damped-least-squares IK towards the (4, 4) pose ``T`` from the seed ``q0``."""
+
+def triangulate(P_left: ArrayLike, P_right: ArrayLike, x_left: ArrayLike, x_right: ArrayLike) -> F64:
+    """(N, 3) points from (3, 4) projection matrices and (N, 2) undistorted pixels."""
+
+def rigid_transform(A: ArrayLike, B: ArrayLike) -> tuple[F64, F64]:
+    """``(R, t)`` with ``B ≈ R·A + t`` for (N, 3) point sets (least squares)."""

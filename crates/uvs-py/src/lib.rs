@@ -1,0 +1,383 @@
+//! Python bindings of uvs: the native module `uvs._uvs`, re-exported by the `uvs` package.
+//!
+//! Arrays go in as anything numpy can turn into float64 and come out as float64 numpy arrays.
+//! Every shape is checked on entry and a wrong one is a `ValueError` that names the argument, the
+//! expected shape and the one given. Long computations release the GIL.
+
+use nalgebra::{
+    Isometry3, Matrix2, Matrix3, Matrix3x4, Rotation3, Translation3, UnitQuaternion, Vector2,
+    Vector3,
+};
+use numpy::ndarray::{Array1, Array2, Array3, ArrayViewD};
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayLikeDyn};
+use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
+use pyo3::prelude::*;
+use uvs_core::ik::{IkSettings, IkSolver, IkStatus};
+use uvs_core::kinematics::Kinematics;
+use uvs_core::robot::RobotModel as CoreModel;
+use uvs_core::{registration, triangulation};
+
+type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
+/// `(R, t)` as numpy arrays.
+type RotationTranslation<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
+
+/// A checked view of an input array: `expected` gives each dimension (`None` = any size).
+fn shaped<'a>(
+    a: &'a ArrayIn<'_>,
+    name: &str,
+    expected: &[Option<usize>],
+) -> PyResult<ArrayViewD<'a, f64>> {
+    let view = a.as_array();
+    let ok = view.ndim() == expected.len()
+        && view
+            .shape()
+            .iter()
+            .zip(expected)
+            .all(|(got, want)| want.is_none_or(|w| *got == w));
+    if !ok {
+        let want: Vec<String> = expected
+            .iter()
+            .map(|d| d.map_or("N".to_string(), |v| v.to_string()))
+            .collect();
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected shape ({}), got {:?}",
+            want.join(", "),
+            view.shape()
+        )));
+    }
+    if let Some(bad) = view.iter().find(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{name}: contains a non-finite value ({bad})"
+        )));
+    }
+    Ok(view)
+}
+
+fn err(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn pose_to_array(t: &Isometry3<f64>) -> Array2<f64> {
+    let m = t.to_homogeneous();
+    Array2::from_shape_fn((4, 4), |(i, j)| m[(i, j)])
+}
+
+/// A 4×4 homogeneous transform from numpy, with a rotation block that must be orthonormal.
+fn array_to_pose(a: &ArrayIn<'_>, name: &str) -> PyResult<Isometry3<f64>> {
+    let v = shaped(a, name, &[Some(4), Some(4)])?;
+    let r = Matrix3::from_fn(|i, j| v[[i, j]]);
+    let orthonormal = (r.transpose() * r - Matrix3::identity()).abs().max() < 1e-6;
+    let bottom = [v[[3, 0]], v[[3, 1]], v[[3, 2]], v[[3, 3]]];
+    if !orthonormal || r.determinant() < 0.0 || bottom != [0.0, 0.0, 0.0, 1.0] {
+        return Err(PyValueError::new_err(format!(
+            "{name}: not a rigid transform (the rotation block must be orthonormal with det +1 \
+             and the last row [0, 0, 0, 1])"
+        )));
+    }
+    let rot = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
+    Ok(Isometry3::from_parts(
+        Translation3::new(v[[0, 3]], v[[1, 3]], v[[2, 3]]),
+        rot,
+    ))
+}
+
+/// The result of `RobotModel.ik`.
+#[pyclass(module = "uvs._uvs", frozen, get_all)]
+pub struct IkResult {
+    /// Joint configuration found (always within the limits), shape (dof,).
+    q: Py<PyArray1<f64>>,
+    /// "converged", "max_iterations" or "unreachable".
+    status: &'static str,
+    /// Iterations used.
+    iterations: usize,
+    /// Tip position error at `q` (m).
+    position_error: f64,
+    /// Tip rotation error at `q` (rad).
+    rotation_error: f64,
+}
+
+#[pymethods]
+impl IkResult {
+    fn __repr__(&self) -> String {
+        format!(
+            "IkResult(status='{}', iterations={}, position_error={:.3e}, rotation_error={:.3e})",
+            self.status, self.iterations, self.position_error, self.rotation_error
+        )
+    }
+}
+
+/// An immutable serial-chain robot model (from URDF) with forward and inverse kinematics.
+#[pyclass(module = "uvs._uvs", frozen)]
+pub struct RobotModel {
+    model: CoreModel,
+}
+
+impl RobotModel {
+    fn q_vec(&self, q: &ArrayIn<'_>, name: &str) -> PyResult<Vec<f64>> {
+        let v = shaped(q, name, &[Some(self.model.dof())])?;
+        Ok(v.iter().copied().collect())
+    }
+
+    fn forward(&self, q: &[f64]) -> PyResult<Kinematics> {
+        let mut kin = Kinematics::new(&self.model);
+        kin.forward(&self.model, q).map_err(err)?;
+        Ok(kin)
+    }
+}
+
+#[pymethods]
+impl RobotModel {
+    /// Load the chain from `base` to `tip` of a URDF file. `base` defaults to the root above the
+    /// tip, `tip` to the end of the chain when the tree does not branch.
+    #[staticmethod]
+    #[pyo3(signature = (path, base=None, tip=None))]
+    fn from_urdf(
+        path: std::path::PathBuf,
+        base: Option<&str>,
+        tip: Option<&str>,
+    ) -> PyResult<Self> {
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            let msg = format!("{}: {e}", path.display());
+            if e.kind() == std::io::ErrorKind::NotFound {
+                PyFileNotFoundError::new_err(msg)
+            } else {
+                PyValueError::new_err(msg)
+            }
+        })?;
+        let model =
+            CoreModel::from_urdf_str(&text, &path.display().to_string(), base, tip).map_err(err)?;
+        Ok(Self { model })
+    }
+
+    /// The Stäubli TX90 shipped with uvs (base `base_link`, tip `flange`).
+    #[staticmethod]
+    fn tx90() -> Self {
+        Self {
+            model: CoreModel::tx90(),
+        }
+    }
+
+    /// Number of joint coordinates.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    /// Names of the moving joints, in coordinate order.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model.joint_names().map(str::to_string).collect()
+    }
+
+    /// Names of the links of the chain, base first, tip last (the rows of `link_poses`).
+    #[getter]
+    fn link_names(&self) -> Vec<String> {
+        self.model.links().iter().map(|l| l.name.clone()).collect()
+    }
+
+    /// Position limits, shape (dof, 2): [lower, upper] (rad or m; ±inf for continuous joints).
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
+        Array2::from_shape_fn(
+            (self.model.dof(), 2),
+            |(i, j)| if j == 0 { lo[i] } else { hi[i] },
+        )
+        .into_pyarray(py)
+    }
+
+    /// Velocity limits, shape (dof,) (rad/s or m/s).
+    #[getter]
+    fn velocity_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        Array1::from(self.model.velocity_limits().to_vec()).into_pyarray(py)
+    }
+
+    /// Tip pose in the base frame, (4, 4), at configuration `q` (dof,).
+    fn fk<'py>(&self, py: Python<'py>, q: ArrayIn<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q_vec(&q, "q")?;
+        let kin = self.forward(&q)?;
+        Ok(pose_to_array(kin.tip_pose()).into_pyarray(py))
+    }
+
+    /// Pose in the base frame of every link of the chain, (L, 4, 4), in `link_names` order.
+    fn link_poses<'py>(
+        &self,
+        py: Python<'py>,
+        q: ArrayIn<'py>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let q = self.q_vec(&q, "q")?;
+        let kin = self.forward(&q)?;
+        let poses = kin.link_poses();
+        let mut out = Array3::zeros((poses.len(), 4, 4));
+        for (k, p) in poses.iter().enumerate() {
+            let m = p.to_homogeneous();
+            for i in 0..4 {
+                for j in 0..4 {
+                    out[[k, i, j]] = m[(i, j)];
+                }
+            }
+        }
+        Ok(out.into_pyarray(py))
+    }
+
+    /// Geometric Jacobian of the tip origin, (6, dof): rows 0–2 linear velocity, rows 3–5
+    /// angular velocity, both in the base frame (Pinocchio's LOCAL_WORLD_ALIGNED).
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: ArrayIn<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = self.q_vec(&q, "q")?;
+        let mut kin = self.forward(&q)?;
+        let j = kin.tip_jacobian(&self.model);
+        Ok(Array2::from_shape_fn((6, self.model.dof()), |(r, c)| j[(r, c)]).into_pyarray(py))
+    }
+
+    /// Damped-least-squares IK: `q` with the tip at the (4, 4) pose `T` (base frame), from the
+    /// seed `q0`. Keyword settings as in the Rust `IkSettings` (tolerances in m and rad,
+    /// weights of the squared errors).
+    #[pyo3(signature = (
+        T, q0, *, max_iterations=None, position_tolerance=None, rotation_tolerance=None,
+        position_weight=None, rotation_weight=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn ik<'py>(
+        &self,
+        py: Python<'py>,
+        T: ArrayIn<'py>,
+        q0: ArrayIn<'py>,
+        max_iterations: Option<usize>,
+        position_tolerance: Option<f64>,
+        rotation_tolerance: Option<f64>,
+        position_weight: Option<f64>,
+        rotation_weight: Option<f64>,
+    ) -> PyResult<IkResult> {
+        let target = array_to_pose(&T, "T")?;
+        let seed = self.q_vec(&q0, "q0")?;
+        let d = IkSettings::default();
+        let settings = IkSettings {
+            max_iterations: max_iterations.unwrap_or(d.max_iterations),
+            position_tolerance_m: position_tolerance.unwrap_or(d.position_tolerance_m),
+            rotation_tolerance_rad: rotation_tolerance.unwrap_or(d.rotation_tolerance_rad),
+            position_weight: position_weight.unwrap_or(d.position_weight),
+            rotation_weight: rotation_weight.unwrap_or(d.rotation_weight),
+            ..d
+        };
+        let mut solver = IkSolver::new(&self.model, settings).map_err(err)?;
+        let mut q = vec![0.0; self.model.dof()];
+        let model = &self.model;
+        let report = py
+            .detach(|| solver.solve(model, &target, &seed, &mut q))
+            .map_err(err)?;
+        Ok(IkResult {
+            q: Array1::from(q).into_pyarray(py).unbind(),
+            status: match report.status {
+                IkStatus::Converged => "converged",
+                IkStatus::MaxIterations => "max_iterations",
+                IkStatus::Unreachable => "unreachable",
+            },
+            iterations: report.iterations,
+            position_error: report.position_error_m,
+            rotation_error: report.rotation_error_rad,
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "RobotModel(name='{}', dof={}, base='{}', tip='{}')",
+            self.model.name(),
+            self.model.dof(),
+            self.model.links()[0].name,
+            self.model.links()[self.model.tip_index()].name
+        )
+    }
+}
+
+/// Linear least-squares triangulation (the paper's eqs. 1–6) of N points seen in two views.
+///
+/// `P_left`, `P_right`: (3, 4) projection matrices; `x_left`, `x_right`: (N, 2) pixels
+/// (undistorted). Returns (N, 3) points in the frame of the projection matrices.
+#[pyfunction]
+#[allow(non_snake_case)]
+fn triangulate<'py>(
+    py: Python<'py>,
+    P_left: ArrayIn<'py>,
+    P_right: ArrayIn<'py>,
+    x_left: ArrayIn<'py>,
+    x_right: ArrayIn<'py>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let pl = shaped(&P_left, "P_left", &[Some(3), Some(4)])?;
+    let pr = shaped(&P_right, "P_right", &[Some(3), Some(4)])?;
+    let xl = shaped(&x_left, "x_left", &[None, Some(2)])?;
+    let n = xl.shape()[0];
+    let xr = shaped(&x_right, "x_right", &[Some(n), Some(2)])?;
+    let pl = Matrix3x4::from_fn(|i, j| pl[[i, j]]);
+    let pr = Matrix3x4::from_fn(|i, j| pr[[i, j]]);
+    let pixels: Vec<(Vector2<f64>, Vector2<f64>)> = (0..n)
+        .map(|i| {
+            (
+                Vector2::new(xl[[i, 0]], xl[[i, 1]]),
+                Vector2::new(xr[[i, 0]], xr[[i, 1]]),
+            )
+        })
+        .collect();
+    let points = py.detach(|| {
+        pixels
+            .iter()
+            .enumerate()
+            .map(|(i, (l, r))| {
+                let views = [
+                    triangulation::View {
+                        p: pl,
+                        pixel: *l,
+                        cov: Matrix2::identity(),
+                    },
+                    triangulation::View {
+                        p: pr,
+                        pixel: *r,
+                        cov: Matrix2::identity(),
+                    },
+                ];
+                triangulation::triangulate_linear(&views)
+                    .map(|t| t.p)
+                    .map_err(|e| format!("point {i}: {e}"))
+            })
+            .collect::<Result<Vec<Vector3<f64>>, String>>()
+    });
+    let points = points.map_err(PyValueError::new_err)?;
+    Ok(Array2::from_shape_fn((n, 3), |(i, j)| points[i][j]).into_pyarray(py))
+}
+
+/// Rigid registration (the paper's eqs. 9–12, with (11) corrected to map A onto B):
+/// `(R, t)` minimising Σ‖B_i − (R·A_i + t)‖² for (N, 3) arrays A and B.
+#[pyfunction]
+#[allow(non_snake_case)]
+fn rigid_transform<'py>(
+    py: Python<'py>,
+    A: ArrayIn<'py>,
+    B: ArrayIn<'py>,
+) -> PyResult<RotationTranslation<'py>> {
+    let a = shaped(&A, "A", &[None, Some(3)])?;
+    let n = a.shape()[0];
+    let b = shaped(&B, "B", &[Some(n), Some(3)])?;
+    let a: Vec<Vector3<f64>> = (0..n)
+        .map(|i| Vector3::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]))
+        .collect();
+    let b: Vec<Vector3<f64>> = (0..n)
+        .map(|i| Vector3::new(b[[i, 0]], b[[i, 1]], b[[i, 2]]))
+        .collect();
+    let fit = registration::rigid_transform(&a, &b).map_err(err)?;
+    let r = fit.b_T_a.rotation.to_rotation_matrix();
+    let t = fit.b_T_a.translation.vector;
+    Ok((
+        Array2::from_shape_fn((3, 3), |(i, j)| r[(i, j)]).into_pyarray(py),
+        Array1::from(vec![t.x, t.y, t.z]).into_pyarray(py),
+    ))
+}
+
+/// The native module; the `uvs` package re-exports it.
+#[pymodule]
+mod _uvs {
+    #[pymodule_export]
+    use super::{IkResult, RobotModel, rigid_transform, triangulate};
+}
