@@ -14,6 +14,8 @@
 //!   inside a report.
 
 pub mod camera;
+pub mod distance;
+pub mod human;
 pub mod ik;
 pub mod kinematics;
 pub mod registration;
