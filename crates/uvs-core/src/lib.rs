@@ -16,6 +16,7 @@
 pub mod camera;
 pub mod distance;
 pub mod human;
+pub mod impedance;
 pub mod ik;
 pub mod kinematics;
 pub mod registration;
