@@ -205,11 +205,12 @@ fn sphere(c: &Capsule) -> (Vector3<f64>, f64) {
     ((c.a + c.b) * 0.5, (c.b - c.a).norm() * 0.5 + c.radius)
 }
 
+/// One pair's answer: (signed distance, point on the robot, point on the other, normal from the
+/// other towards the robot).
+type Closest = (f64, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+
 /// Capsule–capsule by parry's segment–segment closest points; `robot` is the first.
-fn capsule_capsule(
-    robot: &Capsule,
-    other: &Capsule,
-) -> Option<(f64, Vector3<f64>, Vector3<f64>, Vector3<f64>)> {
+fn capsule_capsule(robot: &Capsule, other: &Capsule) -> Closest {
     let (ra, rb, oa, ob) = (
         to_pvec(&robot.a),
         to_pvec(&robot.b),
@@ -237,12 +238,12 @@ fn capsule_capsule(
             Vector3::z()
         }
     };
-    Some((
+    (
         d - robot.radius - other.radius,
         c1 - normal * robot.radius,
         c2 + normal * other.radius,
         normal,
-    ))
+    )
 }
 
 /// Capsule against the solid below a plane, in closed form: the deeper end point decides.
@@ -250,7 +251,7 @@ fn capsule_halfspace(
     robot: &Capsule,
     point: &Vector3<f64>,
     normal: &Unit<Vector3<f64>>,
-) -> (f64, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+) -> Closest {
     let (ha, hb) = ((robot.a - point).dot(normal), (robot.b - point).dot(normal));
     let c = if (ha - hb).abs() < 1e-12 {
         (robot.a + robot.b) * 0.5
@@ -359,7 +360,7 @@ impl DistanceQuery {
                         if (rc - oc).norm() - rr - or > influence {
                             continue;
                         }
-                        capsule_capsule(robot, other)
+                        Some(capsule_capsule(robot, other))
                     }
                     ObstacleShape::HalfSpace { point, normal } => {
                         if (rc - point).dot(normal) - rr > influence {
@@ -398,9 +399,8 @@ impl DistanceQuery {
             if (ac - bc).norm() - ar - br > influence {
                 continue;
             }
-            if let Some((distance_m, p_robot, p_other, normal)) = capsule_capsule(a, b)
-                && distance_m <= influence
-            {
+            let (distance_m, p_robot, p_other, normal) = capsule_capsule(a, b);
+            if distance_m <= influence {
                 self.pairs.push(PairDistance {
                     link: self.local[i].0,
                     other: PairOther::Link(self.local[j].0),
@@ -426,7 +426,7 @@ fn capsule_cuboid(
     base_T_box: &Isometry3<f64>,
     half_extents: &Vector3<f64>,
     influence: f64,
-) -> Option<(f64, Vector3<f64>, Vector3<f64>, Vector3<f64>)> {
+) -> Option<Closest> {
     let capsule = PCapsule::new(to_pvec(&robot.a), to_pvec(&robot.b), robot.radius);
     let cuboid = PCuboid::new(to_pvec(half_extents));
     let q = base_T_box.rotation;

@@ -15,6 +15,7 @@
 
 pub mod camera;
 pub mod distance;
+pub mod ekf;
 pub mod human;
 pub mod impedance;
 pub mod ik;
