@@ -1,5 +1,5 @@
 //! The hot paths allocate nothing: FK, Jacobians, IK (pose solve and differential step),
-//! triangulation and registration run under a counting global allocator that must see zero
+//! triangulation, registration and the target EKF run under a counting global allocator that must see zero
 //! allocations once the workspaces exist.
 //!
 //! One test in its own binary, so no other test thread allocates while it counts.
@@ -10,6 +10,7 @@ use nalgebra::{Matrix2, Matrix3, Matrix6xX, UnitQuaternion, Vector3, Vector6};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use uvs_core::camera::PinholeCamera;
+use uvs_core::ekf::{TargetEkf, TargetEkfConfig, TargetMeasurement};
 use uvs_core::ik::{IkSettings, IkSolver};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::registration::rigid_transform;
@@ -125,6 +126,27 @@ fn hot_paths_do_not_allocate() {
         rigid_transform(&a, &b).expect("registers");
     });
     assert_eq!(n, 0, "triangulation/registration allocated {n} times");
+
+    // The target filter: initialisation, 1 kHz predictions, stereo, mono and late updates.
+    let mut ekf = TargetEkf::new(rig, TargetEkfConfig::default()).expect("default config");
+    let n = allocations_in(|| {
+        for k in 0..100 {
+            let t = k as f64 * 1e-3;
+            ekf.predict_to(t).expect("forward in time");
+            if k % 33 == 0 {
+                let capture = (t - 0.02).max(0.0);
+                let seen = rig.project(&p).expect("in view");
+                let right = (k % 66 != 0).then_some(seen.right);
+                ekf.update(&TargetMeasurement {
+                    t_capture_s: capture,
+                    left: Some(seen.left),
+                    right,
+                });
+            }
+        }
+    });
+    assert_eq!(n, 0, "the EKF allocated {n} times");
+    assert!(ekf.estimate().is_some());
 
     // The counter works: a Vec allocates.
     let n = allocations_in(|| {
