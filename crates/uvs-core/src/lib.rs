@@ -22,6 +22,7 @@ pub mod ik;
 pub mod kinematics;
 pub mod registration;
 pub mod robot;
+pub mod safety;
 pub mod so3;
 pub mod stereo;
 pub mod triangulation;

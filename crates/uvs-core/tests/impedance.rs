@@ -168,7 +168,7 @@ proptest! {
     }
 
     #[test]
-    fn base_column_field_pushes_radially_outwards(angle in 0.0f64..6.28, r in 0.0f64..0.6, z in 0.2f64..1.2) {
+    fn base_column_field_pushes_radially_outwards(angle in 0.0f64..std::f64::consts::TAU, r in 0.0f64..0.6, z in 0.2f64..1.2) {
         let config = ImpedanceConfig::default();
         let x = Vector3::new(r * angle.cos(), r * angle.sin(), z);
         let f = forces_with(&config, x, &SAFE_Q, &[]);

@@ -1,0 +1,1106 @@
+//! The QP safety filter: hard joint limits and collision velocity dampers on the joint-velocity
+//! command, every control tick.
+//!
+//! Potential fields on the virtual mass shape the desired motion but guarantee nothing: a strong
+//! enough attraction overpowers any repulsion. This filter sits after the IK step and solves, at
+//! the joint-velocity level,
+//!
+//! ```text
+//! minimise   ½‖q̇ − q̇_des‖²                                  (q̇_des: the DLS step, rad/s)
+//! subject to lo ≤ q̇ ≤ hi                                     (position, velocity, acceleration)
+//!            ḋ_k ≥ −ξ·(d_k − d_s)/(d_i − d_s)                 (one velocity damper per close pair)
+//! ```
+//!
+//! with `ḋ_k = n_kᵀ(J_p(p_robot)·q̇ − v_obstacle)` for an obstacle pair and
+//! `ḋ_k = n_kᵀ(J_p(p_robot) − J_p,other(p_other))·q̇` for a self pair, `n_k` the pair's unit normal
+//! from the other shape towards the robot (see [`crate::distance`]), all in the base frame. The
+//! damper lets a pair approach at most at `ξ` (m/s) at the influence distance `d_i`, and ever more
+//! slowly towards the security distance `d_s`, which it then cannot cross (Faverjon and
+//! Tournassoud's velocity damper, as used by Kanoun et al.). Inside `d_s` it demands a retreat.
+//!
+//! The box `[lo, hi]` of joint `j` is the intersection of
+//! - the velocity limit `|q̇_j| ≤ v_max,j` (URDF),
+//! - the acceleration limit `|q̇_j − q̇_prev,j| ≤ a_max·dt` (config; the URDF has none),
+//! - the braking envelope of the position limits: `q̇_j·dt + q̇_j²/(2·a_max) ≤ upper_j − q_j` and
+//!   its mirror at `lower_j`, i.e. after this tick the joint can still stop before its limit at
+//!   `a_max`. (A bare one-tick bound `(upper − q)/dt` would let a joint arrive at full speed,
+//!   and then the acceleration bound could not stop it: the box would become empty.) If the last
+//!   command obeyed the envelope, decelerating at `a_max` obeys the next one, so the box never
+//!   empties in closed loop.
+//!
+//! Solver: clarabel, built once in [`SafetyFilter::new`] with a fixed number of rows
+//! (`2·dof + max_dampers`) and a fixed dense sparsity pattern (explicit zeros in unused damper
+//! rows, `0·q̇ ≤ 1`), presolve and equilibration off (the setup-time scaling would be stale for the
+//! next tick's data), so that each tick only calls `update_q`, `update_A`, `update_b` and `solve`.
+//! The interior-point point is then polished: the constraints it found active are solved as
+//! equalities, and the result replaces it when its multipliers are ≥ 0 and every constraint
+//! holds, i.e. when it is the QP's exact solution ([`FilterReport::polished`]). Whatever comes
+//! out is clamped into the box, so the joint limits hold exactly, not to a solver tolerance.
+//!
+//! Two exact shortcuts skip the solver: when `q̇_des` satisfies every constraint the QP's solution
+//! is `q̇_des` itself (status [`FilterStatus::Passed`]); when no damper is active the QP is
+//! separable and its solution is `q̇_des` clamped into the box.
+//!
+//! Allocation: our code allocates nothing per tick. clarabel 0.11.1 does: its internal timers
+//! re-create a hash-map entry in every `solve` (one allocation per solve, two on a filter's first
+//! solve; measured in `tests/safety.rs`). The shortcut paths allocate nothing.
+//!
+//! Failure: when clarabel reports the problem infeasible (a person closing in faster than the
+//! arm can retreat within its acceleration limits), fails, or returns a point that violates the
+//! constraints by more than the tolerance, the output is the safe stop: every joint decelerated
+//! towards 0 at `a_max`, within the velocity limits and never past a position limit. The
+//! unfiltered command is never passed on. The output is never NaN.
+
+use crate::distance::{Obstacle, ObstacleKind, PairDistance, PairOther};
+use crate::kinematics::{Kinematics, KinematicsError};
+use crate::robot::RobotModel;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
+use nalgebra::{Matrix6, Matrix6xX, Point3, Vector3, Vector6};
+use std::str::FromStr;
+use thiserror::Error;
+
+/// Damper rows whose gradient `‖nᵀJ‖` is below this (m/rad) are left out: the joints cannot
+/// move the pair's distance (the base link, or a link whose motion is tangential to the normal).
+pub const MIN_DAMPER_GRADIENT: f64 = 1e-6;
+
+/// Largest accepted `max_dampers` (keeps the QP small enough for a 1 kHz tick).
+pub const MAX_DAMPER_ROWS: usize = 256;
+
+/// Bad configuration or bad input to the safety filter. An outcome (filtered, safe stop) is a
+/// status in [`FilterReport`], never an error.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SafetyError {
+    /// A numeric setting is out of range; `key` is its name in the `[safety]` config table.
+    #[error("safety setting `{key}` = {value} is invalid: expected {expected}")]
+    BadSetting {
+        /// Name of the setting (e.g. `human.security_m`).
+        key: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must be.
+        expected: &'static str,
+    },
+    /// `safety_filter` is neither `"qp"` nor `"none"`.
+    #[error("safety setting `safety_filter` = {value:?} is invalid: expected \"qp\" or \"none\"")]
+    UnknownFilterKind {
+        /// The string given.
+        value: String,
+    },
+    /// The filter was built for another number of joints.
+    #[error("the filter was built for {filter} joints, the model has {model}")]
+    ModelMismatch {
+        /// Joints of the filter.
+        filter: usize,
+        /// Joints of the model passed.
+        model: usize,
+    },
+    /// The kinematics workspace does not fit the model.
+    #[error("the kinematics workspace has {got} link poses, the model has {expected} links")]
+    KinematicsMismatch {
+        /// Poses in the workspace.
+        got: usize,
+        /// Links of the model.
+        expected: usize,
+    },
+    /// An input or output slice has the wrong length.
+    #[error("`{what}` has {got} entries, expected {expected}")]
+    WrongLength {
+        /// Which argument.
+        what: &'static str,
+        /// Length given.
+        got: usize,
+        /// Length expected (the model's dof).
+        expected: usize,
+    },
+    /// An input vector holds NaN or infinity.
+    #[error("`{what}`[{index}] = {value} is not finite")]
+    NonFinite {
+        /// Which argument.
+        what: &'static str,
+        /// Offending entry.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// The time step is not a positive finite number.
+    #[error("dt = {0} s must be positive and finite")]
+    BadTimeStep(f64),
+    /// A pair holds NaN or infinity.
+    #[error("pairs[{pair}].{field} is not finite")]
+    NonFinitePair {
+        /// Index of the pair.
+        pair: usize,
+        /// Offending field (`distance_m`, `p_robot`, `p_other`, `normal`, `obstacle_velocity`).
+        field: &'static str,
+    },
+    /// A pair names a link or obstacle that does not exist.
+    #[error("pairs[{pair}] refers to {what} {index}, but there are only {available}")]
+    BadPairIndex {
+        /// Index of the pair.
+        pair: usize,
+        /// `"link"` or `"obstacle"`.
+        what: &'static str,
+        /// The index it names.
+        index: usize,
+        /// How many exist.
+        available: usize,
+    },
+    /// A Jacobian could not be evaluated (never for inputs that passed the checks above).
+    #[error("kinematics: {0}")]
+    Kinematics(#[from] KinematicsError),
+    /// clarabel refused the problem at setup (never for a validated config).
+    #[error("QP solver setup failed: {0}")]
+    SolverSetup(String),
+}
+
+/// Which filter runs: the config key `safety_filter`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SafetyFilterKind {
+    /// `"qp"`: the QP with joint limits and collision dampers.
+    #[default]
+    Qp,
+    /// `"none"`: the paper's behaviour, no collision constraint. The command is still clamped
+    /// into the position, velocity and acceleration limits (those are not optional).
+    None,
+}
+
+impl FromStr for SafetyFilterKind {
+    type Err = SafetyError;
+
+    /// Parse `"qp"` or `"none"` (case-insensitive); anything else names the key in its error.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if s.eq_ignore_ascii_case("qp") {
+            Ok(Self::Qp)
+        } else if s.eq_ignore_ascii_case("none") {
+            Ok(Self::None)
+        } else {
+            Err(SafetyError::UnknownFilterKind {
+                value: s.to_string(),
+            })
+        }
+    }
+}
+
+/// Security and influence distances of one kind of pair (m, between surfaces).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DamperDistances {
+    /// Security distance `d_s` (m, ≥ 0): the damper keeps the distance at or above it.
+    pub security_m: f64,
+    /// Influence distance `d_i` (m, > `d_s`): pairs farther apart get no damper. The distance
+    /// query's `influence_m` must be at least this, or the damper starts late.
+    pub influence_m: f64,
+}
+
+/// Settings of the safety filter; defaults in one place ([`SafetyFilterConfig::default`]).
+///
+/// The default distances are engineering judgements for the TX90 cell, not values from a
+/// standard: 10 cm around a person (the skeleton's capsules are themselves approximate, and the
+/// tracker lags by a frame at 30 Hz), 2 cm above the table and from itself (both exactly known
+/// geometry), 5 cm from other fixed objects (known, but placed by hand).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SafetyFilterConfig {
+    /// Which filter (`safety_filter = "qp" | "none"`).
+    pub kind: SafetyFilterKind,
+    /// Damper gain ξ (m/s, > 0): the largest approach speed allowed at the influence distance.
+    /// Default 0.5 m/s.
+    pub damper_gain_mps: f64,
+    /// Pairs with a person. Default `d_s` 0.10 m, `d_i` 0.40 m.
+    pub human: DamperDistances,
+    /// Pairs with the table. Default `d_s` 0.02 m, `d_i` 0.15 m.
+    pub table: DamperDistances,
+    /// Pairs with other fixed obstacles (config key `static`). Default `d_s` 0.05 m, `d_i` 0.20 m.
+    pub static_obstacle: DamperDistances,
+    /// Link–link pairs (config key `self`). Default `d_s` 0.02 m, `d_i` 0.10 m.
+    pub self_collision: DamperDistances,
+    /// Joint acceleration limit a_max (rad/s², > 0, every joint), used for the bound
+    /// `|q̇ − q̇_prev| ≤ a_max·dt`, the braking envelope and the safe stop. Default 10 rad/s²
+    /// (a judgement: the URDF gives none; the TX90 reaches far more, the filter stays gentle).
+    pub joint_acceleration_limit_radps2: f64,
+    /// Damper rows of the QP (fixed at construction, 1..=256). When more pairs are inside
+    /// their influence distance, the closest ones (relative to their `d_i − d_s`) get a row
+    /// and the rest are counted in [`FilterReport::dropped_dampers`]. Default 16.
+    pub max_dampers: usize,
+    /// Iteration budget of the interior-point solver (≥ 1). Default 50 (it needs 8–15).
+    pub max_iterations: u32,
+    /// Largest constraint violation accepted from the solver (rad/s for the box, m/s per unit
+    /// gradient for a damper, > 0); a worse point triggers the safe stop. Default 1e-6.
+    pub constraint_tolerance: f64,
+}
+
+impl Default for SafetyFilterConfig {
+    fn default() -> Self {
+        Self {
+            kind: SafetyFilterKind::Qp,
+            damper_gain_mps: 0.5,
+            human: DamperDistances {
+                security_m: 0.10,
+                influence_m: 0.40,
+            },
+            table: DamperDistances {
+                security_m: 0.02,
+                influence_m: 0.15,
+            },
+            static_obstacle: DamperDistances {
+                security_m: 0.05,
+                influence_m: 0.20,
+            },
+            self_collision: DamperDistances {
+                security_m: 0.02,
+                influence_m: 0.10,
+            },
+            joint_acceleration_limit_radps2: 10.0,
+            max_dampers: 16,
+            max_iterations: 50,
+            constraint_tolerance: 1e-6,
+        }
+    }
+}
+
+impl SafetyFilterConfig {
+    /// Check every setting; the error names the first bad one by its config key.
+    pub fn validate(&self) -> Result<(), SafetyError> {
+        let positive = [
+            ("damper_gain_mps", self.damper_gain_mps),
+            (
+                "joint_acceleration_limit_radps2",
+                self.joint_acceleration_limit_radps2,
+            ),
+            ("constraint_tolerance", self.constraint_tolerance),
+        ];
+        for (key, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key,
+                    value,
+                    expected: "a positive finite number",
+                });
+            }
+        }
+        let kinds = [
+            ("human.security_m", "human.influence_m", self.human),
+            ("table.security_m", "table.influence_m", self.table),
+            (
+                "static.security_m",
+                "static.influence_m",
+                self.static_obstacle,
+            ),
+            ("self.security_m", "self.influence_m", self.self_collision),
+        ];
+        for (ks, ki, d) in kinds {
+            if !(d.security_m.is_finite() && d.security_m >= 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key: ks,
+                    value: d.security_m,
+                    expected: "a finite distance >= 0 m",
+                });
+            }
+            if !(d.influence_m.is_finite() && d.influence_m > d.security_m) {
+                return Err(SafetyError::BadSetting {
+                    key: ki,
+                    value: d.influence_m,
+                    expected: "a finite distance greater than the security distance",
+                });
+            }
+        }
+        if !(1..=MAX_DAMPER_ROWS).contains(&self.max_dampers) {
+            return Err(SafetyError::BadSetting {
+                key: "max_dampers",
+                value: self.max_dampers as f64,
+                expected: "an integer in 1..=256",
+            });
+        }
+        if self.max_iterations == 0 {
+            return Err(SafetyError::BadSetting {
+                key: "max_iterations",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        Ok(())
+    }
+
+    /// The largest influence distance of any kind (m): the distance query must report pairs at
+    /// least this far apart (`DistanceSettings::influence_m`).
+    pub fn max_influence_m(&self) -> f64 {
+        self.human
+            .influence_m
+            .max(self.table.influence_m)
+            .max(self.static_obstacle.influence_m)
+            .max(self.self_collision.influence_m)
+    }
+
+    /// The distances that apply to an obstacle kind.
+    pub fn distances_for(&self, kind: ObstacleKind) -> DamperDistances {
+        match kind {
+            ObstacleKind::Human => self.human,
+            ObstacleKind::Table => self.table,
+            ObstacleKind::Static => self.static_obstacle,
+        }
+    }
+}
+
+/// Why the filter fell back to the safe stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SafeStopReason {
+    /// clarabel proved the constraints infeasible (e.g. already inside `d_s` with a person
+    /// approaching faster than the arm can retreat within its acceleration limit).
+    Infeasible,
+    /// clarabel stopped without a solution (iteration budget, numerical trouble); the clarabel
+    /// status is in [`FilterReport::solver_status`].
+    SolverFailed,
+    /// The solver's point violated a constraint by more than `constraint_tolerance`.
+    InaccurateSolution,
+    /// The joint box is empty: `q̇_prev` is too fast for the velocity limit or for the braking
+    /// envelope of a position limit (only possible when the caller's `q̇_prev` or `q` did not
+    /// come from this filter, e.g. at start-up outside the limits).
+    InconsistentLimits,
+}
+
+/// How a tick ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilterStatus {
+    /// `q̇_des` satisfied every constraint and was passed on unchanged (bit for bit).
+    Passed,
+    /// The command was changed: the solution of the QP, or `q̇_des` clamped into the box when
+    /// no damper was active (the QP's exact solution then).
+    Filtered,
+    /// The safe stop was commanded instead (see the reason).
+    SafeStop(SafeStopReason),
+    /// Kind [`SafetyFilterKind::None`]: `q̇_des` clamped into the box, no damper.
+    Unfiltered,
+}
+
+/// Outcome of one tick; the command itself is written to the caller's slice.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilterReport {
+    /// How the tick ended.
+    pub status: FilterStatus,
+    /// Damper rows in this tick's QP (pairs inside their influence distance that the joints
+    /// can move, at most `max_dampers`); they may or may not bind.
+    pub active_dampers: usize,
+    /// Pairs inside their influence distance left without a row for lack of rows.
+    pub dropped_dampers: usize,
+    /// Pairs inside their influence distance whose distance the joints cannot change
+    /// (gradient below [`MIN_DAMPER_GRADIENT`]); they get no row.
+    pub uncontrollable_pairs: usize,
+    /// Smallest signed distance among all pairs passed (m); `+inf` when there are none.
+    pub min_distance_m: f64,
+    /// `‖q̇_out − q̇_des‖` (rad/s, Euclidean over the joints).
+    pub correction_norm: f64,
+    /// Interior-point iterations (0 when the solver did not run).
+    pub iterations: u32,
+    /// clarabel's status when it ran, `None` otherwise.
+    pub solver_status: Option<SolverStatus>,
+    /// Whether the solver's point was replaced by the active-set polish (the exact solution of
+    /// the QP on the constraints the solver found active, checked against every constraint).
+    pub polished: bool,
+}
+
+/// One tick's input. Every vector has one entry per joint, in coordinate order.
+#[derive(Debug, Clone, Copy)]
+pub struct FilterInput<'a> {
+    /// Joint positions q (rad or m) at which the kinematics workspace was evaluated.
+    pub q: &'a [f64],
+    /// The command of the previous tick (rad/s), for the acceleration limit and the safe stop.
+    pub qdot_prev: &'a [f64],
+    /// The desired command q̇_des (rad/s), e.g. the DLS step towards the virtual mass.
+    pub qdot_desired: &'a [f64],
+    /// Pairs from [`crate::distance::DistanceQuery::compute`] at `q` (base frame).
+    pub pairs: &'a [PairDistance],
+    /// The obstacles the pairs index (the slice passed to the distance query), for their kinds.
+    pub obstacles: &'a [Obstacle],
+    /// Control period (s, > 0).
+    pub dt: f64,
+}
+
+/// The safety filter: a clarabel QP built once for one model, plus every work buffer.
+pub struct SafetyFilter {
+    config: SafetyFilterConfig,
+    dof: usize,
+    /// `None` for kind `None` (no QP is ever solved).
+    solver: Option<DefaultSolver<f64>>,
+    /// Nonzeros of `A` in the fixed CSC pattern: column `j` holds rows `j` (+1), `dof + j` (−1),
+    /// then every damper row `2·dof + k`.
+    a_values: Vec<f64>,
+    /// Right-hand side `b` of `A·q̇ ≤ b`.
+    b: Vec<f64>,
+    /// Linear cost `−q̇_des`.
+    q_lin: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    jac: Matrix6xX<f64>,
+    row: Vec<f64>,
+    /// The polished solution (see [`Polish`]).
+    polished: Vec<f64>,
+    /// Damper rows `a_k` (row-major, `max_dampers × dof`, unit norm) of `a_k·q̇ ≥ b_k`.
+    damper_a: Vec<f64>,
+    damper_b: Vec<f64>,
+    /// (urgency score, pair index) of the selected pairs, most urgent first.
+    selected: Vec<(f64, usize)>,
+}
+
+impl std::fmt::Debug for SafetyFilter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SafetyFilter")
+            .field("config", &self.config)
+            .field("dof", &self.dof)
+            .field("rows", &self.b.len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Largest speed `v ≥ 0` (per s) with `v·dt + v²/(2·a_max) ≤ room`: after a tick at `v` the
+/// joint can still stop within `room` at `a_max`. 0 when `room ≤ 0`, `inf` when unbounded.
+fn braking_speed(room: f64, a_max: f64, dt: f64) -> f64 {
+    if room.is_nan() || room <= 0.0 {
+        0.0
+    } else if room.is_infinite() {
+        f64::INFINITY
+    } else {
+        // = a·(√(dt² + 2·room/a) − dt), written without the cancellation.
+        2.0 * room / (dt + (dt * dt + 2.0 * room / a_max).sqrt())
+    }
+}
+
+/// The safe stop for joint `j`: `v_prev` decelerated towards 0 by `a_max·dt`, then clamped into
+/// the velocity limit and the one-tick position bounds (never past a limit). Non-finite inputs
+/// give 0.
+fn safe_stop_joint(model: &RobotModel, j: usize, q: f64, v_prev: f64, a_max: f64, dt: f64) -> f64 {
+    if !(v_prev.is_finite() && dt.is_finite() && dt > 0.0) {
+        return 0.0;
+    }
+    let dv = a_max * dt;
+    let mut v = if v_prev > dv {
+        v_prev - dv
+    } else if v_prev < -dv {
+        v_prev + dv
+    } else {
+        0.0
+    };
+    if let Some(&vmax) = model.velocity_limits().get(j) {
+        v = v.clamp(-vmax, vmax);
+    }
+    if q.is_finite()
+        && let (Some(&lower), Some(&upper)) =
+            (model.lower_limits().get(j), model.upper_limits().get(j))
+    {
+        let hi = if q <= upper { (upper - q) / dt } else { 0.0 };
+        let lo = if q >= lower { (lower - q) / dt } else { 0.0 };
+        v = v.clamp(lo.min(hi), hi);
+    }
+    if v.is_finite() { v } else { 0.0 }
+}
+
+impl SafetyFilter {
+    /// A filter for `model` with `config` (validated). Builds the clarabel problem once (kind
+    /// `Qp`): 6 variables for the TX90 and `2·dof + max_dampers` rows.
+    pub fn new(model: &RobotModel, config: SafetyFilterConfig) -> Result<Self, SafetyError> {
+        config.validate()?;
+        let n = model.dof();
+        let md = config.max_dampers;
+        let m = 2 * n + md;
+        let per_col = 2 + md;
+        let mut a_values = vec![0.0; n * per_col];
+        let mut colptr = Vec::with_capacity(n + 1);
+        let mut rowval = Vec::with_capacity(n * per_col);
+        for j in 0..n {
+            colptr.push(j * per_col);
+            rowval.push(j);
+            rowval.push(n + j);
+            rowval.extend(2 * n..m);
+            a_values[j * per_col] = 1.0;
+            a_values[j * per_col + 1] = -1.0;
+        }
+        colptr.push(n * per_col);
+        let b = vec![1.0; m];
+        let q_lin = vec![0.0; n];
+        let solver = match config.kind {
+            SafetyFilterKind::None => None,
+            SafetyFilterKind::Qp => {
+                let p = CscMatrix::new(n, n, (0..=n).collect(), (0..n).collect(), vec![1.0; n]);
+                let a = CscMatrix::new(m, n, colptr, rowval, a_values.clone());
+                let settings = DefaultSettingsBuilder::default()
+                    .verbose(false)
+                    .presolve_enable(false)
+                    .equilibrate_enable(false)
+                    .input_sparse_dropzeros(false)
+                    // Measured 35 % faster on this QP; the active-set polish below restores
+                    // the accuracy refinement would have bought.
+                    .iterative_refinement_enable(false)
+                    .max_iter(config.max_iterations)
+                    .build()
+                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+                let cones = [NonnegativeConeT(m)];
+                let solver = DefaultSolver::new(&p, &q_lin, &a, &b, &cones, settings)
+                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+                if !solver.is_data_update_allowed() {
+                    return Err(SafetyError::SolverSetup(
+                        "clarabel does not allow data updates with these settings".into(),
+                    ));
+                }
+                Some(solver)
+            }
+        };
+        Ok(Self {
+            config,
+            dof: n,
+            solver,
+            a_values,
+            b,
+            q_lin,
+            lo: vec![0.0; n],
+            hi: vec![0.0; n],
+            jac: Matrix6xX::zeros(n),
+            row: vec![0.0; n],
+            polished: vec![0.0; n],
+            damper_a: vec![0.0; md * n],
+            damper_b: vec![0.0; md],
+            selected: Vec::with_capacity(md),
+        })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &SafetyFilterConfig {
+        &self.config
+    }
+
+    /// Rows of the QP (`2·dof + max_dampers`), fixed at construction.
+    pub fn rows(&self) -> usize {
+        self.b.len()
+    }
+
+    /// Lower bounds of the joint box of the last tick (rad/s).
+    pub fn lower_bounds(&self) -> &[f64] {
+        &self.lo
+    }
+
+    /// Upper bounds of the joint box of the last tick (rad/s).
+    pub fn upper_bounds(&self) -> &[f64] {
+        &self.hi
+    }
+
+    /// Filter one tick's command into `qdot_out` (rad/s). `kin` must hold the forward
+    /// kinematics at `input.q` (the pairs' points are mapped into their links with its poses).
+    /// `obstacle_velocity` gives the velocity (base frame, m/s) of the obstacle's point
+    /// `p_other` of a pair; it is called only for obstacle pairs that get a damper. Use
+    /// [`static_obstacles`] when nothing moves. Allocation-free in our code (see the module docs
+    /// for clarabel).
+    ///
+    /// On `Err` (bad input), `qdot_out`, if it has the right length, holds the safe stop
+    /// computed from whatever of `q`, `qdot_prev` and `dt` is usable (non-finite entries give
+    /// 0), so a caller that drops the error still commands nothing unsafe.
+    pub fn filter(
+        &mut self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        input: &FilterInput<'_>,
+        obstacle_velocity: impl Fn(&PairDistance) -> Vector3<f64>,
+        qdot_out: &mut [f64],
+    ) -> Result<FilterReport, SafetyError> {
+        let result = self.run(model, kin, input, &obstacle_velocity, qdot_out);
+        if result.is_err() && qdot_out.len() == self.dof {
+            let a = self.config.joint_acceleration_limit_radps2;
+            for (j, out) in qdot_out.iter_mut().enumerate() {
+                let q = input.q.get(j).copied().unwrap_or(f64::NAN);
+                let v = input.qdot_prev.get(j).copied().unwrap_or(0.0);
+                *out = safe_stop_joint(model, j, q, v, a, input.dt);
+            }
+        }
+        result
+    }
+
+    fn check_input(
+        &self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        input: &FilterInput<'_>,
+        qdot_out: &[f64],
+    ) -> Result<(), SafetyError> {
+        let n = self.dof;
+        if model.dof() != n {
+            return Err(SafetyError::ModelMismatch {
+                filter: n,
+                model: model.dof(),
+            });
+        }
+        let links = model.links().len();
+        if kin.link_poses().len() != links {
+            return Err(SafetyError::KinematicsMismatch {
+                got: kin.link_poses().len(),
+                expected: links,
+            });
+        }
+        for (what, v) in [
+            ("q", input.q),
+            ("qdot_prev", input.qdot_prev),
+            ("qdot_desired", input.qdot_desired),
+            ("qdot_out", qdot_out),
+        ] {
+            if v.len() != n {
+                return Err(SafetyError::WrongLength {
+                    what,
+                    got: v.len(),
+                    expected: n,
+                });
+            }
+            if what != "qdot_out"
+                && let Some(index) = v.iter().position(|x| !x.is_finite())
+            {
+                return Err(SafetyError::NonFinite {
+                    what,
+                    index,
+                    value: v[index],
+                });
+            }
+        }
+        if !(input.dt.is_finite() && input.dt > 0.0) {
+            return Err(SafetyError::BadTimeStep(input.dt));
+        }
+        for (pair, p) in input.pairs.iter().enumerate() {
+            if p.link >= links {
+                return Err(SafetyError::BadPairIndex {
+                    pair,
+                    what: "link",
+                    index: p.link,
+                    available: links,
+                });
+            }
+            match p.other {
+                PairOther::Link(index) if index >= links => {
+                    return Err(SafetyError::BadPairIndex {
+                        pair,
+                        what: "link",
+                        index,
+                        available: links,
+                    });
+                }
+                PairOther::Obstacle(index) if index >= input.obstacles.len() => {
+                    return Err(SafetyError::BadPairIndex {
+                        pair,
+                        what: "obstacle",
+                        index,
+                        available: input.obstacles.len(),
+                    });
+                }
+                _ => {}
+            }
+            let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+            let field = if !p.distance_m.is_finite() {
+                Some("distance_m")
+            } else if !finite(&p.p_robot) {
+                Some("p_robot")
+            } else if !finite(&p.p_other) {
+                Some("p_other")
+            } else if !finite(&p.normal) {
+                Some("normal")
+            } else {
+                None
+            };
+            if let Some(field) = field {
+                return Err(SafetyError::NonFinitePair { pair, field });
+            }
+        }
+        Ok(())
+    }
+
+    /// Fill `lo`/`hi`; `false` when some joint's box is empty.
+    fn compute_box(&mut self, model: &RobotModel, input: &FilterInput<'_>) -> bool {
+        let a = self.config.joint_acceleration_limit_radps2;
+        let dt = input.dt;
+        let dv = a * dt;
+        let mut ok = true;
+        for j in 0..self.dof {
+            let (q, v_prev) = (input.q[j], input.qdot_prev[j]);
+            let vmax = model.velocity_limits()[j];
+            let up = braking_speed(model.upper_limits()[j] - q, a, dt);
+            let down = braking_speed(q - model.lower_limits()[j], a, dt);
+            let hi = vmax.min(up).min(v_prev + dv);
+            let mut lo = (-vmax).max(-down).max(v_prev - dv);
+            if lo > hi {
+                // A rounding-level overlap (the braking envelope against the acceleration bound
+                // after a tick on the envelope) is resolved towards the position limit.
+                if lo - hi <= 1e-9 * (1.0 + hi.abs()) {
+                    lo = hi;
+                } else {
+                    ok = false;
+                }
+            }
+            self.lo[j] = lo;
+            self.hi[j] = hi;
+        }
+        ok
+    }
+
+    fn safe_stop(&self, model: &RobotModel, input: &FilterInput<'_>, out: &mut [f64]) {
+        let a = self.config.joint_acceleration_limit_radps2;
+        for (j, o) in out.iter_mut().enumerate() {
+            *o = safe_stop_joint(model, j, input.q[j], input.qdot_prev[j], a, input.dt);
+        }
+    }
+
+    /// `nᵀ·J_p` of a pair (m/rad) into `self.row`; for a self pair `nᵀ(J_p − J_p,other)`.
+    fn damper_gradient(
+        &mut self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        pair: &PairDistance,
+    ) -> Result<(), SafetyError> {
+        let poses = kin.link_poses();
+        let p_link = poses[pair.link]
+            .inverse_transform_point(&Point3::from(pair.p_robot))
+            .coords;
+        kin.point_jacobian(model, pair.link, &p_link, &mut self.jac)?;
+        for (r, col) in self.row.iter_mut().zip(self.jac.column_iter()) {
+            *r = pair.normal.dot(&col.fixed_rows::<3>(0));
+        }
+        if let PairOther::Link(other) = pair.other {
+            let p_link = poses[other]
+                .inverse_transform_point(&Point3::from(pair.p_other))
+                .coords;
+            kin.point_jacobian(model, other, &p_link, &mut self.jac)?;
+            for (r, col) in self.row.iter_mut().zip(self.jac.column_iter()) {
+                *r -= pair.normal.dot(&col.fixed_rows::<3>(0));
+            }
+        }
+        Ok(())
+    }
+
+    fn distances_of(&self, pair: &PairDistance, obstacles: &[Obstacle]) -> DamperDistances {
+        match pair.other {
+            PairOther::Link(_) => self.config.self_collision,
+            PairOther::Obstacle(i) => obstacles.get(i).map_or(self.config.static_obstacle, |o| {
+                self.config.distances_for(o.kind)
+            }),
+        }
+    }
+
+    /// Choose the damper pairs (most urgent first) and fill their rows. Returns
+    /// (rows, dropped, uncontrollable).
+    fn build_dampers(
+        &mut self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        input: &FilterInput<'_>,
+        obstacle_velocity: &impl Fn(&PairDistance) -> Vector3<f64>,
+    ) -> Result<(usize, usize, usize), SafetyError> {
+        let cap = self.config.max_dampers;
+        self.selected.clear();
+        let (mut candidates, mut uncontrollable) = (0, 0);
+        for (i, pair) in input.pairs.iter().enumerate() {
+            let d = self.distances_of(pair, input.obstacles);
+            if pair.distance_m >= d.influence_m {
+                continue;
+            }
+            self.damper_gradient(model, kin, pair)?;
+            if self.row.iter().map(|v| v * v).sum::<f64>().sqrt() < MIN_DAMPER_GRADIENT {
+                uncontrollable += 1;
+                continue;
+            }
+            candidates += 1;
+            let score = (pair.distance_m - d.security_m) / (d.influence_m - d.security_m);
+            // Keep the `cap` lowest scores, sorted, without reallocating.
+            let at = self.selected.partition_point(|(s, _)| *s <= score);
+            if at < cap {
+                if self.selected.len() == cap {
+                    self.selected.pop();
+                }
+                self.selected.insert(at, (score, i));
+            }
+        }
+        let n = self.dof;
+        let rows = self.selected.len();
+        for k in 0..rows {
+            let (_, i) = self.selected[k];
+            let pair = &input.pairs[i];
+            let d = self.distances_of(pair, input.obstacles);
+            self.damper_gradient(model, kin, pair)?;
+            // eq.: ḋ = nᵀ(J q̇ − v_obs) ≥ −ξ (d − d_s)/(d_i − d_s)
+            let mut bound = -self.config.damper_gain_mps * (pair.distance_m - d.security_m)
+                / (d.influence_m - d.security_m);
+            if let PairOther::Obstacle(_) = pair.other {
+                let v = obstacle_velocity(pair);
+                if !v.iter().all(|x| x.is_finite()) {
+                    return Err(SafetyError::NonFinitePair {
+                        pair: i,
+                        field: "obstacle_velocity",
+                    });
+                }
+                bound += pair.normal.dot(&v);
+            }
+            let norm = self.row.iter().map(|v| v * v).sum::<f64>().sqrt();
+            for (dst, src) in self.damper_a[k * n..(k + 1) * n].iter_mut().zip(&self.row) {
+                *dst = src / norm;
+            }
+            self.damper_b[k] = bound / norm;
+        }
+        Ok((rows, candidates - rows, uncontrollable))
+    }
+
+    fn damper_slack(&self, k: usize, x: &[f64]) -> f64 {
+        let n = self.dof;
+        let a = &self.damper_a[k * n..(k + 1) * n];
+        a.iter().zip(x).map(|(a, x)| a * x).sum::<f64>() - self.damper_b[k]
+    }
+
+    fn run(
+        &mut self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        input: &FilterInput<'_>,
+        obstacle_velocity: &impl Fn(&PairDistance) -> Vector3<f64>,
+        out: &mut [f64],
+    ) -> Result<FilterReport, SafetyError> {
+        self.check_input(model, kin, input, out)?;
+        let des = input.qdot_desired;
+        let mut report = FilterReport {
+            status: FilterStatus::Passed,
+            active_dampers: 0,
+            dropped_dampers: 0,
+            uncontrollable_pairs: 0,
+            min_distance_m: input
+                .pairs
+                .iter()
+                .map(|p| p.distance_m)
+                .fold(f64::INFINITY, f64::min),
+            correction_norm: 0.0,
+            iterations: 0,
+            solver_status: None,
+            polished: false,
+        };
+        let finish = |mut report: FilterReport, out: &mut [f64]| {
+            report.correction_norm = out
+                .iter()
+                .zip(des)
+                .map(|(o, d)| (o - d) * (o - d))
+                .sum::<f64>()
+                .sqrt();
+            Ok(report)
+        };
+        if !self.compute_box(model, input) {
+            self.safe_stop(model, input, out);
+            report.status = FilterStatus::SafeStop(SafeStopReason::InconsistentLimits);
+            return finish(report, out);
+        }
+        let in_box = |lo: &[f64], hi: &[f64]| {
+            des.iter()
+                .zip(lo.iter().zip(hi))
+                .all(|(d, (l, h))| d >= l && d <= h)
+        };
+        let clamp = |lo: &[f64], hi: &[f64], out: &mut [f64]| {
+            for ((o, d), (l, h)) in out.iter_mut().zip(des).zip(lo.iter().zip(hi)) {
+                *o = d.clamp(*l, *h);
+            }
+        };
+        if self.config.kind == SafetyFilterKind::None {
+            clamp(&self.lo, &self.hi, out);
+            report.status = FilterStatus::Unfiltered;
+            return finish(report, out);
+        }
+        let (rows, dropped, uncontrollable) =
+            self.build_dampers(model, kin, input, obstacle_velocity)?;
+        report.active_dampers = rows;
+        report.dropped_dampers = dropped;
+        report.uncontrollable_pairs = uncontrollable;
+        let box_ok = in_box(&self.lo, &self.hi);
+        if box_ok && (0..rows).all(|k| self.damper_slack(k, des) >= 0.0) {
+            // The unconstrained minimiser is feasible: it is the QP's solution.
+            out.copy_from_slice(des);
+            report.status = FilterStatus::Passed;
+            return finish(report, out);
+        }
+        if rows == 0 {
+            // Separable QP: its solution is the clamp.
+            clamp(&self.lo, &self.hi, out);
+            report.status = FilterStatus::Filtered;
+            return finish(report, out);
+        }
+
+        // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
+        let n = self.dof;
+        let md = self.config.max_dampers;
+        let per_col = 2 + md;
+        for (ql, d) in self.q_lin.iter_mut().zip(des) {
+            *ql = -d;
+        }
+        for j in 0..n {
+            let col = &mut self.a_values[j * per_col + 2..(j + 1) * per_col];
+            for (k, v) in col.iter_mut().enumerate() {
+                *v = if k < rows {
+                    -self.damper_a[k * n + j]
+                } else {
+                    0.0
+                };
+            }
+            self.b[j] = self.hi[j];
+            self.b[n + j] = -self.lo[j];
+        }
+        for k in 0..md {
+            self.b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
+        }
+        let tol = self.config.constraint_tolerance;
+        let outcome = match self.solver.as_mut() {
+            // Unreachable: kind Qp always has a solver. Stop rather than pass the command.
+            None => Err(SafeStopReason::SolverFailed),
+            Some(solver) => {
+                let updated = solver.update_q(&self.q_lin).is_ok()
+                    && solver.update_A(&self.a_values).is_ok()
+                    && solver.update_b(&self.b).is_ok();
+                if updated {
+                    solver.solve();
+                    let status = solver.solution.status;
+                    report.iterations = solver.solution.iterations;
+                    report.solver_status = Some(status);
+                    match status {
+                        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                            let sol = &solver.solution;
+                            let polished = Polish {
+                                n,
+                                lo: &self.lo,
+                                hi: &self.hi,
+                                damper_a: &self.damper_a,
+                                damper_b: &self.damper_b,
+                                rows,
+                            }
+                            .run(
+                                des,
+                                &sol.s,
+                                &sol.z,
+                                &mut self.polished,
+                            );
+                            report.polished = polished;
+                            let x = if polished { &self.polished } else { &sol.x };
+                            let mut within = x.len() == n && x.iter().all(|v| v.is_finite());
+                            if within {
+                                for (j, o) in out.iter_mut().enumerate() {
+                                    let v = x[j];
+                                    within &= v >= self.lo[j] - tol && v <= self.hi[j] + tol;
+                                    // Interior-point points are feasible only to the solver's
+                                    // tolerance: clamp, so that the limits hold exactly.
+                                    *o = v.clamp(self.lo[j], self.hi[j]);
+                                }
+                            }
+                            if within {
+                                Ok(())
+                            } else {
+                                Err(SafeStopReason::InaccurateSolution)
+                            }
+                        }
+                        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
+                            Err(SafeStopReason::Infeasible)
+                        }
+                        _ => Err(SafeStopReason::SolverFailed),
+                    }
+                } else {
+                    Err(SafeStopReason::SolverFailed)
+                }
+            }
+        };
+        let outcome = outcome.and_then(|()| {
+            if (0..rows).all(|k| self.damper_slack(k, out) >= -tol) {
+                Ok(())
+            } else {
+                Err(SafeStopReason::InaccurateSolution)
+            }
+        });
+        if let Err(reason) = outcome {
+            self.safe_stop(model, input, out);
+            report.status = FilterStatus::SafeStop(reason);
+            return finish(report, out);
+        }
+        report.status = FilterStatus::Filtered;
+        finish(report, out)
+    }
+}
+
+/// Active-set polish of an interior-point solution (as OSQP does): the constraints the solver
+/// found active (dual above slack) are solved as equalities, `x = q̇_des − A_actᵀ·μ` with
+/// `(A_act·A_actᵀ)·μ = A_act·q̇_des − b_act`. Accepted only if `μ ≥ 0` and every constraint
+/// holds, which makes `x` the QP's exact solution (KKT), to rounding instead of to the solver's
+/// tolerance (≈ 1e-6 in `x`).
+struct Polish<'a> {
+    n: usize,
+    lo: &'a [f64],
+    hi: &'a [f64],
+    damper_a: &'a [f64],
+    damper_b: &'a [f64],
+    rows: usize,
+}
+
+/// Most constraints the polish handles at once (the Gram matrix is a `Matrix6`).
+const POLISH_MAX: usize = 6;
+
+impl Polish<'_> {
+    /// Entry `j` of row `i` of `A` in `A·q̇ ≤ b` (rows: `+e_j`, `−e_j`, `−a_k`).
+    fn a(&self, i: usize, j: usize) -> f64 {
+        let n = self.n;
+        if i < n {
+            if i == j { 1.0 } else { 0.0 }
+        } else if i < 2 * n {
+            if i - n == j { -1.0 } else { 0.0 }
+        } else {
+            -self.damper_a[(i - 2 * n) * n + j]
+        }
+    }
+
+    fn b(&self, i: usize) -> f64 {
+        let n = self.n;
+        if i < n {
+            self.hi[i]
+        } else if i < 2 * n {
+            -self.lo[i - n]
+        } else {
+            -self.damper_b[i - 2 * n]
+        }
+    }
+
+    fn run(&self, des: &[f64], s: &[f64], z: &[f64], x: &mut [f64]) -> bool {
+        let n = self.n;
+        let m = 2 * n + self.rows;
+        if s.len() < m || z.len() < m || x.len() != n {
+            return false;
+        }
+        let mut active = [0usize; POLISH_MAX];
+        let mut k = 0;
+        for i in 0..m {
+            if z[i] > s[i] {
+                if k == POLISH_MAX.min(n) {
+                    return false;
+                }
+                active[k] = i;
+                k += 1;
+            }
+        }
+        let mut gram = Matrix6::<f64>::identity();
+        let mut rhs = Vector6::<f64>::zeros();
+        for p in 0..k {
+            for r in 0..k {
+                gram[(p, r)] = (0..n)
+                    .map(|j| self.a(active[p], j) * self.a(active[r], j))
+                    .sum();
+            }
+            rhs[p] = (0..n).map(|j| self.a(active[p], j) * des[j]).sum::<f64>() - self.b(active[p]);
+        }
+        let Some(chol) = gram.cholesky() else {
+            return false;
+        };
+        let mu = chol.solve(&rhs);
+        if mu.iter().take(k).any(|v| !(v.is_finite() && *v >= -1e-12)) {
+            return false;
+        }
+        for (j, xj) in x.iter_mut().enumerate() {
+            *xj = des[j] - (0..k).map(|p| mu[p] * self.a(active[p], j)).sum::<f64>();
+        }
+        (0..m).all(|i| {
+            let ax: f64 = (0..n).map(|j| self.a(i, j) * x[j]).sum();
+            ax <= self.b(i) + 1e-10 * (1.0 + self.b(i).abs())
+        })
+    }
+}
+
+/// Obstacle velocity for a static scene: zero for every pair (base frame, m/s).
+pub fn static_obstacles(_pair: &PairDistance) -> Vector3<f64> {
+    Vector3::zeros()
+}

@@ -1,0 +1,1406 @@
+//! The QP safety filter against independent truths: the identity when nothing binds, the closed
+//! form projection onto one half-space, the KKT conditions of random QPs, finite differences of
+//! the distance query, and closed loops on the kinematic TX90 (dt = 1 ms, q integrates the
+//! filtered command exactly).
+//!
+//! The binary counts the allocations of the thread that asks (a thread-local flag in a global
+//! allocator), so the allocation test can run beside the others.
+
+#![allow(unsafe_code)]
+
+use nalgebra::{DMatrix, DVector, Unit, Vector3, Vector6};
+use rand::{Rng, SeedableRng, rngs::StdRng};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use uvs_core::distance::{
+    DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape, PairDistance, PairOther,
+};
+use uvs_core::ik::{IkSettings, IkSolver};
+use uvs_core::kinematics::{Kinematics, transform_point};
+use uvs_core::robot::{Capsule, RobotModel};
+use uvs_core::safety::{
+    FilterInput, FilterReport, FilterStatus, SafeStopReason, SafetyError, SafetyFilter,
+    SafetyFilterConfig, SafetyFilterKind, static_obstacles,
+};
+use uvs_core::so3;
+
+// ---------------------------------------------------------------------------------------------
+// Allocation counting (only the thread that enabled it is counted).
+
+struct Counting;
+
+thread_local! {
+    static COUNT: Cell<Option<usize>> = const { Cell::new(None) };
+}
+
+fn bump() {
+    let _ = COUNT.try_with(|c| {
+        if let Some(n) = c.get() {
+            c.set(Some(n + 1));
+        }
+    });
+}
+
+// SAFETY: forwards every call to the system allocator unchanged; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        bump();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        bump();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_in<R>(f: impl FnOnce() -> R) -> (R, usize) {
+    COUNT.with(|c| c.set(Some(0)));
+    let r = f();
+    let n = COUNT.with(|c| c.replace(None)).unwrap_or(0);
+    (r, n)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Helpers.
+
+const DT: f64 = 1e-3;
+
+fn tx90() -> (RobotModel, Kinematics) {
+    let model = RobotModel::tx90();
+    let kin = Kinematics::new(&model);
+    (model, kin)
+}
+
+/// A configuration well inside the limits, elbow bent, wrist not singular.
+const Q_MID: [f64; 6] = [0.2, 0.3, 1.4, 0.3, 0.9, -0.2];
+
+fn random_q(model: &RobotModel, rng: &mut StdRng, margin: f64) -> Vec<f64> {
+    model
+        .lower_limits()
+        .iter()
+        .zip(model.upper_limits())
+        .map(|(lo, hi)| rng.random_range(lo + margin..hi - margin))
+        .collect()
+}
+
+fn random_unit(rng: &mut StdRng) -> Vector3<f64> {
+    loop {
+        let v = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let n = v.norm();
+        if n > 0.1 && n <= 1.0 {
+            return v / n;
+        }
+    }
+}
+
+fn static_obstacle() -> Obstacle {
+    // Only the kind matters to the filter; the shape is whatever produced the pair.
+    Obstacle {
+        shape: ObstacleShape::Capsule(Capsule {
+            a: Vector3::zeros(),
+            b: Vector3::zeros(),
+            radius: 0.0,
+        }),
+        kind: ObstacleKind::Static,
+    }
+}
+
+fn human_obstacle() -> Obstacle {
+    Obstacle {
+        kind: ObstacleKind::Human,
+        ..static_obstacle()
+    }
+}
+
+/// A synthetic pair: a point fixed to `link` (given in its frame), a normal and a distance.
+fn synthetic_pair(
+    kin: &Kinematics,
+    link: usize,
+    p_link: Vector3<f64>,
+    normal: Vector3<f64>,
+    distance_m: f64,
+    other: usize,
+) -> PairDistance {
+    let p_robot = transform_point(&kin.link_poses()[link], &p_link);
+    PairDistance {
+        link,
+        other: PairOther::Obstacle(other),
+        distance_m,
+        p_robot,
+        p_other: p_robot - normal * distance_m,
+        normal,
+    }
+}
+
+/// The damper row `nᵀJ_p` (m/rad), computed here from the point Jacobian.
+fn gradient(model: &RobotModel, kin: &Kinematics, pair: &PairDistance) -> DVector<f64> {
+    let mut jac = nalgebra::Matrix6xX::zeros(model.dof());
+    let jac_at = |link: usize, p: &Vector3<f64>, jac: &mut nalgebra::Matrix6xX<f64>| {
+        let p_link = kin.link_poses()[link].inverse_transform_point(&(*p).into());
+        kin.point_jacobian(model, link, &p_link.coords, jac)
+            .expect("valid link");
+    };
+    jac_at(pair.link, &pair.p_robot, &mut jac);
+    let mut a = DVector::from_fn(model.dof(), |j, _| {
+        pair.normal.dot(&jac.fixed_view::<3, 1>(0, j))
+    });
+    if let PairOther::Link(other) = pair.other {
+        jac_at(other, &pair.p_other, &mut jac);
+        for j in 0..model.dof() {
+            a[j] -= pair.normal.dot(&jac.fixed_view::<3, 1>(0, j));
+        }
+    }
+    a
+}
+
+/// The damper bound of the issue: `−ξ (d − d_s)/(d_i − d_s)` (m/s).
+fn damper_bound(cfg: &SafetyFilterConfig, d_s: f64, d_i: f64, d: f64) -> f64 {
+    -cfg.damper_gain_mps * (d - d_s) / (d_i - d_s)
+}
+
+fn run(
+    filter: &mut SafetyFilter,
+    model: &RobotModel,
+    kin: &Kinematics,
+    input: &FilterInput<'_>,
+    out: &mut [f64],
+) -> FilterReport {
+    filter
+        .filter(model, kin, input, static_obstacles, out)
+        .expect("valid input")
+}
+
+fn assert_within_limits(model: &RobotModel, q: &[f64], prev: &[f64], out: &[f64], a_max: f64) {
+    for j in 0..model.dof() {
+        assert!(out[j].is_finite(), "joint {j}: {}", out[j]);
+        assert!(
+            out[j].abs() <= model.velocity_limits()[j],
+            "joint {j}: velocity {} over {}",
+            out[j],
+            model.velocity_limits()[j]
+        );
+        assert!(
+            (out[j] - prev[j]).abs() <= a_max * DT * (1.0 + 1e-9) + 1e-12,
+            "joint {j}: acceleration {} over {a_max}",
+            (out[j] - prev[j]) / DT
+        );
+        let next = q[j] + out[j] * DT;
+        assert!(
+            next <= model.upper_limits()[j] + 1e-12 && next >= model.lower_limits()[j] - 1e-12,
+            "joint {j}: {next} leaves its limits"
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The QP as a function.
+
+#[test]
+fn without_active_constraints_the_output_is_the_desired_command() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig::default();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let mut rng = StdRng::seed_from_u64(11);
+    let obstacles = [static_obstacle()];
+    let mut out = [0.0; 6];
+    for case in 0..200 {
+        let prev: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
+        // Within the acceleration bound of the previous command.
+        let des: Vec<f64> = prev
+            .iter()
+            .map(|p| p + rng.random_range(-0.009..0.009))
+            .collect();
+        // Case 0..100: no pair at all or far pairs; 100..200: a close pair moving away.
+        let pairs: Vec<PairDistance> = if case < 100 {
+            (0..case % 3)
+                .map(|_| synthetic_pair(&kin, 4, Vector3::zeros(), random_unit(&mut rng), 0.5, 0))
+                .collect()
+        } else {
+            let probe = synthetic_pair(&kin, 5, Vector3::zeros(), Vector3::z(), 0.1, 0);
+            let a = gradient(&model, &kin, &probe);
+            let rate: f64 = a.iter().zip(&des).map(|(a, d)| a * d).sum();
+            // Point the normal so that the pair separates: the damper is present, not binding.
+            let n = if rate >= 0.0 { 1.0 } else { -1.0 };
+            vec![synthetic_pair(
+                &kin,
+                5,
+                Vector3::zeros(),
+                Vector3::z() * n,
+                0.1,
+                0,
+            )]
+        };
+        let input = FilterInput {
+            q: &Q_MID,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &pairs,
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.status, FilterStatus::Passed, "case {case}");
+        assert_eq!(report.active_dampers, usize::from(case >= 100));
+        for j in 0..6 {
+            assert!((out[j] - des[j]).abs() <= 1e-9, "case {case} joint {j}");
+        }
+        assert_eq!(report.correction_norm, 0.0);
+    }
+}
+
+/// A config whose joint box is wide (a_max·dt = 10 rad/s), so that only the dampers bind.
+fn wide_box() -> SafetyFilterConfig {
+    SafetyFilterConfig {
+        joint_acceleration_limit_radps2: 1e4,
+        ..SafetyFilterConfig::default()
+    }
+}
+
+#[test]
+fn a_single_damper_projects_onto_its_half_space() {
+    let (model, mut kin) = tx90();
+    let cfg = wide_box();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [static_obstacle()];
+    let (d_s, d_i) = (
+        cfg.static_obstacle.security_m,
+        cfg.static_obstacle.influence_m,
+    );
+    let mut rng = StdRng::seed_from_u64(12);
+    let mut out = [0.0; 6];
+    let mut checked = 0;
+    while checked < 50 {
+        let q = random_q(&model, &mut rng, 0.5);
+        kin.forward(&model, &q).expect("valid");
+        let link = rng.random_range(2..=6);
+        let p_link = Vector3::new(
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.2),
+        );
+        let d = rng.random_range(d_s - 0.03..d_i);
+        let pair = synthetic_pair(&kin, link, p_link, random_unit(&mut rng), d, 0);
+        let a = gradient(&model, &kin, &pair);
+        if a.norm() < 0.05 {
+            continue;
+        }
+        let b = damper_bound(&cfg, d_s, d_i, d);
+        // A desired command that violates the damper: towards the obstacle.
+        let des = DVector::from_fn(6, |_, _| rng.random_range(-0.5..0.5)) - &a * 1.5 / a.norm();
+        if a.dot(&des) >= b {
+            continue;
+        }
+        // Closed form: the projection onto {x : aᵀx ≥ b}.
+        let expected = &des + &a * ((b - a.dot(&des)) / a.norm_squared());
+        let vmax = model.velocity_limits();
+        if (0..6).any(|j| expected[j].abs() > 0.9 * vmax[j] || des[j].abs() > 0.9 * vmax[j]) {
+            continue; // the box would bind too
+        }
+        let prev = [0.0; 6];
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: des.as_slice(),
+            pairs: std::slice::from_ref(&pair),
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.status, FilterStatus::Filtered);
+        assert_eq!(report.active_dampers, 1);
+        assert!(report.iterations > 0);
+        assert!(report.polished, "{report:?}");
+        for j in 0..6 {
+            assert!(
+                (out[j] - expected[j]).abs() < 1e-9,
+                "joint {j}: {} vs {}",
+                out[j],
+                expected[j]
+            );
+        }
+        assert!((report.correction_norm - (&expected - &des).norm()).abs() < 1e-9);
+        checked += 1;
+    }
+}
+
+/// Least squares on the active set: multipliers λ with `x − x_des = G λ`; returns
+/// (λ, residual norm).
+fn multipliers(g: &[DVector<f64>], rhs: &DVector<f64>) -> (DVector<f64>, f64) {
+    if g.is_empty() {
+        return (DVector::zeros(0), rhs.norm());
+    }
+    let m = DMatrix::from_columns(g);
+    let svd = m.clone().svd(true, true);
+    let lambda = svd.solve(rhs, 1e-12).expect("svd solve");
+    let residual = (&m * &lambda - rhs).norm();
+    (lambda, residual)
+}
+
+#[test]
+fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        damper_gain_mps: 0.2,
+        joint_acceleration_limit_radps2: 2000.0,
+        ..SafetyFilterConfig::default()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [static_obstacle()];
+    let (d_s, d_i) = (
+        cfg.static_obstacle.security_m,
+        cfg.static_obstacle.influence_m,
+    );
+    let mut rng = StdRng::seed_from_u64(13);
+    let mut out = [0.0; 6];
+    let (mut solved, mut polished, mut binding_total) = (0, 0, 0);
+    for case in 0..200 {
+        let q = random_q(&model, &mut rng, 0.5);
+        kin.forward(&model, &q).expect("valid");
+        let prev: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let des: Vec<f64> = (0..6).map(|_| rng.random_range(-3.0..3.0)).collect();
+        let count = rng.random_range(1..=12);
+        let mut pairs = Vec::new();
+        let mut velocities = Vec::new();
+        for _ in 0..count {
+            let link = rng.random_range(2..=6);
+            let p_link = Vector3::new(
+                rng.random_range(-0.1..0.1),
+                rng.random_range(-0.1..0.1),
+                rng.random_range(-0.1..0.3),
+            );
+            let d = rng.random_range(d_s..d_i);
+            let n = random_unit(&mut rng);
+            // nᵀv ≤ ξ (d − d_s)/(d_i − d_s) keeps q̇ = 0 feasible, so the QP is feasible.
+            let slack = -damper_bound(&cfg, d_s, d_i, d);
+            let v = n * rng.random_range(-0.5..slack)
+                + random_unit(&mut rng).cross(&n) * rng.random_range(0.0..1.0);
+            pairs.push(synthetic_pair(&kin, link, p_link, n, d, 0));
+            velocities.push(v);
+        }
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &pairs,
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let velocity_of = |p: &PairDistance| {
+            let i = pairs
+                .iter()
+                .position(|x| x.p_robot == p.p_robot && x.normal == p.normal)
+                .expect("one of ours");
+            velocities[i]
+        };
+        let report = filter
+            .filter(&model, &kin, &input, velocity_of, &mut out)
+            .expect("valid input");
+        assert!(
+            matches!(report.status, FilterStatus::Filtered | FilterStatus::Passed),
+            "case {case}: {report:?}"
+        );
+        if report.status == FilterStatus::Filtered {
+            solved += 1;
+            polished += usize::from(report.polished);
+        }
+        let x = DVector::from_row_slice(&out);
+        let x_des = DVector::from_row_slice(&des);
+        // The constraints, rebuilt here: aᵀx ≥ b for dampers, lo ≤ x ≤ hi for the box.
+        let dampers: Vec<(DVector<f64>, f64)> = pairs
+            .iter()
+            .zip(&velocities)
+            .map(|(p, v)| {
+                (
+                    gradient(&model, &kin, p),
+                    damper_bound(&cfg, d_s, d_i, p.distance_m) + p.normal.dot(v),
+                )
+            })
+            .collect();
+        let a_dt = cfg.joint_acceleration_limit_radps2 * DT;
+        let vmax = model.velocity_limits();
+        let lo: Vec<f64> = (0..6).map(|j| (-vmax[j]).max(prev[j] - a_dt)).collect();
+        let hi: Vec<f64> = (0..6).map(|j| vmax[j].min(prev[j] + a_dt)).collect();
+        // Primal feasibility.
+        for j in 0..6 {
+            assert!(
+                x[j] >= lo[j] - 1e-12 && x[j] <= hi[j] + 1e-12,
+                "case {case}"
+            );
+        }
+        for (a, b) in &dampers {
+            assert!(a.dot(&x) >= b - 1e-7, "case {case}: {} < {b}", a.dot(&x));
+        }
+        // Stationarity with λ ≥ 0 on the active set; complementary slackness: inactive
+        // constraints carry no multiplier, active ones have zero slack.
+        let active_tol = 1e-6;
+        let mut g = Vec::new();
+        let mut slacks = Vec::new();
+        for (a, b) in &dampers {
+            let s = a.dot(&x) - b;
+            if s <= active_tol {
+                g.push(a.clone());
+                slacks.push(s);
+            }
+        }
+        for j in 0..6 {
+            let mut e = DVector::zeros(6);
+            if hi[j] - x[j] <= active_tol {
+                e[j] = -1.0;
+                g.push(e);
+                slacks.push(hi[j] - x[j]);
+            } else if x[j] - lo[j] <= active_tol {
+                e[j] = 1.0;
+                g.push(e);
+                slacks.push(x[j] - lo[j]);
+            }
+        }
+        binding_total += g.len();
+        let (lambda, residual) = multipliers(&g, &(&x - &x_des));
+        assert!(
+            residual < 1e-5,
+            "case {case}: stationarity residual {residual}"
+        );
+        for (l, s) in lambda.iter().zip(&slacks) {
+            assert!(*l >= -1e-5, "case {case}: negative multiplier {l}");
+            assert!((l * s).abs() < 1e-6, "case {case}: λ·s = {}", l * s);
+        }
+        // No random feasible point does better.
+        let f = |p: &DVector<f64>| 0.5 * (p - &x_des).norm_squared();
+        let best = f(&x);
+        let mut feasible = 0;
+        for _ in 0..2000 {
+            let p = DVector::from_fn(6, |j, _| rng.random_range(lo[j]..hi[j]));
+            if dampers.iter().all(|(a, b)| a.dot(&p) >= *b) {
+                feasible += 1;
+                assert!(best <= f(&p) + 1e-9, "case {case}");
+            }
+        }
+        // q̇ = 0 is feasible by construction.
+        assert!(best <= f(&DVector::zeros(6)) + 1e-9);
+        let _ = feasible;
+    }
+    println!("random QPs: {solved} solved, {polished} polished, {binding_total} binding");
+    assert!(solved > 150, "only {solved} of 200 QPs needed the solver");
+    assert!(
+        binding_total > 200,
+        "too few binding constraints: {binding_total}"
+    );
+}
+
+#[test]
+fn the_damper_rate_matches_finite_differences_of_the_distance_query() {
+    // Both an obstacle pair and a self pair: the predicted ḋ = aᵀq̇ of the binding damper is
+    // what the distance query measures when the arm moves along the filtered command.
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        self_collision: uvs_core::safety::DamperDistances {
+            security_m: 0.02,
+            influence_m: 0.3,
+        },
+        ..wide_box()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let settings = DistanceSettings {
+        influence_m: 0.5,
+        ..DistanceSettings::default()
+    };
+    let mut query = DistanceQuery::new(&model, 4, settings).expect("valid");
+    let pole = Obstacle {
+        shape: ObstacleShape::Capsule(Capsule {
+            a: Vector3::new(0.6, 0.2, 0.0),
+            b: Vector3::new(0.6, 0.2, 1.5),
+            radius: 0.05,
+        }),
+        kind: ObstacleKind::Static,
+    };
+    let obstacles = [pole];
+    let mut rng = StdRng::seed_from_u64(14);
+    let (mut self_checked, mut obstacle_checked) = (0, 0);
+    let mut out = [0.0; 6];
+    for _ in 0..4000 {
+        if self_checked >= 10 && obstacle_checked >= 10 {
+            break;
+        }
+        let q = random_q(&model, &mut rng, 0.3);
+        kin.forward(&model, &q).expect("valid");
+        let pairs = query
+            .compute(kin.link_poses(), &obstacles)
+            .expect("valid")
+            .to_vec();
+        for pair in &pairs {
+            let is_self = matches!(pair.other, PairOther::Link(_));
+            if (is_self && self_checked >= 10) || (!is_self && obstacle_checked >= 10) {
+                continue;
+            }
+            let d = if is_self {
+                cfg.self_collision
+            } else {
+                cfg.static_obstacle
+            };
+            if pair.distance_m <= d.security_m + 0.01 || pair.distance_m >= d.influence_m {
+                continue;
+            }
+            let a = gradient(&model, &kin, pair);
+            if a.norm() < 0.1 {
+                continue;
+            }
+            let b = damper_bound(&cfg, d.security_m, d.influence_m, pair.distance_m);
+            let des: Vec<f64> = (0..6).map(|j| -a[j] / a.norm()).collect();
+            let prev = [0.0; 6];
+            let input = FilterInput {
+                q: &q,
+                qdot_prev: &prev,
+                qdot_desired: &des,
+                pairs: std::slice::from_ref(pair),
+                obstacles: &obstacles,
+                dt: DT,
+            };
+            let report = run(&mut filter, &model, &kin, &input, &mut out);
+            if report.status != FilterStatus::Filtered {
+                continue;
+            }
+            // Central difference of the true distance along the command.
+            let h = 1e-5;
+            let distance_at = |s: f64, kin: &mut Kinematics, query: &mut DistanceQuery| {
+                let qs: Vec<f64> = q.iter().zip(&out).map(|(q, v)| q + s * v).collect();
+                kin.forward(&model, &qs).expect("valid");
+                query
+                    .compute(kin.link_poses(), &obstacles)
+                    .expect("valid")
+                    .iter()
+                    .find(|p| p.link == pair.link && p.other == pair.other)
+                    .map(|p| p.distance_m)
+            };
+            let (Some(dp), Some(dm)) = (
+                distance_at(h, &mut kin, &mut query),
+                distance_at(-h, &mut kin, &mut query),
+            ) else {
+                continue;
+            };
+            kin.forward(&model, &q).expect("valid");
+            let rate = (dp - dm) / (2.0 * h);
+            assert!(
+                (rate - b).abs() < 1e-4 * (1.0 + b.abs()),
+                "{}: measured ḋ {rate} vs damper bound {b}",
+                if is_self { "self" } else { "obstacle" }
+            );
+            if is_self {
+                self_checked += 1;
+            } else {
+                obstacle_checked += 1;
+            }
+        }
+    }
+    assert!(self_checked >= 10, "self pairs checked: {self_checked}");
+    assert!(
+        obstacle_checked >= 10,
+        "obstacle pairs checked: {obstacle_checked}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed loops on the kinematic TX90.
+
+struct LoopResult {
+    /// Smallest distance of any robot link to the pole, over every tick (m).
+    min_pole_distance_m: f64,
+    /// Smallest self distance over every tick (m).
+    min_self_distance_m: f64,
+    safe_stops: usize,
+    filtered: usize,
+    final_tip_to_goal_m: f64,
+}
+
+/// The tip is driven by the DLS step along a straight line through a vertical pole.
+fn pole_scenario(kind: SafetyFilterKind) -> LoopResult {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        kind,
+        ..SafetyFilterConfig::default()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let mut ik = IkSolver::new(&model, IkSettings::default()).expect("valid");
+    let settings = DistanceSettings {
+        influence_m: cfg.max_influence_m(),
+        ..DistanceSettings::default()
+    };
+    let mut query = DistanceQuery::new(&model, 4, settings).expect("valid");
+    let mut q = Q_MID.to_vec();
+    kin.forward(&model, &q).expect("valid");
+    let start = kin.tip_pose().translation.vector;
+    let rot0 = kin.tip_pose().rotation;
+    // A chord of 0.62 m across the workspace (the tip turned by −1 rad about the base axis).
+    let goal = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), -1.0) * start;
+    let mid = (start + goal) * 0.5;
+    let pole = Obstacle {
+        shape: ObstacleShape::Capsule(Capsule {
+            a: mid - Vector3::z() * 0.5,
+            b: mid + Vector3::z() * 0.3,
+            radius: 0.05,
+        }),
+        kind: ObstacleKind::Static,
+    };
+    let obstacles = [pole];
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let d_s = cfg.static_obstacle.security_m;
+    let mut prev = vec![0.0; 6];
+    let mut des = vec![0.0; 6];
+    let mut out = vec![0.0; 6];
+    let mut result = LoopResult {
+        min_pole_distance_m: f64::INFINITY,
+        min_self_distance_m: f64::INFINITY,
+        safe_stops: 0,
+        filtered: 0,
+        final_tip_to_goal_m: 0.0,
+    };
+    for tick in 0..5000 {
+        kin.forward(&model, &q).expect("valid");
+        let pairs = query
+            .compute(kin.link_poses(), &obstacles)
+            .expect("valid")
+            .to_vec();
+        for p in &pairs {
+            match p.other {
+                PairOther::Obstacle(_) => {
+                    result.min_pole_distance_m = result.min_pole_distance_m.min(p.distance_m);
+                    if kind == SafetyFilterKind::Qp {
+                        assert!(
+                            p.distance_m >= d_s,
+                            "tick {tick}: link {} at {} m < d_s {d_s}",
+                            p.link,
+                            p.distance_m
+                        );
+                    }
+                }
+                PairOther::Link(_) => {
+                    result.min_self_distance_m = result.min_self_distance_m.min(p.distance_m);
+                }
+            }
+        }
+        let tip = kin.tip_pose();
+        let to_goal = goal - tip.translation.vector;
+        let v = if to_goal.norm() * 2.0 > 0.3 {
+            to_goal.normalize() * 0.3
+        } else {
+            to_goal * 2.0
+        };
+        let w = so3::rotation_error(&rot0, &tip.rotation) * 2.0;
+        let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
+        ik.velocity_step(&model, &q, &twist, DT, &mut des)
+            .expect("valid");
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &pairs,
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        match report.status {
+            FilterStatus::SafeStop(_) => result.safe_stops += 1,
+            FilterStatus::Filtered => result.filtered += 1,
+            _ => {}
+        }
+        assert_within_limits(&model, &q, &prev, &out, a_max);
+        for (qj, vj) in q.iter_mut().zip(&out) {
+            *qj += vj * DT;
+        }
+        prev.copy_from_slice(&out);
+    }
+    kin.forward(&model, &q).expect("valid");
+    result.final_tip_to_goal_m = (goal - kin.tip_pose().translation.vector).norm();
+    result
+}
+
+#[test]
+fn closed_loop_the_qp_keeps_the_security_distance_and_none_drives_through() {
+    let qp = pole_scenario(SafetyFilterKind::Qp);
+    let none = pole_scenario(SafetyFilterKind::None);
+    println!(
+        "pole: QP min distance {:.6} m (d_s 0.05), {} filtered ticks, {} safe stops, tip {:.3} m \
+         from goal; None min distance {:.6} m, tip {:.3} m from goal; self min {:.4} / {:.4} m",
+        qp.min_pole_distance_m,
+        qp.filtered,
+        qp.safe_stops,
+        qp.final_tip_to_goal_m,
+        none.min_pole_distance_m,
+        none.final_tip_to_goal_m,
+        qp.min_self_distance_m,
+        none.min_self_distance_m
+    );
+    let d_s = SafetyFilterConfig::default().static_obstacle.security_m;
+    assert!(qp.min_pole_distance_m >= d_s);
+    assert!(
+        qp.min_pole_distance_m < d_s + 0.01,
+        "the damper was never tested"
+    );
+    assert_eq!(qp.safe_stops, 0);
+    assert!(qp.filtered > 100);
+    // Without the filter the arm reaches its goal through the pole.
+    assert!(
+        none.min_pole_distance_m < 0.0,
+        "None: {}",
+        none.min_pole_distance_m
+    );
+    assert!(none.final_tip_to_goal_m < 0.01);
+}
+
+#[test]
+fn closed_loop_the_arm_yields_to_a_person_walking_into_it() {
+    // The arm is told to hold still (q̇_des = 0); a person (a vertical capsule, r = 0.15 m)
+    // walks at 0.4 m/s straight at the tip for 1.5 s (0.6 m, until it would touch where the
+    // tip was). The damper's obstacle-velocity term makes
+    // the arm back away, and the distance never falls below d_s.
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig::default();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let settings = DistanceSettings {
+        influence_m: cfg.max_influence_m(),
+        ..DistanceSettings::default()
+    };
+    let mut query = DistanceQuery::new(&model, 4, settings).expect("valid");
+    let mut q = Q_MID.to_vec();
+    kin.forward(&model, &q).expect("valid");
+    let tip = kin.tip_pose().translation.vector;
+    let radial = Vector3::new(tip.x, tip.y, 0.0).normalize();
+    let speed = 0.4;
+    let v_person = -radial * speed;
+    let start = tip + radial * 0.75;
+    let d_s = cfg.human.security_m;
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let mut prev = vec![0.0; 6];
+    let des = vec![0.0; 6];
+    let mut out = vec![0.0; 6];
+    let (mut min_d, mut filtered, mut moved_back) = (f64::INFINITY, 0, 0.0);
+    for tick in 0..3000 {
+        let t = tick as f64 * DT;
+        let walking = t < 1.5;
+        let centre = start + v_person * t.min(1.5);
+        let person = Obstacle {
+            shape: ObstacleShape::Capsule(Capsule {
+                a: centre - Vector3::z() * 0.6,
+                b: centre + Vector3::z() * 0.4,
+                radius: 0.15,
+            }),
+            kind: ObstacleKind::Human,
+        };
+        let obstacles = [person];
+        kin.forward(&model, &q).expect("valid");
+        let pairs = query
+            .compute(kin.link_poses(), &obstacles)
+            .expect("valid")
+            .to_vec();
+        for p in pairs
+            .iter()
+            .filter(|p| matches!(p.other, PairOther::Obstacle(_)))
+        {
+            min_d = min_d.min(p.distance_m);
+            assert!(p.distance_m >= d_s, "tick {tick}: {} m < d_s", p.distance_m);
+        }
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &pairs,
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let velocity = |p: &PairDistance| match p.other {
+            PairOther::Obstacle(_) if walking => v_person,
+            _ => Vector3::zeros(),
+        };
+        let report = filter
+            .filter(&model, &kin, &input, velocity, &mut out)
+            .expect("valid input");
+        assert!(
+            !matches!(report.status, FilterStatus::SafeStop(_)),
+            "tick {tick}: {report:?}"
+        );
+        if report.status == FilterStatus::Filtered {
+            filtered += 1;
+        }
+        assert_within_limits(&model, &q, &prev, &out, a_max);
+        for (qj, vj) in q.iter_mut().zip(&out) {
+            *qj += vj * DT;
+        }
+        prev.copy_from_slice(&out);
+        kin.forward(&model, &q).expect("valid");
+        moved_back = (tip - kin.tip_pose().translation.vector).dot(&radial);
+    }
+    println!(
+        "walking person: min distance {min_d:.6} m (d_s {d_s}), tip moved back {moved_back:.3} m, \
+         {filtered} filtered ticks"
+    );
+    assert!(min_d < d_s + 0.06, "the person never came close: {min_d}");
+    assert!(moved_back > 0.15, "the arm did not yield: {moved_back}");
+}
+
+#[test]
+fn a_joint_driven_into_its_limit_stops_at_the_limit() {
+    let (model, mut kin) = tx90();
+    for kind in [SafetyFilterKind::Qp, SafetyFilterKind::None] {
+        let cfg = SafetyFilterConfig {
+            kind,
+            ..SafetyFilterConfig::default()
+        };
+        let a_max = cfg.joint_acceleration_limit_radps2;
+        let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+        // Joint 1 towards its upper limit, joint 2 towards its lower limit, both from 0.3 rad.
+        let (up, lo) = (model.upper_limits()[0], model.lower_limits()[1]);
+        let mut q = Q_MID.to_vec();
+        q[0] = up - 0.3;
+        q[1] = lo + 0.3;
+        let des = [3.0, -3.0, 0.0, 0.0, 0.0, 0.0];
+        let mut prev = vec![0.0; 6];
+        let mut out = vec![0.0; 6];
+        let (mut max_q0, mut min_q1) = (f64::NEG_INFINITY, f64::INFINITY);
+        for _ in 0..2000 {
+            kin.forward(&model, &q).expect("valid");
+            let input = FilterInput {
+                q: &q,
+                qdot_prev: &prev,
+                qdot_desired: &des,
+                pairs: &[],
+                obstacles: &[],
+                dt: DT,
+            };
+            let report = run(&mut filter, &model, &kin, &input, &mut out);
+            assert!(!matches!(report.status, FilterStatus::SafeStop(_)));
+            assert_within_limits(&model, &q, &prev, &out, a_max);
+            for (qj, vj) in q.iter_mut().zip(&out) {
+                *qj += vj * DT;
+            }
+            prev.copy_from_slice(&out);
+            max_q0 = max_q0.max(q[0]);
+            min_q1 = min_q1.min(q[1]);
+        }
+        assert!(max_q0 <= up, "{kind:?}: joint 1 reached {max_q0} > {up}");
+        assert!(min_q1 >= lo, "{kind:?}: joint 2 reached {min_q1} < {lo}");
+        assert!(
+            up - q[0] < 1e-3,
+            "{kind:?}: joint 1 stopped {} short",
+            up - q[0]
+        );
+        assert!(
+            q[1] - lo < 1e-3,
+            "{kind:?}: joint 2 stopped {} short",
+            q[1] - lo
+        );
+        assert!(out[0].abs() < 0.05 && out[1].abs() < 0.05);
+    }
+}
+
+#[test]
+fn velocity_and_acceleration_limits_hold_for_wild_commands() {
+    let (model, mut kin) = tx90();
+    let mut rng = StdRng::seed_from_u64(15);
+    for kind in [SafetyFilterKind::Qp, SafetyFilterKind::None] {
+        let cfg = SafetyFilterConfig {
+            kind,
+            ..SafetyFilterConfig::default()
+        };
+        let a_max = cfg.joint_acceleration_limit_radps2;
+        let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+        let mut q = Q_MID.to_vec();
+        let mut prev = vec![0.0; 6];
+        let mut out = vec![0.0; 6];
+        let mut des = vec![0.0; 6];
+        let mut top_speed: f64 = 0.0;
+        for tick in 0..20_000 {
+            if tick % 500 == 0 {
+                for d in des.iter_mut() {
+                    *d = rng.random_range(-30.0..30.0);
+                }
+            }
+            kin.forward(&model, &q).expect("valid");
+            let input = FilterInput {
+                q: &q,
+                qdot_prev: &prev,
+                qdot_desired: &des,
+                pairs: &[],
+                obstacles: &[],
+                dt: DT,
+            };
+            let report = run(&mut filter, &model, &kin, &input, &mut out);
+            assert!(!matches!(report.status, FilterStatus::SafeStop(_)));
+            assert_within_limits(&model, &q, &prev, &out, a_max);
+            for (qj, vj) in q.iter_mut().zip(&out) {
+                *qj += vj * DT;
+            }
+            assert!(model.within_limits(&q), "{kind:?} tick {tick}: {q:?}");
+            top_speed = top_speed.max(out.iter().fold(0.0, |m, v| m.max(v.abs())));
+            prev.copy_from_slice(&out);
+        }
+        assert!(top_speed > 2.0, "the commands never got fast: {top_speed}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Failures.
+
+#[test]
+fn an_infeasible_damper_gives_the_safe_stop() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig::default();
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [human_obstacle()];
+    let prev = [0.5, -0.3, 0.2, 0.1, 0.0, 0.4];
+    let des = [1.0, -1.0, 0.5, 0.3, 0.2, 0.4];
+    // Already inside d_s (0.05 < 0.10 m) with the person closing in at 2 m/s along the normal:
+    // the arm would have to retreat at more than 2 m/s within one tick of acceleration.
+    let n = Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8)).into_inner();
+    let pair = synthetic_pair(&kin, 6, Vector3::zeros(), n, 0.05, 0);
+    let input = FilterInput {
+        q: &Q_MID,
+        qdot_prev: &prev,
+        qdot_desired: &des,
+        pairs: std::slice::from_ref(&pair),
+        obstacles: &obstacles,
+        dt: DT,
+    };
+    let mut out = [0.0; 6];
+    let report = filter
+        .filter(
+            &model,
+            &kin,
+            &input,
+            |p: &PairDistance| p.normal * 2.0,
+            &mut out,
+        )
+        .expect("valid input");
+    assert_eq!(
+        report.status,
+        FilterStatus::SafeStop(SafeStopReason::Infeasible),
+        "{report:?}"
+    );
+    assert_within_limits(&model, &Q_MID, &prev, &out, a_max);
+    for j in 0..6 {
+        // Decelerating: towards zero, never reversing, at most a_max·dt per tick.
+        assert!(out[j].abs() <= prev[j].abs(), "joint {j}");
+        assert!(out[j] * prev[j] >= 0.0, "joint {j}");
+        let expected = prev[j].signum() * (prev[j].abs() - a_max * DT).max(0.0);
+        assert!((out[j] - expected).abs() < 1e-12, "joint {j}");
+        assert_ne!(out[j], des[j]);
+    }
+    // Kept up, the safe stop brings the arm to rest within |q̇|/a_max.
+    let mut prev = prev.to_vec();
+    let mut q = Q_MID.to_vec();
+    for _ in 0..60 {
+        kin.forward(&model, &q).expect("valid");
+        let pair = synthetic_pair(&kin, 6, Vector3::zeros(), n, 0.05, 0);
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: std::slice::from_ref(&pair),
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        filter
+            .filter(
+                &model,
+                &kin,
+                &input,
+                |p: &PairDistance| p.normal * 2.0,
+                &mut out,
+            )
+            .expect("valid input");
+        assert_within_limits(&model, &q, &prev, &out, a_max);
+        for (qj, vj) in q.iter_mut().zip(&out) {
+            *qj += vj * DT;
+        }
+        prev.copy_from_slice(&out);
+    }
+    assert!(out.iter().all(|v| *v == 0.0), "{out:?}");
+}
+
+#[test]
+fn an_empty_joint_box_gives_the_safe_stop() {
+    // q̇_prev far over the velocity limit (not a command this filter made).
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    for kind in [SafetyFilterKind::Qp, SafetyFilterKind::None] {
+        let cfg = SafetyFilterConfig {
+            kind,
+            ..SafetyFilterConfig::default()
+        };
+        let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+        let prev = [20.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let des = [20.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let input = FilterInput {
+            q: &Q_MID,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let mut out = [0.0; 6];
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(
+            report.status,
+            FilterStatus::SafeStop(SafeStopReason::InconsistentLimits)
+        );
+        assert_eq!(out[0], model.velocity_limits()[0]);
+    }
+}
+
+#[test]
+fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig::default();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [static_obstacle()];
+    let prev = [0.5, -0.3, 0.2, 0.1, 0.0, 0.4];
+    let good = [0.5, -0.3, 0.2, 0.1, 0.0, 0.4];
+    let pair = synthetic_pair(&kin, 5, Vector3::zeros(), Vector3::z(), 0.1, 0);
+    let mut nan_des = good;
+    nan_des[3] = f64::NAN;
+    let mut inf_q = Q_MID;
+    inf_q[2] = f64::INFINITY;
+    let mut nan_pair = pair;
+    nan_pair.normal.y = f64::NAN;
+    let cases: Vec<(FilterInput<'_>, &str)> = vec![
+        (
+            FilterInput {
+                q: &Q_MID,
+                qdot_prev: &prev,
+                qdot_desired: &nan_des,
+                pairs: &[],
+                obstacles: &obstacles,
+                dt: DT,
+            },
+            "qdot_desired",
+        ),
+        (
+            FilterInput {
+                q: &inf_q,
+                qdot_prev: &prev,
+                qdot_desired: &good,
+                pairs: &[],
+                obstacles: &obstacles,
+                dt: DT,
+            },
+            "q",
+        ),
+        (
+            FilterInput {
+                q: &Q_MID,
+                qdot_prev: &prev,
+                qdot_desired: &good,
+                pairs: std::slice::from_ref(&nan_pair),
+                obstacles: &obstacles,
+                dt: DT,
+            },
+            "normal",
+        ),
+        (
+            FilterInput {
+                q: &Q_MID,
+                qdot_prev: &prev,
+                qdot_desired: &good,
+                pairs: &[],
+                obstacles: &obstacles,
+                dt: f64::NAN,
+            },
+            "dt",
+        ),
+        (
+            FilterInput {
+                q: &Q_MID[..5],
+                qdot_prev: &prev,
+                qdot_desired: &good,
+                pairs: &[],
+                obstacles: &obstacles,
+                dt: DT,
+            },
+            "q",
+        ),
+        (
+            FilterInput {
+                q: &Q_MID,
+                qdot_prev: &prev,
+                qdot_desired: &good,
+                pairs: std::slice::from_ref(&pair),
+                obstacles: &[],
+                dt: DT,
+            },
+            "obstacle",
+        ),
+    ];
+    for (input, what) in &cases {
+        let mut out = [f64::NAN; 6];
+        let err = filter
+            .filter(&model, &kin, input, static_obstacles, &mut out)
+            .expect_err("bad input");
+        let message = err.to_string();
+        assert!(message.contains(what), "{message:?} does not name {what}");
+        assert!(out.iter().all(|v| v.is_finite()), "{what}: {out:?}");
+        if input.dt.is_finite() {
+            // The safe stop: decelerated from q̇_prev.
+            for j in 0..6 {
+                assert!(out[j].abs() <= prev[j].abs() && out[j] * prev[j] >= 0.0);
+            }
+        }
+    }
+    // A NaN obstacle velocity for a pair that gets a damper.
+    let des = [-2.0; 6];
+    let input = FilterInput {
+        q: &Q_MID,
+        qdot_prev: &prev,
+        qdot_desired: &des,
+        pairs: std::slice::from_ref(&pair),
+        obstacles: &obstacles,
+        dt: DT,
+    };
+    let mut out = [0.0; 6];
+    let err = filter
+        .filter(
+            &model,
+            &kin,
+            &input,
+            |_: &PairDistance| Vector3::new(0.0, f64::NAN, 0.0),
+            &mut out,
+        )
+        .expect_err("NaN velocity");
+    assert!(matches!(
+        err,
+        SafetyError::NonFinitePair {
+            pair: 0,
+            field: "obstacle_velocity"
+        }
+    ));
+    assert!(out.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn config_errors_name_the_key() {
+    let model = RobotModel::tx90();
+    let base = SafetyFilterConfig::default();
+    base.validate().expect("defaults are valid");
+    let cases: Vec<(SafetyFilterConfig, &str)> = vec![
+        (
+            SafetyFilterConfig {
+                damper_gain_mps: 0.0,
+                ..base
+            },
+            "damper_gain_mps",
+        ),
+        (
+            SafetyFilterConfig {
+                joint_acceleration_limit_radps2: f64::NAN,
+                ..base
+            },
+            "joint_acceleration_limit_radps2",
+        ),
+        (
+            SafetyFilterConfig {
+                constraint_tolerance: -1.0,
+                ..base
+            },
+            "constraint_tolerance",
+        ),
+        (
+            SafetyFilterConfig {
+                human: uvs_core::safety::DamperDistances {
+                    security_m: -0.1,
+                    influence_m: 0.4,
+                },
+                ..base
+            },
+            "human.security_m",
+        ),
+        (
+            SafetyFilterConfig {
+                table: uvs_core::safety::DamperDistances {
+                    security_m: 0.2,
+                    influence_m: 0.15,
+                },
+                ..base
+            },
+            "table.influence_m",
+        ),
+        (
+            SafetyFilterConfig {
+                static_obstacle: uvs_core::safety::DamperDistances {
+                    security_m: 0.05,
+                    influence_m: f64::INFINITY,
+                },
+                ..base
+            },
+            "static.influence_m",
+        ),
+        (
+            SafetyFilterConfig {
+                self_collision: uvs_core::safety::DamperDistances {
+                    security_m: f64::NAN,
+                    influence_m: 0.1,
+                },
+                ..base
+            },
+            "self.security_m",
+        ),
+        (
+            SafetyFilterConfig {
+                max_dampers: 0,
+                ..base
+            },
+            "max_dampers",
+        ),
+        (
+            SafetyFilterConfig {
+                max_dampers: 1000,
+                ..base
+            },
+            "max_dampers",
+        ),
+        (
+            SafetyFilterConfig {
+                max_iterations: 0,
+                ..base
+            },
+            "max_iterations",
+        ),
+    ];
+    for (cfg, key) in cases {
+        let err = cfg.validate().expect_err(key);
+        assert!(
+            matches!(err, SafetyError::BadSetting { key: k, .. } if k == key),
+            "{err:?} is not about {key}"
+        );
+        assert!(err.to_string().contains(key));
+        let err = SafetyFilter::new(&model, cfg).expect_err(key);
+        assert!(err.to_string().contains(key));
+    }
+    assert_eq!("qp".parse::<SafetyFilterKind>(), Ok(SafetyFilterKind::Qp));
+    assert_eq!(
+        "None".parse::<SafetyFilterKind>(),
+        Ok(SafetyFilterKind::None)
+    );
+    let err = "fast"
+        .parse::<SafetyFilterKind>()
+        .expect_err("unknown kind");
+    assert!(err.to_string().contains("safety_filter") && err.to_string().contains("fast"));
+}
+
+#[test]
+fn the_closest_pairs_get_the_damper_rows() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig {
+        max_dampers: 2,
+        ..SafetyFilterConfig::default()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    assert_eq!(filter.rows(), 2 * 6 + 2);
+    let obstacles = [static_obstacle()];
+    // Five pairs inside the influence distance, plus one on the base (its distance cannot
+    // change: no row).
+    let mut pairs: Vec<PairDistance> = [0.19, 0.06, 0.15, 0.08, 0.12]
+        .iter()
+        .map(|&d| synthetic_pair(&kin, 5, Vector3::zeros(), Vector3::z(), d, 0))
+        .collect();
+    pairs.push(synthetic_pair(
+        &kin,
+        0,
+        Vector3::zeros(),
+        Vector3::z(),
+        0.01,
+        0,
+    ));
+    let prev = [0.0; 6];
+    let des = [0.0; 6];
+    let input = FilterInput {
+        q: &Q_MID,
+        qdot_prev: &prev,
+        qdot_desired: &des,
+        pairs: &pairs,
+        obstacles: &obstacles,
+        dt: DT,
+    };
+    let mut out = [0.0; 6];
+    let report = run(&mut filter, &model, &kin, &input, &mut out);
+    assert_eq!(report.active_dampers, 2);
+    assert_eq!(report.dropped_dampers, 3);
+    assert_eq!(report.uncontrollable_pairs, 1);
+    assert_eq!(report.min_distance_m, 0.01);
+    assert_eq!(report.status, FilterStatus::Passed);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Allocation.
+
+#[test]
+fn allocations_per_tick() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig::default();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [static_obstacle()];
+    let prev = [0.0; 6];
+    let small = [0.005, -0.005, 0.0, 0.002, 0.0, 0.0];
+    let big = [3.0, -3.0, 1.0, 0.0, 2.0, 0.0];
+    let probe = synthetic_pair(&kin, 5, Vector3::zeros(), Vector3::z(), 0.0505, 0);
+    let a = gradient(&model, &kin, &probe);
+    let towards: Vec<f64> = (0..6).map(|j| -0.01 * a[j] / a.norm()).collect();
+    let pairs = [probe];
+    let mut out = [0.0; 6];
+    let mut tick = |des: &[f64], pairs: &[PairDistance]| {
+        let input = FilterInput {
+            q: &Q_MID,
+            qdot_prev: &prev,
+            qdot_desired: des,
+            pairs,
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        allocations_in(|| run(&mut filter, &model, &kin, &input, &mut out))
+    };
+    // Our own paths: passed, clamped, dampers present but not binding.
+    for (des, pairs, expected) in [
+        (&small[..], &[][..], FilterStatus::Passed),
+        (&big[..], &[][..], FilterStatus::Filtered),
+    ] {
+        let (report, n) = tick(des, pairs);
+        assert_eq!(report.status, expected);
+        assert_eq!(n, 0, "{expected:?} allocated {n} times");
+    }
+    // The clarabel path.
+    let mut counts = Vec::new();
+    for _ in 0..20 {
+        let (report, n) = tick(&towards, &pairs);
+        assert_eq!(report.status, FilterStatus::Filtered);
+        assert!(report.iterations > 0);
+        counts.push(n);
+    }
+    println!("allocations per clarabel solve (update_q/A/b + solve): {counts:?}");
+    // clarabel 0.11.1 is not allocation-free: its internal timers re-create a hash map entry in
+    // every `solve` (one allocation; two on a filter's first solve). Our code adds none, and
+    // nothing accumulates from tick to tick.
+    assert!(counts[0] <= 2, "{counts:?}");
+    assert!(
+        counts[1..].iter().all(|&n| n == counts[1] && n <= 1),
+        "{counts:?}"
+    );
+    // The counter works: a Vec allocates.
+    let (_, n) = allocations_in(|| std::hint::black_box(Vec::<u64>::with_capacity(16)));
+    assert_eq!(n, 1);
+}
