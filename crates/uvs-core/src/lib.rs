@@ -13,6 +13,7 @@
 //! - Bad input is an `Err` naming the offending value; an outcome (converged or not) is a status
 //!   inside a report.
 
+pub mod calibration;
 pub mod camera;
 pub mod distance;
 pub mod ekf;
