@@ -319,6 +319,16 @@ pub struct HumanModel {
     radii: BodyRadii,
 }
 
+impl Default for HumanModel {
+    /// Kinect v2 with the default (conservative) radii.
+    fn default() -> Self {
+        Self {
+            layout: SkeletonLayout::KinectV2,
+            radii: BodyRadii::default(),
+        }
+    }
+}
+
 impl HumanModel {
     /// A model of `layout` with `radii` (validated).
     pub fn new(layout: SkeletonLayout, radii: BodyRadii) -> Result<Self, HumanError> {

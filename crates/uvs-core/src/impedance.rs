@@ -37,8 +37,9 @@
 //!
 //! Integration is semi-implicit: the linear spring and dampers are integrated implicitly (stable
 //! for any gains and tick), the potential-field forces explicitly; every force is saturated at
-//! `max_force_n` (each field, their sum, and the attraction) so that a penetration cannot
-//! produce an unbounded step.
+//! `max_force_n` (each field and their sum) so that a penetration cannot produce an unbounded
+//! step, and the attraction at the smaller `max_attraction_n`, so that a field near its threshold
+//! always overpowers the pull of a target however far away it is.
 
 use crate::distance::{ObstacleKind, PairDistance, PairOther};
 use crate::so3;
@@ -172,7 +173,10 @@ pub struct ImpedanceConfig {
     pub human: Barrier,
     /// Field of the static obstacles on the smallest robot–obstacle distance (m).
     pub obstacle: Barrier,
-    /// Every force (each field and the total) is saturated at this magnitude (N).
+    /// The attraction is saturated at this magnitude (N), below `max_force_n`, so that near its
+    /// threshold every field can overpower any pull of the target.
+    pub max_attraction_n: f64,
+    /// Each repulsive field and their sum are saturated at this magnitude (N).
     pub max_force_n: f64,
     /// Desired flange orientation = target orientation · this offset.
     pub orientation_offset: UnitQuaternion<f64>,
@@ -197,8 +201,8 @@ impl Default for ImpedanceConfig {
             },
             elbow_joint: 2,
             wrist: Barrier {
-                threshold: 0.2,
-                gain_n: 5.0,
+                threshold: 0.15,
+                gain_n: 2.0,
                 alpha: 10.0,
             },
             wrist_joint: 4,
@@ -229,8 +233,16 @@ impl Default for ImpedanceConfig {
                 gain_n: 20.0,
                 alpha: 20.0,
             },
-            max_force_n: 200.0,
-            orientation_offset: UnitQuaternion::identity(),
+            max_attraction_n: 60.0,
+            max_force_n: 400.0,
+            // The flange points down (−z of base) when the target marker faces the cameras
+            // (marker z towards the rig, y up, OpenCV's marker frame): flange z = −marker y.
+            // Aiming the flange along the marker normal instead would point it along a
+            // horizontal forearm, which is the wrist singularity q5 = 0.
+            orientation_offset: UnitQuaternion::from_axis_angle(
+                &Vector3::x_axis(),
+                std::f64::consts::FRAC_PI_2,
+            ),
             max_orientation_rate_rad_s: 1.0,
         }
     }
@@ -529,12 +541,21 @@ impl VirtualMass {
         } else {
             Vector3::zeros()
         };
-        let ks = c.attraction_n_per_m + c.stiffness_n_per_m;
-        let bs = c.attraction_damping_ns_per_m + c.damping_ns_per_m;
+        // The attraction's saturation scales its spring and damper for this tick, which keeps
+        // the step implicit (stable) and the pull bounded by `max_attraction_n`.
+        let unsaturated =
+            (x_t - self.x) * c.attraction_n_per_m + (v_ff - self.v) * c.attraction_damping_ns_per_m;
+        let scale = if unsaturated.norm() > c.max_attraction_n {
+            c.max_attraction_n / unsaturated.norm()
+        } else {
+            1.0
+        };
+        let km = c.attraction_n_per_m * scale;
+        let bm = c.attraction_damping_ns_per_m * scale;
+        let ks = km + c.stiffness_n_per_m;
+        let bs = bm + c.damping_ns_per_m;
         let rhs = self.v * c.mass_kg
-            + (fields + x_t * c.attraction_n_per_m + c.origin * c.stiffness_n_per_m - self.x * ks
-                + v_ff * c.attraction_damping_ns_per_m)
-                * dt;
+            + (fields + x_t * km + c.origin * c.stiffness_n_per_m - self.x * ks + v_ff * bm) * dt;
         self.v = rhs / (c.mass_kg + dt * bs + dt * dt * ks);
         self.x += self.v * dt;
 

@@ -15,11 +15,12 @@
 
 pub mod calibration;
 pub mod camera;
+pub mod controller;
 pub mod distance;
 pub mod ekf;
 pub mod human;
-pub mod impedance;
 pub mod ik;
+pub mod impedance;
 pub mod kinematics;
 pub mod registration;
 pub mod robot;

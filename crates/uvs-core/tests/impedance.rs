@@ -267,7 +267,10 @@ fn implicit_integration_is_stable_for_stiff_gains() {
 
 #[test]
 fn orientation_follows_the_target_at_the_rate_limit() {
-    let config = ImpedanceConfig::default();
+    let config = ImpedanceConfig {
+        orientation_offset: UnitQuaternion::identity(),
+        ..ImpedanceConfig::default()
+    };
     let mut mass = VirtualMass::at_rest(far_point(), UnitQuaternion::identity());
     let goal = UnitQuaternion::from_euler_angles(0.0, 0.0, 1.5);
     let robot = RobotState {

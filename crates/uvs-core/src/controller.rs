@@ -1,0 +1,1032 @@
+//! The controller: one tick composes calibration, the target filter, the virtual mass, IK and
+//! the QP safety filter under the supervisor modes of DESIGN.md.
+//!
+//! ```text
+//! camera frame ─► EE marker ─► OnlineCalibrator ─► base_T_cam
+//!              └► target corners ─► TargetEkf (cam) ─► target in base
+//! skeleton ─► HumanModel capsules ─┐
+//! q_cmd ─► FK ─► DistanceQuery ◄───┴── table, boxes
+//! mode ─► mass target (target / exploration waypoint / hold) ─► VirtualMass (eqs. 13–21)
+//!      ─► DLS velocity step towards the mass pose ─► SafetyFilter (QP) ─► q̇, q_cmd
+//! ```
+//!
+//! Pure: no clock (time comes in the input), no I/O, and no allocation per tick in uvs code
+//! (clarabel allocates once per QP solve, see [`crate::safety`]; a camera frame that triggers a
+//! calibration re-estimation costs up to about a millisecond, see [`crate::calibration`]).
+//!
+//! **Which configuration.** The command integrator `q_cmd` is the reference: FK, distances, IK
+//! and the safety filter run at `q_cmd`, so the command is smooth and its safety does not
+//! depend on how well the robot tracks it. The measured `q` feeds the joint history that pairs
+//! camera frames for calibration (what the camera saw is where the arm *was*), initialises
+//! `q_cmd` on the first tick, and its distance to `q_cmd` is reported as the tracking error.
+//!
+//! **Modes.** `Uncalibrated`/`Calibrating`: the mass follows the exploration waypoints around
+//! the flange; `Tracking`: the target (mapped to base with the calibration); `Suspect`: hold
+//! (never chase a target whose base position is in doubt); `Recalibrating`: a new exploration;
+//! `Holding`: the target is lost, decelerate and hold; `Stopped`: a person is inside the
+//! protective distance, the joints decelerate to rest at the acceleration limit, until the
+//! person is back beyond the protective distance plus a hysteresis.
+//!
+//! **Never NaN.** Every input is checked; a tick with bad input (or any internal failure) is a
+//! fault: the command decelerates to rest within the limits and the fault is reported.
+
+use crate::calibration::{
+    CalibrationError, CalibrationState, CalibrationUpdate, CalibratorConfig, Exploration,
+    ExplorationConfig, ExplorationStatus, JointHistory, MarkerModel, MarkerObservation,
+    OnlineCalibrator,
+};
+use crate::distance::{
+    DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
+    PairDistance, PairOther,
+};
+use crate::ekf::{
+    EkfError, TargetEkf, TargetEkfConfig, TargetEstimate, TargetMeasurement, TrackStatus,
+    UpdateReport,
+};
+use crate::human::{HumanError, HumanModel, MAX_SEGMENTS};
+use crate::ik::{IkError, IkSettings, IkSolver, StepReport};
+use crate::impedance::{Forces, ImpedanceConfig, ImpedanceError, RobotState, VirtualMass};
+use crate::kinematics::Kinematics;
+use crate::robot::{Capsule, RobotModel};
+use crate::safety::{FilterInput, FilterReport, SafetyError, SafetyFilter, SafetyFilterConfig};
+use crate::so3;
+use crate::stereo::{StereoPixels, StereoRig};
+use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector2, Vector3, Vector6};
+use thiserror::Error;
+
+/// Bad configuration of the controller (a tick never fails: see [`Fault`]).
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ControllerError {
+    /// A controller setting is out of range.
+    #[error("controller config `{key}` = {value} is invalid: expected {expected}")]
+    BadConfig {
+        /// Config key.
+        key: &'static str,
+        /// Value.
+        value: f64,
+        /// What it must be.
+        expected: &'static str,
+    },
+    /// The impedance config is invalid.
+    #[error(transparent)]
+    Impedance(#[from] ImpedanceError),
+    /// The IK config is invalid.
+    #[error(transparent)]
+    Ik(#[from] IkError),
+    /// The distance config is invalid.
+    #[error(transparent)]
+    Distance(#[from] DistanceError),
+    /// The safety filter config is invalid.
+    #[error(transparent)]
+    Safety(#[from] SafetyError),
+    /// The target filter config is invalid.
+    #[error(transparent)]
+    Ekf(#[from] EkfError),
+    /// The calibration config is invalid.
+    #[error(transparent)]
+    Calibration(#[from] CalibrationError),
+    /// The human model is invalid.
+    #[error(transparent)]
+    Human(#[from] HumanError),
+}
+
+/// Everything the controller is tuned by. Defaults in [`Default`].
+#[derive(Debug, Clone)]
+pub struct ControllerConfig {
+    /// Control period (s). Default 0.001.
+    pub dt_s: f64,
+    /// Virtual mass and potential fields.
+    pub impedance: ImpedanceConfig,
+    /// Damping and weights of the differential IK step.
+    pub ik: IkSettings,
+    /// Gain of the IK step on the flange-to-mass position error (1/s). Default 30.
+    pub position_gain_per_s: f64,
+    /// Gain of the IK step on the flange-to-mass rotation error (1/s). Default 10.
+    pub orientation_gain_per_s: f64,
+    /// Which pairs the distance query reports (its influence must cover the fields' and the
+    /// filter's thresholds; it is raised to them if smaller).
+    pub distance: DistanceSettings,
+    /// The QP safety filter (`kind = None` is the paper's behaviour).
+    pub safety: SafetyFilterConfig,
+    /// Height of the table top in the base frame (m); `None`: no table.
+    pub table_height_m: Option<f64>,
+    /// Links below this index stand on the table by construction and are left out of the
+    /// table field and the table clearance: the base, and the shoulder housing that turns about
+    /// the vertical J1 axis (its height never changes). Default 2 (TX90). The safety filter
+    /// leaves them out by itself (their distance has no joint gradient).
+    pub table_ignored_links: usize,
+    /// Static boxes in the cell: (pose of the centre in base, half extents in m).
+    pub static_boxes: Vec<(Isometry3<f64>, Vector3<f64>)>,
+    /// Skeleton layout and body radii.
+    pub human: HumanModel,
+    /// Most people tracked at once. Default 2 (a Kinect tracks two skeletons fully).
+    pub max_people: usize,
+    /// A person closer than this to any robot link stops the arm (m). Default 0.10.
+    pub protective_distance_m: f64,
+    /// The arm resumes once every person is beyond `protective_distance_m` plus this (m).
+    /// Default 0.10.
+    pub resume_hysteresis_m: f64,
+    /// Target filter.
+    pub ekf: TargetEkfConfig,
+    /// The target marker's corners in its own frame (m), for its orientation; OpenCV's order.
+    pub target_corners: [Vector3<f64>; 4],
+    /// Online calibration.
+    pub calibrator: CalibratorConfig,
+    /// The end-effector marker on the flange.
+    pub ee_marker: MarkerModel,
+    /// Exploratory motion while (re)calibrating.
+    pub exploration: ExplorationConfig,
+    /// A waypoint not reached within this time is skipped (s). Default 3.
+    pub waypoint_timeout_s: f64,
+    /// Standard deviation of a detected corner (px), for triangulating the EE marker.
+    /// Default 0.3.
+    pub pixel_sigma_px: f64,
+    /// Length of the joint history (ticks); must cover the camera latency. Default 1000.
+    pub joint_history_len: usize,
+    /// A fixed, known `base_T_cam`: no online calibration (for cells calibrated beforehand and
+    /// for tests of the motion layer). `None` (default): calibrate online.
+    pub fixed_base_T_cam: Option<Isometry3<f64>>,
+}
+
+fn square_corners(side_m: f64) -> [Vector3<f64>; 4] {
+    let h = 0.5 * side_m;
+    [
+        Vector3::new(-h, h, 0.0),
+        Vector3::new(h, h, 0.0),
+        Vector3::new(h, -h, 0.0),
+        Vector3::new(-h, -h, 0.0),
+    ]
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        // A 60 mm ArUco marker 30 mm in front of the flange, facing along the flange z axis.
+        let marker = Isometry3::translation(0.0, 0.0, 0.03);
+        Self {
+            dt_s: 0.001,
+            impedance: ImpedanceConfig::default(),
+            ik: IkSettings::default(),
+            position_gain_per_s: 30.0,
+            orientation_gain_per_s: 10.0,
+            distance: DistanceSettings::default(),
+            safety: SafetyFilterConfig::default(),
+            table_height_m: Some(0.0),
+            table_ignored_links: 2,
+            static_boxes: Vec::new(),
+            human: HumanModel::default(),
+            max_people: 2,
+            protective_distance_m: 0.10,
+            resume_hysteresis_m: 0.10,
+            ekf: TargetEkfConfig::default(),
+            target_corners: square_corners(0.08),
+            calibrator: CalibratorConfig::default(),
+            #[allow(clippy::expect_used)]
+            ee_marker: MarkerModel::aruco_square(0.06, &marker)
+                .expect("a 60 mm square at a finite pose is a valid marker"),
+            exploration: ExplorationConfig::default(),
+            waypoint_timeout_s: 3.0,
+            pixel_sigma_px: 0.3,
+            joint_history_len: 1000,
+            fixed_base_T_cam: None,
+        }
+    }
+}
+
+impl ControllerConfig {
+    /// Check the controller's own settings (the parts check theirs when built).
+    pub fn validate(&self) -> Result<(), ControllerError> {
+        let positive = [
+            ("dt_s", self.dt_s),
+            ("position_gain_per_s", self.position_gain_per_s),
+            ("orientation_gain_per_s", self.orientation_gain_per_s),
+            ("waypoint_timeout_s", self.waypoint_timeout_s),
+            ("pixel_sigma_px", self.pixel_sigma_px),
+        ];
+        for (key, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ControllerError::BadConfig {
+                    key,
+                    value,
+                    expected: "a positive finite number",
+                });
+            }
+        }
+        for (key, value) in [
+            ("protective_distance_m", self.protective_distance_m),
+            ("resume_hysteresis_m", self.resume_hysteresis_m),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(ControllerError::BadConfig {
+                    key,
+                    value,
+                    expected: "a finite distance >= 0",
+                });
+            }
+        }
+        if let Some(h) = self.table_height_m
+            && !h.is_finite()
+        {
+            return Err(ControllerError::BadConfig {
+                key: "table_height_m",
+                value: h,
+                expected: "a finite height",
+            });
+        }
+        if self.joint_history_len < 2 {
+            return Err(ControllerError::BadConfig {
+                key: "joint_history_len",
+                value: self.joint_history_len as f64,
+                expected: "at least 2 ticks",
+            });
+        }
+        if self
+            .target_corners
+            .iter()
+            .any(|c| !c.iter().all(|v| v.is_finite()))
+        {
+            return Err(ControllerError::BadConfig {
+                key: "target_corners",
+                value: f64::NAN,
+                expected: "finite corner coordinates",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The supervisor's mode (DESIGN.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// No calibration pair yet; exploring.
+    Uncalibrated,
+    /// Collecting calibration pairs with a small exploratory motion.
+    Calibrating,
+    /// Following the target.
+    Tracking,
+    /// The calibration residuals jumped: holding, not chasing the target.
+    Suspect,
+    /// The rig moved: exploring again for a new calibration.
+    Recalibrating,
+    /// The target is lost: decelerated, holding.
+    Holding,
+    /// A person is inside the protective distance: stopped.
+    Stopped,
+}
+
+impl Mode {
+    /// Lower-case name, for logs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Uncalibrated => "uncalibrated",
+            Self::Calibrating => "calibrating",
+            Self::Tracking => "tracking",
+            Self::Suspect => "suspect",
+            Self::Recalibrating => "recalibrating",
+            Self::Holding => "holding",
+            Self::Stopped => "stopped",
+        }
+    }
+}
+
+/// Why a tick fell back to the safe stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fault {
+    /// The measured joint state has the wrong length or a non-finite value.
+    BadJointState,
+    /// The tick time is not finite or went backwards.
+    BadTime,
+    /// A skeleton had the wrong joint count or a non-finite joint (it was ignored).
+    BadSkeleton,
+    /// The distance query failed.
+    Distances,
+    /// The IK step or the virtual mass failed.
+    Motion,
+    /// The safety filter reported an error (its safe stop was used).
+    SafetyFilter,
+}
+
+/// One camera frame: pixels of the target marker's and the end-effector marker's corners in
+/// each image (`None`: not detected there), raw (distorted), with the capture time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CameraFrame {
+    /// Capture time (s), on the controller's clock.
+    pub t_capture_s: f64,
+    /// Target marker corners in the left image (OpenCV order).
+    pub target_left: [Option<Vector2<f64>>; 4],
+    /// Target marker corners in the right image.
+    pub target_right: [Option<Vector2<f64>>; 4],
+    /// End-effector marker corners in the left image (the order of `ee_marker`).
+    pub marker_left: [Option<Vector2<f64>>; 4],
+    /// End-effector marker corners in the right image.
+    pub marker_right: [Option<Vector2<f64>>; 4],
+}
+
+/// One skeleton frame: the joints (base frame, m) of every tracked person.
+#[derive(Debug, Clone, Copy)]
+pub struct SkeletonFrame<'a> {
+    /// Capture time (s).
+    pub t_capture_s: f64,
+    /// One joint slice per person, in the layout of `ControllerConfig::human`.
+    pub people: &'a [&'a [Vector3<f64>]],
+}
+
+/// One tick's input.
+#[derive(Debug, Clone, Copy)]
+pub struct TickInput<'a> {
+    /// Time of this tick (s).
+    pub t_s: f64,
+    /// Measured joint positions (rad).
+    pub q: &'a [f64],
+    /// A camera frame that arrived since the last tick.
+    pub camera: Option<&'a CameraFrame>,
+    /// A skeleton frame that arrived since the last tick (the last one stays in force until
+    /// the next).
+    pub skeleton: Option<SkeletonFrame<'a>>,
+}
+
+/// Everything the controller did in one tick (for the log).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Diagnostics {
+    /// Tick time (s).
+    pub t_s: f64,
+    /// Supervisor mode.
+    pub mode: Mode,
+    /// Calibrator state.
+    pub calibration: CalibrationState,
+    /// Current `base_T_cam` (estimate or fixed).
+    pub base_T_cam: Option<Isometry3<f64>>,
+    /// The calibration outcome of this tick's camera frame.
+    pub calibration_update: Option<CalibrationUpdate>,
+    /// The target filter's outcome of this tick's camera frame.
+    pub target_update: Option<UpdateReport>,
+    /// The filtered target (left-camera frame).
+    pub target_cam: Option<TargetEstimate>,
+    /// The target in base (m, m/s), when calibrated.
+    pub target_base: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Where the mass was sent this tick (target, waypoint or hold point, base frame).
+    pub mass_goal: Vector3<f64>,
+    /// The virtual mass after the tick.
+    pub mass: VirtualMass,
+    /// Every force.
+    pub forces: Forces,
+    /// The IK step.
+    pub ik: StepReport,
+    /// The safety filter.
+    pub filter: FilterReport,
+    /// Flange pose at `q_cmd` before the step.
+    pub flange: Isometry3<f64>,
+    /// Smallest robot–person distance (m; +inf if nobody is near).
+    pub min_human_distance_m: f64,
+    /// Smallest robot–table distance (m; +inf if none near).
+    pub min_table_distance_m: f64,
+    /// Smallest link–link distance (m; +inf if none near).
+    pub min_self_distance_m: f64,
+    /// Largest |q_measured − q_cmd| over the joints (rad).
+    pub tracking_error_rad: f64,
+    /// Distance pairs reported this tick.
+    pub pairs: usize,
+    /// A fault, if the tick fell back to the safe stop.
+    pub fault: Option<Fault>,
+}
+
+/// The controller. Build with [`Controller::new`], then call [`Controller::step`] every tick.
+pub struct Controller {
+    config: ControllerConfig,
+    model: RobotModel,
+    rig: StereoRig,
+    kin: Kinematics,
+    ik: IkSolver,
+    distances: DistanceQuery,
+    filter: SafetyFilter,
+    ekf: TargetEkf,
+    calibrator: OnlineCalibrator,
+    history: JointHistory,
+    exploration: Option<Exploration>,
+    waypoint_index: usize,
+    waypoint_since_s: f64,
+    mass: Option<VirtualMass>,
+    obstacles: Vec<Obstacle>,
+    /// The pairs the potential fields see (without the links standing on the table).
+    field_pairs: Vec<PairDistance>,
+    /// Obstacle kinds, parallel to `obstacles`.
+    kinds: Vec<ObstacleKind>,
+    /// Human capsules of the last skeleton frame, and their endpoint velocities.
+    people: Vec<Capsule>,
+    people_previous: Vec<Capsule>,
+    people_velocity: Vec<Vector3<f64>>,
+    people_t_s: f64,
+    capsule_scratch: [Capsule; MAX_SEGMENTS],
+    q_cmd: Vec<f64>,
+    qdot_cmd: Vec<f64>,
+    qdot_prev: Vec<f64>,
+    qdot_ik: Vec<f64>,
+    last_t_s: Option<f64>,
+    stopped: bool,
+    mode: Mode,
+    diagnostics: Diagnostics,
+}
+
+/// The output of a tick: borrowed from the controller until the next one.
+#[derive(Debug, Clone, Copy)]
+pub struct Tick<'a> {
+    /// Joint position command (rad), within the limits, never NaN.
+    pub q_cmd: &'a [f64],
+    /// Joint velocity command (rad/s), within the velocity limits, never NaN.
+    pub qdot_cmd: &'a [f64],
+    /// What happened.
+    pub diagnostics: &'a Diagnostics,
+}
+
+fn empty_filter_report() -> FilterReport {
+    FilterReport {
+        status: crate::safety::FilterStatus::Passed,
+        active_dampers: 0,
+        dropped_dampers: 0,
+        uncontrollable_pairs: 0,
+        min_distance_m: f64::INFINITY,
+        correction_norm: 0.0,
+        iterations: 0,
+        solver_status: None,
+        polished: false,
+    }
+}
+
+/// The image of a square's centre: the intersection of the imaged diagonals (projective maps
+/// keep incidence, so this is exact for a planar square, unlike the mean of the corners).
+fn diagonal_centre(c: &[Option<Vector2<f64>>; 4]) -> Option<Vector2<f64>> {
+    let [Some(a), Some(b), Some(c), Some(d)] = *c else {
+        return None;
+    };
+    // a + s·(c − a) = b + t·(d − b)
+    let (r, s) = (c - a, d - b);
+    let det = r.x * (-s.y) - r.y * (-s.x);
+    if det.abs() < 1e-12 {
+        return None;
+    }
+    let w = b - a;
+    let u = (w.x * (-s.y) - w.y * (-s.x)) / det;
+    Some(a + r * u)
+}
+
+impl Controller {
+    /// A controller for `model` (tip = flange) and the stereo rig `rig` (intrinsics and stereo
+    /// extrinsics known; its pose in base is what calibration finds).
+    pub fn new(
+        model: RobotModel,
+        rig: StereoRig,
+        mut config: ControllerConfig,
+    ) -> Result<Self, ControllerError> {
+        config.validate()?;
+        config.impedance.validate()?;
+        // The distance query must see every pair the fields and the filter act on.
+        let needed = [
+            config.safety.max_influence_m(),
+            config.impedance.table.threshold,
+            config.impedance.human.threshold,
+            config.impedance.obstacle.threshold,
+            config.impedance.self_collision.threshold,
+            config.protective_distance_m + config.resume_hysteresis_m,
+        ]
+        .into_iter()
+        .fold(config.distance.influence_m, f64::max);
+        config.distance.influence_m = needed;
+        let n = model.dof();
+        let max_obstacles = 1 + config.static_boxes.len() + config.max_people * MAX_SEGMENTS;
+        let people_cap = config.max_people * MAX_SEGMENTS;
+        let kin = Kinematics::new(&model);
+        let placeholder = Capsule {
+            a: Vector3::zeros(),
+            b: Vector3::zeros(),
+            radius: 0.0,
+        };
+        let diagnostics = Diagnostics {
+            t_s: 0.0,
+            mode: Mode::Uncalibrated,
+            calibration: CalibrationState::Uncalibrated,
+            base_T_cam: config.fixed_base_T_cam,
+            calibration_update: None,
+            target_update: None,
+            target_cam: None,
+            target_base: None,
+            mass_goal: Vector3::zeros(),
+            mass: VirtualMass::at_rest(Vector3::zeros(), UnitQuaternion::identity()),
+            forces: Forces::default(),
+            ik: StepReport {
+                sigma_min: 0.0,
+                damping: 0.0,
+                velocity_scale: 1.0,
+                position_limited: false,
+            },
+            filter: empty_filter_report(),
+            flange: Isometry3::identity(),
+            min_human_distance_m: f64::INFINITY,
+            min_table_distance_m: f64::INFINITY,
+            min_self_distance_m: f64::INFINITY,
+            tracking_error_rad: 0.0,
+            pairs: 0,
+            fault: None,
+        };
+        Ok(Self {
+            ik: IkSolver::new(&model, config.ik)?,
+            distances: DistanceQuery::new(&model, max_obstacles, config.distance)?,
+            filter: SafetyFilter::new(&model, config.safety)?,
+            ekf: TargetEkf::new(rig, config.ekf)?,
+            calibrator: OnlineCalibrator::new(rig, config.ee_marker, &model, config.calibrator)?,
+            history: JointHistory::new(n, config.joint_history_len)?,
+            exploration: None,
+            waypoint_index: 0,
+            waypoint_since_s: 0.0,
+            mass: None,
+            obstacles: Vec::with_capacity(max_obstacles),
+            field_pairs: Vec::with_capacity(
+                model.links().len() * (max_obstacles + model.links().len()),
+            ),
+            kinds: Vec::with_capacity(max_obstacles),
+            people: Vec::with_capacity(people_cap),
+            people_previous: Vec::with_capacity(people_cap),
+            people_velocity: vec![Vector3::zeros(); people_cap],
+            people_t_s: f64::NEG_INFINITY,
+            capsule_scratch: [placeholder; MAX_SEGMENTS],
+            q_cmd: vec![0.0; n],
+            qdot_cmd: vec![0.0; n],
+            qdot_prev: vec![0.0; n],
+            qdot_ik: vec![0.0; n],
+            last_t_s: None,
+            stopped: false,
+            mode: Mode::Uncalibrated,
+            diagnostics,
+            kin,
+            rig,
+            model,
+            config,
+        })
+    }
+
+    /// The robot model.
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+
+    /// The configuration (with the distance influence raised as described in [`Self::new`]).
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The online calibrator (state, transitions, estimate).
+    pub fn calibrator(&self) -> &OnlineCalibrator {
+        &self.calibrator
+    }
+
+    /// The target filter.
+    pub fn target_filter(&self) -> &TargetEkf {
+        &self.ekf
+    }
+
+    /// The distance pairs of the last tick.
+    pub fn pairs(&self) -> &[PairDistance] {
+        self.distances.pairs()
+    }
+
+    /// The obstacles of the last tick (table, boxes, human capsules) and their kinds.
+    pub fn obstacles(&self) -> (&[Obstacle], &[ObstacleKind]) {
+        (&self.obstacles, &self.kinds)
+    }
+
+    /// The robot's capsules in the base frame at the last tick's `q_cmd`.
+    pub fn robot_capsules(&self) -> impl Iterator<Item = (usize, &Capsule)> {
+        self.distances.robot_capsules()
+    }
+
+    /// The current mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// `base_T_cam` in use: the fixed one, or the calibrator's estimate.
+    pub fn base_T_cam(&self) -> Option<Isometry3<f64>> {
+        self.config
+            .fixed_base_T_cam
+            .or_else(|| self.calibrator.estimate().map(|e| e.base_T_cam))
+    }
+
+    /// Decelerate every joint to rest at the acceleration limit, within the position limits.
+    fn safe_stop(&mut self, dt: f64) {
+        let a = self.config.safety.joint_acceleration_limit_radps2;
+        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
+        for j in 0..self.q_cmd.len() {
+            let v = self.qdot_prev[j];
+            let v = if v.is_finite() { v } else { 0.0 };
+            let slowed = v.signum() * (v.abs() - a * dt).max(0.0);
+            let room_hi = (hi[j] - self.q_cmd[j]) / dt;
+            let room_lo = (lo[j] - self.q_cmd[j]) / dt;
+            self.qdot_cmd[j] = slowed.clamp(room_lo.min(0.0), room_hi.max(0.0));
+        }
+    }
+
+    /// Advance the command integrator by `qdot_cmd`, clamp into the limits, remember q̇.
+    fn integrate(&mut self, dt: f64) {
+        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
+        for j in 0..self.q_cmd.len() {
+            if !self.qdot_cmd[j].is_finite() {
+                self.qdot_cmd[j] = 0.0;
+            }
+            self.q_cmd[j] = (self.q_cmd[j] + self.qdot_cmd[j] * dt).clamp(lo[j], hi[j]);
+            self.qdot_prev[j] = self.qdot_cmd[j];
+        }
+    }
+
+    fn tick_output(&self) -> Tick<'_> {
+        Tick {
+            q_cmd: &self.q_cmd,
+            qdot_cmd: &self.qdot_cmd,
+            diagnostics: &self.diagnostics,
+        }
+    }
+
+    fn fault(&mut self, fault: Fault, dt: f64) -> Tick<'_> {
+        self.safe_stop(dt);
+        self.integrate(dt);
+        self.diagnostics.fault = Some(fault);
+        self.tick_output()
+    }
+
+    /// One control tick. Never fails and never returns NaN: bad input gives a safe stop with
+    /// the fault in the diagnostics.
+    pub fn step(&mut self, input: &TickInput<'_>) -> Tick<'_> {
+        let dt = self.config.dt_s;
+        self.diagnostics.fault = None;
+        self.diagnostics.calibration_update = None;
+        self.diagnostics.target_update = None;
+        self.diagnostics.t_s = input.t_s;
+        let q_ok = input.q.len() == self.q_cmd.len() && input.q.iter().all(|v| v.is_finite());
+        if self.last_t_s.is_none() {
+            if !q_ok {
+                return self.fault(Fault::BadJointState, dt);
+            }
+            self.q_cmd.copy_from_slice(input.q);
+            self.model.clamp_to_limits(&mut self.q_cmd);
+        }
+        if !q_ok {
+            return self.fault(Fault::BadJointState, dt);
+        }
+        if !input.t_s.is_finite() || self.last_t_s.is_some_and(|t| input.t_s < t) {
+            return self.fault(Fault::BadTime, dt);
+        }
+        self.last_t_s = Some(input.t_s);
+        let _ = self.history.push(input.t_s, input.q);
+        self.diagnostics.tracking_error_rad = input
+            .q
+            .iter()
+            .zip(&self.q_cmd)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+
+        // Sensors.
+        let _ = self.ekf.predict_to(input.t_s);
+        if let Some(frame) = input.camera {
+            self.camera(frame);
+        }
+        if let Some(skeleton) = input.skeleton
+            && self.skeleton(&skeleton).is_err()
+        {
+            self.diagnostics.fault = Some(Fault::BadSkeleton);
+        }
+
+        // Kinematics and distances at the command.
+        self.kin.forward_unchecked(&self.model, &self.q_cmd);
+        let flange = *self.kin.tip_pose();
+        self.diagnostics.flange = flange;
+        self.rebuild_obstacles();
+        if self
+            .distances
+            .compute(self.kin.link_poses(), &self.obstacles)
+            .is_err()
+        {
+            return self.fault(Fault::Distances, dt);
+        }
+        self.field_pairs.clear();
+        let ignored = self.config.table_ignored_links;
+        for p in self.distances.pairs() {
+            let on_table = matches!(p.other, PairOther::Obstacle(i)
+                if self.kinds[i] == ObstacleKind::Table && p.link < ignored);
+            if !on_table && self.field_pairs.len() < self.field_pairs.capacity() {
+                self.field_pairs.push(*p);
+            }
+        }
+        let pairs = &self.field_pairs;
+        let kind_min = |kind: Option<ObstacleKind>| {
+            pairs
+                .iter()
+                .filter(|p| match p.other {
+                    PairOther::Obstacle(i) => Some(self.kinds[i]) == kind,
+                    PairOther::Link(_) => kind.is_none(),
+                })
+                .map(|p| p.distance_m)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let human_d = kind_min(Some(ObstacleKind::Human));
+        self.diagnostics.min_human_distance_m = human_d;
+        self.diagnostics.min_table_distance_m = kind_min(Some(ObstacleKind::Table));
+        self.diagnostics.min_self_distance_m = kind_min(None);
+        self.diagnostics.pairs = pairs.len();
+
+        // Supervisor.
+        let limit = self.config.protective_distance_m;
+        if human_d < limit {
+            self.stopped = true;
+        } else if human_d > limit + self.config.resume_hysteresis_m {
+            self.stopped = false;
+        }
+        let base_T_cam = self.base_T_cam();
+        self.diagnostics.base_T_cam = base_T_cam;
+        let calibration = if self.config.fixed_base_T_cam.is_some() {
+            CalibrationState::Calibrated
+        } else {
+            self.calibrator.state()
+        };
+        self.diagnostics.calibration = calibration;
+        let target = self.ekf.estimate();
+        self.diagnostics.target_cam = target;
+        self.diagnostics.target_base = match (target, base_T_cam) {
+            (Some(t), Some(b))
+                if matches!(t.status, TrackStatus::Tracking | TrackStatus::Coasting) =>
+            {
+                Some(((b * Point3::from(t.p_cam)).coords, b.rotation * t.v_cam))
+            }
+            _ => None,
+        };
+        self.mode = if self.stopped {
+            Mode::Stopped
+        } else {
+            match calibration {
+                CalibrationState::Uncalibrated => Mode::Uncalibrated,
+                CalibrationState::Collecting => Mode::Calibrating,
+                CalibrationState::Recalibrating => Mode::Recalibrating,
+                CalibrationState::Suspect => Mode::Suspect,
+                CalibrationState::Calibrated => {
+                    if self.diagnostics.target_base.is_some() {
+                        Mode::Tracking
+                    } else {
+                        Mode::Holding
+                    }
+                }
+            }
+        };
+        self.diagnostics.mode = self.mode;
+
+        // The mass and its goal.
+        let mut mass = self
+            .mass
+            .unwrap_or_else(|| VirtualMass::at_rest(flange.translation.vector, flange.rotation));
+        let (goal, goal_v, goal_r) = self.mass_goal(&mass, &flange, input.t_s);
+        self.diagnostics.mass_goal = goal;
+        let jac = self.kin.tip_jacobian(&self.model);
+        let wrist = self.config.impedance.wrist_joint;
+        let wrist_column = if wrist < jac.ncols() {
+            Vector3::new(jac[(0, wrist)], jac[(1, wrist)], jac[(2, wrist)])
+        } else {
+            Vector3::zeros()
+        };
+        let shoulder = self
+            .kin
+            .link_poses()
+            .get(self.config.impedance.shoulder_link)
+            .map_or(Vector3::zeros(), |p| p.translation.vector);
+        let robot = RobotState {
+            q: &self.q_cmd,
+            p_flange: flange.translation.vector,
+            p_shoulder: shoulder,
+            wrist_column,
+            pairs: &self.field_pairs,
+            kinds: &self.kinds,
+        };
+        let forces = match mass.step(&self.config.impedance, &goal, &goal_v, &goal_r, &robot, dt) {
+            Ok(f) => f,
+            Err(_) => return self.fault(Fault::Motion, dt),
+        };
+        self.mass = Some(mass);
+        self.diagnostics.mass = mass;
+        self.diagnostics.forces = forces;
+
+        if self.mode == Mode::Stopped {
+            self.safe_stop(dt);
+            self.diagnostics.filter = empty_filter_report();
+            self.integrate(dt);
+            return self.tick_output();
+        }
+
+        // Differential IK towards the mass pose, then the safety filter.
+        let e_p = mass.x - flange.translation.vector;
+        let e_r = so3::rotation_error(&mass.orientation, &flange.rotation);
+        let v = mass.v + e_p * self.config.position_gain_per_s;
+        let w = e_r * self.config.orientation_gain_per_s;
+        let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
+        match self
+            .ik
+            .velocity_step(&self.model, &self.q_cmd, &twist, dt, &mut self.qdot_ik)
+        {
+            Ok(report) => self.diagnostics.ik = report,
+            Err(_) => return self.fault(Fault::Motion, dt),
+        }
+        let velocities = &self.people_velocity;
+        let kinds = &self.kinds;
+        let people_start = self.obstacles.len() - self.people.len();
+        let obstacle_velocity = |p: &PairDistance| match p.other {
+            PairOther::Obstacle(i) if kinds[i] == ObstacleKind::Human && i >= people_start => {
+                velocities[i - people_start]
+            }
+            _ => Vector3::zeros(),
+        };
+        let filter_input = FilterInput {
+            q: &self.q_cmd,
+            qdot_prev: &self.qdot_prev,
+            qdot_desired: &self.qdot_ik,
+            pairs: self.distances.pairs(),
+            obstacles: &self.obstacles,
+            dt,
+        };
+        match self.filter.filter(
+            &self.model,
+            &self.kin,
+            &filter_input,
+            obstacle_velocity,
+            &mut self.qdot_cmd,
+        ) {
+            Ok(report) => self.diagnostics.filter = report,
+            Err(_) => {
+                // The filter already wrote its safe stop into qdot_cmd.
+                self.diagnostics.fault = Some(Fault::SafetyFilter);
+            }
+        }
+        self.integrate(dt);
+        self.tick_output()
+    }
+
+    /// Where the mass goes this tick: (position, velocity, orientation) in base.
+    fn mass_goal(
+        &mut self,
+        mass: &VirtualMass,
+        flange: &Isometry3<f64>,
+        t_s: f64,
+    ) -> (Vector3<f64>, Vector3<f64>, UnitQuaternion<f64>) {
+        let hold = (mass.x, Vector3::zeros(), mass.orientation);
+        match self.mode {
+            Mode::Tracking => {
+                let Some((p, v)) = self.diagnostics.target_base else {
+                    return hold;
+                };
+                let r = match (self.ekf.orientation_estimate(), self.base_T_cam()) {
+                    (Some(o), Some(b)) if o.status != TrackStatus::Lost => {
+                        b.rotation * o.cam_R_target
+                    }
+                    _ => mass.orientation,
+                };
+                self.exploration = None;
+                (p, v, r)
+            }
+            Mode::Uncalibrated | Mode::Calibrating | Mode::Recalibrating => {
+                let restart = match &self.exploration {
+                    None => true,
+                    Some(e) => e.status() == ExplorationStatus::Exhausted,
+                };
+                if restart {
+                    self.exploration = Exploration::new(&self.config.exploration, flange).ok();
+                    self.waypoint_index = 0;
+                    self.waypoint_since_s = t_s;
+                }
+                let conditioning = *self.calibrator.conditioning();
+                let Some(exploration) = self.exploration.as_mut() else {
+                    return hold;
+                };
+                if exploration.current_index() != self.waypoint_index {
+                    self.waypoint_index = exploration.current_index();
+                    self.waypoint_since_s = t_s;
+                } else if t_s - self.waypoint_since_s > self.config.waypoint_timeout_s {
+                    exploration.skip_waypoint();
+                    self.waypoint_since_s = t_s;
+                }
+                match exploration.next(flange, &conditioning) {
+                    Some(w) => (w.translation.vector, Vector3::zeros(), w.rotation),
+                    None => hold,
+                }
+            }
+            Mode::Suspect | Mode::Holding | Mode::Stopped => hold,
+        }
+    }
+
+    /// Feed a camera frame to the calibrator and the target filter.
+    fn camera(&mut self, frame: &CameraFrame) {
+        // End-effector marker → calibration (only corners seen in both images).
+        if self.config.fixed_base_T_cam.is_none() {
+            let mut pixels = [None; 4];
+            for (k, slot) in pixels.iter_mut().enumerate() {
+                if let (Some(left), Some(right)) = (frame.marker_left[k], frame.marker_right[k]) {
+                    *slot = Some(StereoPixels { left, right });
+                }
+            }
+            let count = pixels.iter().filter(|p| p.is_some()).count();
+            if count > 0
+                && let Ok(observation) = MarkerObservation::from_pixels(
+                    &self.rig,
+                    frame.t_capture_s,
+                    &pixels,
+                    self.config.pixel_sigma_px,
+                )
+            {
+                self.diagnostics.calibration_update = self
+                    .calibrator
+                    .observe(&self.model, &self.history, &observation)
+                    .ok();
+            }
+        }
+        // Target marker → EKF (centre pixels) and orientation (triangulated corners).
+        let measurement = TargetMeasurement {
+            t_capture_s: frame.t_capture_s,
+            left: diagonal_centre(&frame.target_left),
+            right: diagonal_centre(&frame.target_right),
+        };
+        if measurement.left.is_some() || measurement.right.is_some() {
+            self.diagnostics.target_update = Some(self.ekf.update(&measurement));
+        }
+        let mut corners = [Vector3::zeros(); 4];
+        let mut all = true;
+        for (k, c) in corners.iter_mut().enumerate() {
+            match (frame.target_left[k], frame.target_right[k]) {
+                (Some(l), Some(r)) => {
+                    match self.rig.triangulate(&l, &r, self.config.pixel_sigma_px) {
+                        Ok(t) => *c = t.p,
+                        Err(_) => all = false,
+                    }
+                }
+                _ => all = false,
+            }
+        }
+        if all {
+            let _ = self.ekf.update_orientation(
+                frame.t_capture_s,
+                &corners,
+                &self.config.target_corners,
+            );
+        }
+    }
+
+    /// Replace the people's capsules with a new skeleton frame (velocities by finite
+    /// difference against the previous frame, per segment).
+    fn skeleton(&mut self, frame: &SkeletonFrame<'_>) -> Result<(), HumanError> {
+        std::mem::swap(&mut self.people, &mut self.people_previous);
+        self.people.clear();
+        let mut result = Ok(());
+        for joints in frame.people.iter().take(self.config.max_people) {
+            match self
+                .config
+                .human
+                .capsules(joints, &mut self.capsule_scratch)
+            {
+                Ok(n) => self.people.extend_from_slice(&self.capsule_scratch[..n]),
+                Err(e) => result = Err(e),
+            }
+        }
+        let dt = frame.t_capture_s - self.people_t_s;
+        let same_layout = self.people.len() == self.people_previous.len();
+        for (k, v) in self.people_velocity.iter_mut().enumerate() {
+            *v = match (self.people.get(k), self.people_previous.get(k)) {
+                (Some(now), Some(before)) if same_layout && dt > 1e-6 && dt.is_finite() => {
+                    ((now.a + now.b) - (before.a + before.b)) * (0.5 / dt)
+                }
+                _ => Vector3::zeros(),
+            };
+        }
+        self.people_t_s = frame.t_capture_s;
+        result
+    }
+
+    fn rebuild_obstacles(&mut self) {
+        self.obstacles.clear();
+        self.kinds.clear();
+        if let Some(h) = self.config.table_height_m {
+            self.obstacles.push(Obstacle {
+                shape: ObstacleShape::HalfSpace {
+                    point: Vector3::new(0.0, 0.0, h),
+                    normal: Unit::new_unchecked(Vector3::z()),
+                },
+                kind: ObstacleKind::Table,
+            });
+        }
+        for (pose, half) in &self.config.static_boxes {
+            self.obstacles.push(Obstacle {
+                shape: ObstacleShape::Cuboid {
+                    base_T_box: *pose,
+                    half_extents: *half,
+                },
+                kind: ObstacleKind::Static,
+            });
+        }
+        for c in &self.people {
+            self.obstacles.push(Obstacle {
+                shape: ObstacleShape::Capsule(*c),
+                kind: ObstacleKind::Human,
+            });
+        }
+        self.kinds.extend(self.obstacles.iter().map(|o| o.kind));
+    }
+}

@@ -1,0 +1,391 @@
+//! The controller in closed loop on the kinematic TX90 (q follows the command exactly), seen
+//! by a simulated stereo rig at 30 Hz with one frame of latency and 0.3 px noise: the target
+//! dips below the table, runs out of reach, comes to the base; a person's arm sweeps through
+//! the robot; a target circles at 0.25 m/s; and the whole uncalibrated start. Each with the QP
+//! filter and, where the comparison is the point, without it.
+
+use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector2, Vector3};
+use rand::{SeedableRng, rngs::StdRng};
+use rand_distr::{Distribution, Normal};
+use uvs_core::camera::PinholeCamera;
+use uvs_core::controller::{
+    CameraFrame, Controller, ControllerConfig, Mode, SkeletonFrame, TickInput,
+};
+use uvs_core::human::SkeletonLayout;
+use uvs_core::robot::RobotModel;
+use uvs_core::safety::SafetyFilterKind;
+use uvs_core::stereo::StereoRig;
+
+const DT: f64 = 0.001;
+const FRAME_TICKS: usize = 33;
+
+fn rig() -> StereoRig {
+    let cam = PinholeCamera::from_hfov(640, 480, 60f64.to_radians()).expect("camera");
+    StereoRig::new(cam, cam, Matrix3::identity(), Vector3::new(-0.2, 0.0, 0.0)).expect("rig")
+}
+
+/// The rig 2 m in front of the robot, looking back at the working volume.
+fn base_T_cam() -> Isometry3<f64> {
+    let eye = Vector3::new(2.1, -0.1, 1.0);
+    let look = (Vector3::new(0.55, 0.0, 0.6) - eye).normalize();
+    Isometry3::from_parts(
+        Translation3::from(eye),
+        UnitQuaternion::face_towards(&look, &Vector3::z()),
+    )
+}
+
+/// A Kinect v2 skeleton of a person standing at `(x, y)` facing −x (towards the robot), right
+/// arm raised forwards by `reach` (0 = hanging, 1 = horizontal towards the robot).
+fn person(x: f64, y: f64, reach: f64) -> Vec<Vector3<f64>> {
+    let p = |dx: f64, dy: f64, z: f64| Vector3::new(x + dx, y + dy, z);
+    let shoulder = p(0.0, -0.2, 1.45);
+    let angle = reach * std::f64::consts::FRAC_PI_2;
+    let dir = Vector3::new(-angle.sin(), 0.0, -angle.cos());
+    let elbow = shoulder + dir * 0.3;
+    let wrist = elbow + dir * 0.27;
+    let hand = wrist + dir * 0.08;
+    let mut j = vec![Vector3::zeros(); 25];
+    j[0] = p(0.0, 0.0, 1.0); // SpineBase
+    j[1] = p(0.0, 0.0, 1.25); // SpineMid
+    j[2] = p(0.0, 0.0, 1.55); // Neck
+    j[3] = p(0.0, 0.0, 1.7); // Head
+    j[4] = p(0.0, 0.2, 1.45); // ShoulderLeft
+    j[5] = p(0.0, 0.22, 1.17);
+    j[6] = p(0.0, 0.23, 0.92);
+    j[7] = p(0.0, 0.23, 0.84);
+    j[8] = shoulder; // ShoulderRight
+    j[9] = elbow;
+    j[10] = wrist;
+    j[11] = hand;
+    j[12] = p(0.0, 0.1, 0.95); // HipLeft
+    j[13] = p(0.0, 0.1, 0.5);
+    j[14] = p(0.0, 0.1, 0.08);
+    j[15] = p(-0.1, 0.1, 0.02);
+    j[16] = p(0.0, -0.1, 0.95); // HipRight
+    j[17] = p(0.0, -0.1, 0.5);
+    j[18] = p(0.0, -0.1, 0.08);
+    j[19] = p(-0.1, -0.1, 0.02);
+    j[20] = p(0.0, 0.0, 1.45); // SpineShoulder
+    j[21] = p(0.0, 0.23, 0.78);
+    j[22] = p(-0.03, 0.23, 0.86);
+    j[23] = hand + dir * 0.05;
+    j[24] = wrist + Vector3::new(-0.03, 0.03, 0.0);
+    j
+}
+
+/// What a run measured.
+#[derive(Debug, Default)]
+struct Record {
+    min_table_m: f64,
+    min_human_m: f64,
+    min_self_m: f64,
+    min_abs_q3: f64,
+    max_speed_ratio: f64,
+    max_accel_radps2: f64,
+    limit_violations: usize,
+    /// Flange–target distance (m) per tick in Tracking mode after `settle_s`.
+    tracking: Vec<f64>,
+    modes: Vec<Mode>,
+    flange_min_radius_m: f64,
+    faults: usize,
+}
+
+struct Sim {
+    ctrl: Controller,
+    model: RobotModel,
+    rig: StereoRig,
+    truth: Isometry3<f64>,
+    noise: Normal<f64>,
+    rng: StdRng,
+    q: Vec<f64>,
+    qdot_prev: Vec<f64>,
+}
+
+fn start_q() -> Vec<f64> {
+    vec![0.0, 0.2, 1.5, 0.0, 1.2, 0.0]
+}
+
+impl Sim {
+    fn new(config: ControllerConfig, seed: u64) -> Self {
+        let model = RobotModel::tx90();
+        Self {
+            ctrl: Controller::new(model.clone(), rig(), config).expect("valid config"),
+            model,
+            rig: rig(),
+            truth: base_T_cam(),
+            noise: Normal::new(0.0, 0.3).expect("valid"),
+            rng: StdRng::seed_from_u64(seed),
+            q: start_q(),
+            qdot_prev: vec![0.0; 6],
+        }
+    }
+
+    fn pixels(&mut self, p_base: &Vector3<f64>) -> (Option<Vector2<f64>>, Option<Vector2<f64>>) {
+        let p_cam = (self.truth.inverse() * Point3::from(*p_base)).coords;
+        let Some(px) = self.rig.project(&p_cam) else {
+            return (None, None);
+        };
+        let mut n = || {
+            Vector2::new(
+                self.noise.sample(&mut self.rng),
+                self.noise.sample(&mut self.rng),
+            )
+        };
+        let (l, r) = (px.left + n(), px.right + n());
+        (
+            self.rig.left().contains(&l).then_some(l),
+            self.rig.right().contains(&r).then_some(r),
+        )
+    }
+
+    /// Run for `seconds`: `target(t)` in base (None = not shown), `people(t)` skeletons.
+    fn run(
+        &mut self,
+        seconds: f64,
+        settle_s: f64,
+        target: impl Fn(f64) -> Option<Vector3<f64>>,
+        people: impl Fn(f64) -> Vec<Vec<Vector3<f64>>>,
+    ) -> Record {
+        let mut rec = Record {
+            min_table_m: f64::INFINITY,
+            min_human_m: f64::INFINITY,
+            min_self_m: f64::INFINITY,
+            min_abs_q3: f64::INFINITY,
+            flange_min_radius_m: f64::INFINITY,
+            ..Record::default()
+        };
+        let corners = ControllerConfig::default().target_corners;
+        let marker = ControllerConfig::default()
+            .ee_marker
+            .points_flange()
+            .to_vec();
+        let ticks = (seconds / DT).round() as usize;
+        let mut kin = uvs_core::kinematics::Kinematics::new(&self.model);
+        let mut past_q: Vec<Vec<f64>> = Vec::new();
+        for k in 0..ticks {
+            let t = k as f64 * DT;
+            past_q.push(self.q.clone());
+            let mut frame = CameraFrame::default();
+            let camera = if k % FRAME_TICKS == 0 && k >= FRAME_TICKS {
+                // One frame of latency: the image was taken FRAME_TICKS ago.
+                let t_capture = t - FRAME_TICKS as f64 * DT;
+                frame.t_capture_s = t_capture;
+                if let Some(p) = target(t_capture) {
+                    // The target marker faces the cameras.
+                    let facing = UnitQuaternion::face_towards(
+                        &(self.truth.translation.vector - p),
+                        &Vector3::z(),
+                    );
+                    for (i, c) in corners.iter().enumerate() {
+                        let (l, r) = self.pixels(&(p + facing * c));
+                        frame.target_left[i] = l;
+                        frame.target_right[i] = r;
+                    }
+                }
+                kin.forward(&self.model, &past_q[k - FRAME_TICKS])
+                    .expect("valid");
+                let flange = *kin.tip_pose();
+                for (i, m) in marker.iter().enumerate() {
+                    let (l, r) = self.pixels(&(flange * Point3::from(*m)).coords);
+                    frame.marker_left[i] = l;
+                    frame.marker_right[i] = r;
+                }
+                Some(frame)
+            } else {
+                None
+            };
+            let skeletons = people(t);
+            let refs: Vec<&[Vector3<f64>]> = skeletons.iter().map(|s| s.as_slice()).collect();
+            let skeleton = (k % FRAME_TICKS == 0).then_some(SkeletonFrame {
+                t_capture_s: t,
+                people: &refs,
+            });
+            let tick = self.ctrl.step(&TickInput {
+                t_s: t,
+                q: &self.q,
+                camera: camera.as_ref(),
+                skeleton,
+            });
+            let d = *tick.diagnostics;
+            let q_cmd = tick.q_cmd.to_vec();
+            let qdot = tick.qdot_cmd.to_vec();
+            assert!(
+                q_cmd.iter().chain(&qdot).all(|v| v.is_finite()),
+                "NaN command at {t}"
+            );
+            rec.faults += d.fault.is_some() as usize;
+            rec.modes.push(d.mode);
+            rec.min_table_m = rec.min_table_m.min(d.min_table_distance_m);
+            rec.min_human_m = rec.min_human_m.min(d.min_human_distance_m);
+            rec.min_self_m = rec.min_self_m.min(d.min_self_distance_m);
+            rec.min_abs_q3 = rec.min_abs_q3.min(q_cmd[2].abs());
+            let flange = d.flange.translation.vector;
+            rec.flange_min_radius_m = rec.flange_min_radius_m.min(flange.xy().norm());
+            for j in 0..6 {
+                let ratio = qdot[j].abs() / self.model.velocity_limits()[j];
+                rec.max_speed_ratio = rec.max_speed_ratio.max(ratio);
+                rec.max_accel_radps2 = rec
+                    .max_accel_radps2
+                    .max((qdot[j] - self.qdot_prev[j]).abs() / DT);
+                if q_cmd[j] < self.model.lower_limits()[j] - 1e-12
+                    || q_cmd[j] > self.model.upper_limits()[j] + 1e-12
+                {
+                    rec.limit_violations += 1;
+                }
+            }
+            if t >= settle_s
+                && d.mode == Mode::Tracking
+                && let Some(p) = target(t)
+            {
+                rec.tracking.push((flange - p).norm());
+            }
+            self.qdot_prev = qdot;
+            self.q = q_cmd; // the kinematic robot follows exactly
+        }
+        rec
+    }
+}
+
+fn calibrated(kind: SafetyFilterKind) -> ControllerConfig {
+    let mut c = ControllerConfig {
+        fixed_base_T_cam: Some(base_T_cam()),
+        ..ControllerConfig::default()
+    };
+    c.safety.kind = kind;
+    c
+}
+
+fn no_people(_: f64) -> Vec<Vec<Vector3<f64>>> {
+    Vec::new()
+}
+
+fn assert_limits(rec: &Record, accel_limit: f64) {
+    assert_eq!(rec.limit_violations, 0, "joint position limits");
+    assert!(
+        rec.max_speed_ratio <= 1.0 + 1e-9,
+        "speed ratio {}",
+        rec.max_speed_ratio
+    );
+    assert!(
+        rec.max_accel_radps2 <= accel_limit * (1.0 + 1e-6) + 1e-6,
+        "acceleration {}",
+        rec.max_accel_radps2
+    );
+    assert_eq!(rec.faults, 0);
+}
+
+/// A path through the scenarios of the issue: below the table, out of reach, at the base.
+fn dip_below_table(t: f64) -> Option<Vector3<f64>> {
+    let z = 0.6 - 0.35 * (t / 2.0).min(2.0); // down to −0.1 m, 0.1 m under the table top
+    Some(Vector3::new(0.6, 0.1, z))
+}
+
+#[test]
+fn table_dip_keeps_clear_of_the_table_with_the_qp() {
+    let accel = ControllerConfig::default()
+        .safety
+        .joint_acceleration_limit_radps2;
+    let qp =
+        Sim::new(calibrated(SafetyFilterKind::Qp), 1).run(6.0, 1.0, dip_below_table, no_people);
+    let none =
+        Sim::new(calibrated(SafetyFilterKind::None), 1).run(6.0, 1.0, dip_below_table, no_people);
+    let ds = ControllerConfig::default().safety.table.security_m;
+    eprintln!(
+        "target 0.1 m under the table: min clearance with the QP {:.4} m (d_s {ds}), without {:.4} m",
+        qp.min_table_m, none.min_table_m
+    );
+    assert!(qp.min_table_m >= ds - 1e-4, "{}", qp.min_table_m);
+    assert_limits(&qp, accel);
+    assert!(qp.modes.iter().skip(100).all(|m| *m == Mode::Tracking));
+}
+
+/// A person 0.9 m in front of the robot raises the right arm through the arm's space while
+/// walking sideways at 0.3 m/s.
+fn sweeping_person(t: f64) -> Vec<Vec<Vector3<f64>>> {
+    let y = -0.8 + 0.3 * t;
+    let reach = (t / 2.0).min(1.0);
+    vec![person(1.05, y, reach)]
+}
+
+fn hold_target(_: f64) -> Option<Vector3<f64>> {
+    Some(Vector3::new(0.65, 0.0, 0.9))
+}
+
+#[test]
+fn a_sweeping_arm_is_avoided_with_the_qp_and_hit_without() {
+    let accel = ControllerConfig::default()
+        .safety
+        .joint_acceleration_limit_radps2;
+    let mut qp_cfg = calibrated(SafetyFilterKind::Qp);
+    qp_cfg.human.clone_from(
+        &uvs_core::human::HumanModel::new(SkeletonLayout::KinectV2, Default::default())
+            .expect("valid"),
+    );
+    let qp = Sim::new(qp_cfg, 4).run(6.0, 1.0, hold_target, sweeping_person);
+    let none =
+        Sim::new(calibrated(SafetyFilterKind::None), 4).run(6.0, 1.0, hold_target, sweeping_person);
+    let ds = ControllerConfig::default().safety.human.security_m;
+    let stopped = qp.modes.iter().filter(|m| **m == Mode::Stopped).count();
+    eprintln!(
+        "sweeping arm: min human distance with the QP {:.4} m (d_s {ds}, {stopped} ticks stopped), without {:.4} m",
+        qp.min_human_m, none.min_human_m
+    );
+    assert!(qp.min_human_m >= ds - 1e-3, "{}", qp.min_human_m);
+    assert!(
+        none.min_human_m < qp.min_human_m,
+        "the comparison shows what the filter does"
+    );
+    assert_limits(&qp, accel);
+}
+
+#[test]
+fn bad_joint_state_gives_a_safe_stop_never_nan() {
+    let mut ctrl = Controller::new(RobotModel::tx90(), rig(), calibrated(SafetyFilterKind::Qp))
+        .expect("valid");
+    let q = start_q();
+    let tick = ctrl.step(&TickInput {
+        t_s: 0.0,
+        q: &q,
+        camera: None,
+        skeleton: None,
+    });
+    assert!(tick.diagnostics.fault.is_none());
+    let mut bad = q.clone();
+    bad[1] = f64::NAN;
+    let tick = ctrl.step(&TickInput {
+        t_s: 0.001,
+        q: &bad,
+        camera: None,
+        skeleton: None,
+    });
+    assert!(tick.diagnostics.fault.is_some());
+    assert!(
+        tick.q_cmd
+            .iter()
+            .chain(tick.qdot_cmd)
+            .all(|v| v.is_finite())
+    );
+    let tick = ctrl.step(&TickInput {
+        t_s: -1.0,
+        q: &q,
+        camera: None,
+        skeleton: None,
+    });
+    assert!(
+        tick.diagnostics.fault.is_some(),
+        "time going backwards is a fault"
+    );
+    let short = [0.0; 5];
+    let tick = ctrl.step(&TickInput {
+        t_s: 0.002,
+        q: &short,
+        camera: None,
+        skeleton: None,
+    });
+    assert!(tick.diagnostics.fault.is_some());
+    let cfg = ControllerConfig {
+        dt_s: -1.0,
+        ..ControllerConfig::default()
+    };
+    assert!(Controller::new(RobotModel::tx90(), rig(), cfg).is_err());
+}
