@@ -103,6 +103,12 @@ pub struct ControllerConfig {
     pub position_gain_per_s: f64,
     /// Gain of the IK step on the flange-to-mass rotation error (1/s). Default 10.
     pub orientation_gain_per_s: f64,
+    /// Largest flange speed the IK step asks for (m/s). Default 1.0: faster than a person
+    /// walks, slow enough for the safety filter's dampers to brake within the acceleration
+    /// limit.
+    pub max_flange_speed_m_s: f64,
+    /// Largest flange angular speed the IK step asks for (rad/s). Default 2.0.
+    pub max_flange_rate_rad_s: f64,
     /// Which pairs the distance query reports (its influence must cover the fields' and the
     /// filter's thresholds; it is raised to them if smaller).
     pub distance: DistanceSettings,
@@ -168,6 +174,8 @@ impl Default for ControllerConfig {
             ik: IkSettings::default(),
             position_gain_per_s: 30.0,
             orientation_gain_per_s: 10.0,
+            max_flange_speed_m_s: 1.0,
+            max_flange_rate_rad_s: 2.0,
             distance: DistanceSettings::default(),
             safety: SafetyFilterConfig::default(),
             table_height_m: Some(0.0),
@@ -199,6 +207,8 @@ impl ControllerConfig {
             ("dt_s", self.dt_s),
             ("position_gain_per_s", self.position_gain_per_s),
             ("orientation_gain_per_s", self.orientation_gain_per_s),
+            ("max_flange_speed_m_s", self.max_flange_speed_m_s),
+            ("max_flange_rate_rad_s", self.max_flange_rate_rad_s),
             ("waypoint_timeout_s", self.waypoint_timeout_s),
             ("pixel_sigma_px", self.pixel_sigma_px),
         ];
@@ -448,6 +458,7 @@ fn empty_filter_report() -> FilterReport {
         iterations: 0,
         solver_status: None,
         polished: false,
+        relaxed_acceleration: false,
     }
 }
 
@@ -818,8 +829,18 @@ impl Controller {
         // Differential IK towards the mass pose, then the safety filter.
         let e_p = mass.x - flange.translation.vector;
         let e_r = so3::rotation_error(&mass.orientation, &flange.rotation);
-        let v = mass.v + e_p * self.config.position_gain_per_s;
-        let w = e_r * self.config.orientation_gain_per_s;
+        let cap = |v: Vector3<f64>, max: f64| {
+            let n = v.norm();
+            if n > max { v * (max / n) } else { v }
+        };
+        let v = cap(
+            mass.v + e_p * self.config.position_gain_per_s,
+            self.config.max_flange_speed_m_s,
+        );
+        let w = cap(
+            e_r * self.config.orientation_gain_per_s,
+            self.config.max_flange_rate_rad_s,
+        );
         let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
         match self
             .ik

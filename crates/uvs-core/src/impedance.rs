@@ -194,10 +194,12 @@ impl Default for ImpedanceConfig {
             attraction_n_per_m: 100.0,
             attraction_damping_ns_per_m: 20.0,
             target_feedforward: true,
+            // The arm's length falls only quadratically with q3 near the stretch (1.5 % shorter
+            // at 0.35 rad), so the field starts early to act over centimetres, not millimetres.
             elbow: Barrier {
-                threshold: 0.35,
-                gain_n: 20.0,
-                alpha: 8.0,
+                threshold: 0.8,
+                gain_n: 10.0,
+                alpha: 4.0,
             },
             elbow_joint: 2,
             wrist: Barrier {
@@ -443,7 +445,7 @@ impl VirtualMass {
                             Vector3::zeros()
                         })
                         * c.attraction_damping_ns_per_m,
-                c.max_force_n,
+                c.max_attraction_n,
             ),
             ..Forces::default()
         };

@@ -66,6 +66,11 @@ use thiserror::Error;
 /// move the pair's distance (the base link, or a link whose motion is tangential to the normal).
 pub const MIN_DAMPER_GRADIENT: f64 = 1e-6;
 
+/// When the dampers cannot be met within the acceleration limit, the filter tries once more
+/// with the limit multiplied by this (braking harder rather than into the obstacle) before it
+/// falls back to the safe stop; the tick reports `relaxed_acceleration`.
+pub const EMERGENCY_ACCELERATION_FACTOR: f64 = 5.0;
+
 /// Largest accepted `max_dampers` (keeps the QP small enough for a 1 kHz tick).
 pub const MAX_DAMPER_ROWS: usize = 256;
 
@@ -397,6 +402,9 @@ pub struct FilterReport {
     /// Whether the solver's point was replaced by the active-set polish (the exact solution of
     /// the QP on the constraints the solver found active, checked against every constraint).
     pub polished: bool,
+    /// Whether the dampers could only be met with the acceleration bound widened by
+    /// [`EMERGENCY_ACCELERATION_FACTOR`] for this tick (rather than stopping into the obstacle).
+    pub relaxed_acceleration: bool,
 }
 
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
@@ -706,11 +714,22 @@ impl SafetyFilter {
         Ok(())
     }
 
-    /// Fill `lo`/`hi`; `false` when some joint's box is empty.
-    fn compute_box(&mut self, model: &RobotModel, input: &FilterInput<'_>) -> bool {
+    /// Fill `lo`/`hi`; `false` when some joint's box is empty. Without `acceleration`, the
+    /// bound `|q̇ − q̇_prev| ≤ a_max·dt` is widened by [`EMERGENCY_ACCELERATION_FACTOR`] (the
+    /// braking envelope of the position limits keeps `a_max`).
+    fn compute_box(
+        &mut self,
+        model: &RobotModel,
+        input: &FilterInput<'_>,
+        acceleration: bool,
+    ) -> bool {
         let a = self.config.joint_acceleration_limit_radps2;
         let dt = input.dt;
-        let dv = a * dt;
+        let dv = if acceleration {
+            a * dt
+        } else {
+            EMERGENCY_ACCELERATION_FACTOR * a * dt
+        };
         let mut ok = true;
         for j in 0..self.dof {
             let (q, v_prev) = (input.q[j], input.qdot_prev[j]);
@@ -869,6 +888,7 @@ impl SafetyFilter {
             iterations: 0,
             solver_status: None,
             polished: false,
+            relaxed_acceleration: false,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
             report.correction_norm = out
@@ -879,7 +899,7 @@ impl SafetyFilter {
                 .sqrt();
             Ok(report)
         };
-        if !self.compute_box(model, input) {
+        if !self.compute_box(model, input, true) {
             self.safe_stop(model, input, out);
             report.status = FilterStatus::SafeStop(SafeStopReason::InconsistentLimits);
             return finish(report, out);
@@ -904,107 +924,123 @@ impl SafetyFilter {
         report.active_dampers = rows;
         report.dropped_dampers = dropped;
         report.uncontrollable_pairs = uncontrollable;
-        let box_ok = in_box(&self.lo, &self.hi);
-        if box_ok && (0..rows).all(|k| self.damper_slack(k, des) >= 0.0) {
-            // The unconstrained minimiser is feasible: it is the QP's solution.
-            out.copy_from_slice(des);
-            report.status = FilterStatus::Passed;
-            return finish(report, out);
-        }
-        if rows == 0 {
-            // Separable QP: its solution is the clamp.
-            clamp(&self.lo, &self.hi, out);
-            report.status = FilterStatus::Filtered;
-            return finish(report, out);
-        }
-
-        // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
-        let n = self.dof;
-        let md = self.config.max_dampers;
-        let per_col = 2 + md;
-        for (ql, d) in self.q_lin.iter_mut().zip(des) {
-            *ql = -d;
-        }
-        for j in 0..n {
-            let col = &mut self.a_values[j * per_col + 2..(j + 1) * per_col];
-            for (k, v) in col.iter_mut().enumerate() {
-                *v = if k < rows {
-                    -self.damper_a[k * n + j]
-                } else {
-                    0.0
-                };
-            }
-            self.b[j] = self.hi[j];
-            self.b[n + j] = -self.lo[j];
-        }
-        for k in 0..md {
-            self.b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
-        }
-        let tol = self.config.constraint_tolerance;
-        let outcome = match self.solver.as_mut() {
-            // Unreachable: kind Qp always has a solver. Stop rather than pass the command.
-            None => Err(SafeStopReason::SolverFailed),
-            Some(solver) => {
-                let updated = solver.update_q(&self.q_lin).is_ok()
-                    && solver.update_A(&self.a_values).is_ok()
-                    && solver.update_b(&self.b).is_ok();
-                if updated {
-                    solver.solve();
-                    let status = solver.solution.status;
-                    report.iterations = solver.solution.iterations;
-                    report.solver_status = Some(status);
-                    match status {
-                        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                            let sol = &solver.solution;
-                            let polished = Polish {
-                                n,
-                                lo: &self.lo,
-                                hi: &self.hi,
-                                damper_a: &self.damper_a,
-                                damper_b: &self.damper_b,
-                                rows,
-                            }
-                            .run(
-                                des,
-                                &sol.s,
-                                &sol.z,
-                                &mut self.polished,
-                            );
-                            report.polished = polished;
-                            let x = if polished { &self.polished } else { &sol.x };
-                            let mut within = x.len() == n && x.iter().all(|v| v.is_finite());
-                            if within {
-                                for (j, o) in out.iter_mut().enumerate() {
-                                    let v = x[j];
-                                    within &= v >= self.lo[j] - tol && v <= self.hi[j] + tol;
-                                    // Interior-point points are feasible only to the solver's
-                                    // tolerance: clamp, so that the limits hold exactly.
-                                    *o = v.clamp(self.lo[j], self.hi[j]);
-                                }
-                            }
-                            if within {
-                                Ok(())
-                            } else {
-                                Err(SafeStopReason::InaccurateSolution)
-                            }
-                        }
-                        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
-                            Err(SafeStopReason::Infeasible)
-                        }
-                        _ => Err(SafeStopReason::SolverFailed),
-                    }
-                } else {
-                    Err(SafeStopReason::SolverFailed)
+        let mut relaxed = false;
+        let outcome =
+            loop {
+                let box_ok = in_box(&self.lo, &self.hi);
+                if box_ok && (0..rows).all(|k| self.damper_slack(k, des) >= 0.0) {
+                    // The unconstrained minimiser is feasible: it is the QP's solution.
+                    out.copy_from_slice(des);
+                    report.status = FilterStatus::Passed;
+                    return finish(report, out);
                 }
-            }
-        };
-        let outcome = outcome.and_then(|()| {
-            if (0..rows).all(|k| self.damper_slack(k, out) >= -tol) {
-                Ok(())
-            } else {
-                Err(SafeStopReason::InaccurateSolution)
-            }
-        });
+                if rows == 0 {
+                    // Separable QP: its solution is the clamp.
+                    clamp(&self.lo, &self.hi, out);
+                    report.status = FilterStatus::Filtered;
+                    return finish(report, out);
+                }
+
+                // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
+                let n = self.dof;
+                let md = self.config.max_dampers;
+                let per_col = 2 + md;
+                for (ql, d) in self.q_lin.iter_mut().zip(des) {
+                    *ql = -d;
+                }
+                for j in 0..n {
+                    let col = &mut self.a_values[j * per_col + 2..(j + 1) * per_col];
+                    for (k, v) in col.iter_mut().enumerate() {
+                        *v = if k < rows {
+                            -self.damper_a[k * n + j]
+                        } else {
+                            0.0
+                        };
+                    }
+                    self.b[j] = self.hi[j];
+                    self.b[n + j] = -self.lo[j];
+                }
+                for k in 0..md {
+                    self.b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
+                }
+                let tol = self.config.constraint_tolerance;
+                let outcome =
+                    match self.solver.as_mut() {
+                        // Unreachable: kind Qp always has a solver. Stop rather than pass the command.
+                        None => Err(SafeStopReason::SolverFailed),
+                        Some(solver) => {
+                            let updated = solver.update_q(&self.q_lin).is_ok()
+                                && solver.update_A(&self.a_values).is_ok()
+                                && solver.update_b(&self.b).is_ok();
+                            if updated {
+                                solver.solve();
+                                let status = solver.solution.status;
+                                report.iterations = solver.solution.iterations;
+                                report.solver_status = Some(status);
+                                match status {
+                                    SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                                        let sol = &solver.solution;
+                                        let polished = Polish {
+                                            n,
+                                            lo: &self.lo,
+                                            hi: &self.hi,
+                                            damper_a: &self.damper_a,
+                                            damper_b: &self.damper_b,
+                                            rows,
+                                        }
+                                        .run(des, &sol.s, &sol.z, &mut self.polished);
+                                        report.polished = polished;
+                                        let x = if polished { &self.polished } else { &sol.x };
+                                        let mut within =
+                                            x.len() == n && x.iter().all(|v| v.is_finite());
+                                        if within {
+                                            for (j, o) in out.iter_mut().enumerate() {
+                                                let v = x[j];
+                                                within &=
+                                                    v >= self.lo[j] - tol && v <= self.hi[j] + tol;
+                                                // Interior-point points are feasible only to the solver's
+                                                // tolerance: clamp, so that the limits hold exactly.
+                                                *o = v.clamp(self.lo[j], self.hi[j]);
+                                            }
+                                        }
+                                        if within {
+                                            Ok(())
+                                        } else {
+                                            Err(SafeStopReason::InaccurateSolution)
+                                        }
+                                    }
+                                    SolverStatus::PrimalInfeasible
+                                    | SolverStatus::AlmostPrimalInfeasible => {
+                                        Err(SafeStopReason::Infeasible)
+                                    }
+                                    _ => Err(SafeStopReason::SolverFailed),
+                                }
+                            } else {
+                                Err(SafeStopReason::SolverFailed)
+                            }
+                        }
+                    };
+                let outcome = outcome.and_then(|()| {
+                    if (0..rows).all(|k| self.damper_slack(k, out) >= -tol) {
+                        Ok(())
+                    } else {
+                        Err(SafeStopReason::InaccurateSolution)
+                    }
+                });
+                match outcome {
+                    // Distances before smoothness: when the dampers cannot be met within the
+                    // acceleration bound (the arm is too fast to brake in one tick), drop that bound
+                    // and solve again before falling back to the safe stop.
+                    Err(SafeStopReason::Infeasible) if !relaxed => {
+                        relaxed = true;
+                        report.relaxed_acceleration = true;
+                        if !self.compute_box(model, input, false) {
+                            break outcome;
+                        }
+                    }
+                    other => break other,
+                }
+            };
         if let Err(reason) = outcome {
             self.safe_stop(model, input, out);
             report.status = FilterStatus::SafeStop(reason);

@@ -82,6 +82,8 @@ struct Record {
     min_abs_q3: f64,
     max_speed_ratio: f64,
     max_accel_radps2: f64,
+    /// Largest acceleration on ticks where the filter widened the bound to brake harder.
+    max_emergency_accel_radps2: f64,
     limit_violations: usize,
     /// Flange–target distance (m) per tick in Tracking mode after `settle_s`.
     tracking: Vec<f64>,
@@ -224,9 +226,12 @@ impl Sim {
             for j in 0..6 {
                 let ratio = qdot[j].abs() / self.model.velocity_limits()[j];
                 rec.max_speed_ratio = rec.max_speed_ratio.max(ratio);
-                rec.max_accel_radps2 = rec
-                    .max_accel_radps2
-                    .max((qdot[j] - self.qdot_prev[j]).abs() / DT);
+                let accel = (qdot[j] - self.qdot_prev[j]).abs() / DT;
+                if d.filter.relaxed_acceleration {
+                    rec.max_emergency_accel_radps2 = rec.max_emergency_accel_radps2.max(accel);
+                } else {
+                    rec.max_accel_radps2 = rec.max_accel_radps2.max(accel);
+                }
                 if q_cmd[j] < self.model.lower_limits()[j] - 1e-12
                     || q_cmd[j] > self.model.upper_limits()[j] + 1e-12
                 {
@@ -270,6 +275,12 @@ fn assert_limits(rec: &Record, accel_limit: f64) {
         rec.max_accel_radps2 <= accel_limit * (1.0 + 1e-6) + 1e-6,
         "acceleration {}",
         rec.max_accel_radps2
+    );
+    let emergency = accel_limit * uvs_core::safety::EMERGENCY_ACCELERATION_FACTOR;
+    assert!(
+        rec.max_emergency_accel_radps2 <= emergency * (1.0 + 1e-6) + 1e-6,
+        "emergency braking {}",
+        rec.max_emergency_accel_radps2
     );
     assert_eq!(rec.faults, 0);
 }
@@ -388,4 +399,45 @@ fn bad_joint_state_gives_a_safe_stop_never_nan() {
         ..ControllerConfig::default()
     };
     assert!(Controller::new(RobotModel::tx90(), rig(), cfg).is_err());
+}
+
+#[test]
+fn circle_tracking_error_with_and_without_feedforward() {
+    let with = Sim::new(calibrated(SafetyFilterKind::Qp), 5).run(12.0, 4.0, circle, no_people);
+    let mut cfg = calibrated(SafetyFilterKind::Qp);
+    cfg.impedance.target_feedforward = false;
+    let without = Sim::new(cfg, 5).run(12.0, 4.0, circle, no_people);
+    let (a, b) = (rms(&with.tracking), rms(&without.tracking));
+    let lag = 0.25
+        * ControllerConfig::default()
+            .impedance
+            .attraction_damping_ns_per_m
+        / ControllerConfig::default().impedance.attraction_n_per_m;
+    eprintln!(
+        "circle at 0.25 m/s: steady-state RMS error {:.1} mm with feed-forward, {:.1} mm without \
+         (analytic lag of the paper's damping {:.1} mm)",
+        a * 1e3,
+        b * 1e3,
+        lag * 1e3
+    );
+    assert!(with.tracking.len() > 7000 && without.tracking.len() > 7000);
+    assert!(a < 0.5 * b, "{a} vs {b}");
+    assert!(
+        b > 0.7 * lag,
+        "without feed-forward the mass lags: {b} vs {lag}"
+    );
+}
+
+fn circle(t: f64) -> Option<Vector3<f64>> {
+    let (r, v) = (0.15, 0.25);
+    let w = v / r;
+    Some(Vector3::new(
+        0.65,
+        r * (w * t).cos(),
+        0.8 + r * (w * t).sin(),
+    ))
+}
+
+fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
 }
