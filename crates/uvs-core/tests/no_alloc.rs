@@ -1,14 +1,19 @@
 //! The hot paths allocate nothing: FK, Jacobians, IK (pose solve and differential step),
-//! triangulation, registration and the target EKF run under a counting global allocator that must see zero
+//! triangulation, registration, the target EKF and the online calibrator run under a counting global allocator that must see zero
 //! allocations once the workspaces exist.
 //!
 //! One test in its own binary, so no other test thread allocates while it counts.
 
 #![allow(unsafe_code)]
 
-use nalgebra::{Matrix2, Matrix3, Matrix6xX, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{
+    Isometry3, Matrix2, Matrix3, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector3, Vector6,
+};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use uvs_core::calibration::{
+    CalibrationState, CalibratorConfig, MarkerModel, MarkerObservation, OnlineCalibrator,
+};
 use uvs_core::camera::PinholeCamera;
 use uvs_core::ekf::{TargetEkf, TargetEkfConfig, TargetMeasurement};
 use uvs_core::ik::{IkSettings, IkSolver};
@@ -147,6 +152,56 @@ fn hot_paths_do_not_allocate() {
     });
     assert_eq!(n, 0, "the EKF allocated {n} times");
     assert!(ekf.estimate().is_some());
+
+    // The online calibrator: collecting, re-estimating (SVD + maximum likelihood), watching.
+    let marker = MarkerModel::aruco_square(0.06, &Isometry3::translation(0.0, 0.0, 0.03))
+        .expect("valid marker");
+    let mut calibrator =
+        OnlineCalibrator::new(rig, marker, &model, CalibratorConfig::default()).expect("valid");
+    let base_T_cam = Isometry3::from_parts(
+        Translation3::new(2.0, 0.0, 0.9),
+        UnitQuaternion::face_towards(&Vector3::new(-1.0, 0.0, -0.2), &Vector3::z()),
+    );
+    // Flange poses spread over a 0.3 m cube with tilts, and the marker's noise-free pixels.
+    let frames: Vec<(Isometry3<f64>, MarkerObservation)> = (0..400)
+        .map(|i| {
+            let f = |k: usize, m: usize| ((i * k) % m) as f64 / (m - 1) as f64 - 0.5;
+            let flange = Isometry3::from_parts(
+                Translation3::new(0.6 + 0.3 * f(7, 11), 0.3 * f(5, 13), 0.7 + 0.3 * f(3, 17)),
+                UnitQuaternion::from_euler_angles(
+                    std::f64::consts::PI + 0.4 * f(11, 7),
+                    0.4 * f(13, 5),
+                    0.6 * f(2, 9),
+                ),
+            );
+            let pixels: Vec<_> = marker
+                .points_flange()
+                .iter()
+                .map(|c| rig.project(&(base_T_cam.inverse() * (flange * Point3::from(*c))).coords))
+                .collect();
+            let obs = MarkerObservation::from_pixels(&rig, i as f64 / 30.0, &pixels, 0.3)
+                .expect("valid observation");
+            (flange, obs)
+        })
+        .collect();
+    let mut states = Vec::with_capacity(frames.len());
+    let n = allocations_in(|| {
+        for (flange, obs) in &frames {
+            let update = calibrator.observe_pose(flange, obs).expect("valid frame");
+            states.push(update.state);
+        }
+    });
+    assert!(
+        states.contains(&CalibrationState::Calibrated),
+        "never calibrated: {:?}",
+        states.last()
+    );
+    assert_eq!(
+        n,
+        0,
+        "the calibrator allocated {n} times over {} frames",
+        frames.len()
+    );
 
     // The counter works: a Vec allocates.
     let n = allocations_in(|| {
