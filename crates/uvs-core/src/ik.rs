@@ -142,6 +142,12 @@ impl IkSettings {
         Ok(())
     }
 
+    /// The row scaling `S = diag(√w_p·I₃, √w_r·I₃)` of the task error and the Jacobian.
+    pub fn row_scale(&self) -> Vector6<f64> {
+        let (p, r) = (self.position_weight.sqrt(), self.rotation_weight.sqrt());
+        Vector6::new(p, p, p, r, r, r)
+    }
+
     /// The damping λ for a smallest singular value σ_min (see the module docs).
     pub fn damping(&self, sigma_min: f64) -> f64 {
         if sigma_min >= self.singular_threshold {
@@ -295,14 +301,7 @@ impl IkSolver {
             return Err(IkError::NonFiniteTarget);
         }
         let s = self.settings;
-        let w = Vector6::new(
-            s.position_weight.sqrt(),
-            s.position_weight.sqrt(),
-            s.position_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-        );
+        let w = s.row_scale();
 
         self.q.copy_from_slice(q_seed);
         model.clamp_to_limits(&mut self.q);
@@ -436,14 +435,7 @@ impl IkSolver {
             return Err(IkError::BadTimeStep(dt));
         }
         let s = self.settings;
-        let w = Vector6::new(
-            s.position_weight.sqrt(),
-            s.position_weight.sqrt(),
-            s.position_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-            s.rotation_weight.sqrt(),
-        );
+        let w = s.row_scale();
         self.kin.forward_unchecked(model, q);
         let jac = self.kin.tip_jacobian(model);
         for (mut dst, src) in self.jw.column_iter_mut().zip(jac.column_iter()) {
