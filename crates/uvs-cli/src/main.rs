@@ -1,9 +1,10 @@
 //! `uvs-cli`: the command line of uvs.
 //!
-//! `uvs-cli demo` runs the math core end to end on a synthetic cell: the TX90 moves its flange
+//! `uvs-cli demo` runs the core end to end on a synthetic cell: the TX90 moves its flange
 //! marker through a set of positions, a stereo rig whose pose nobody told it observes the marker,
-//! and the camera-to-base transform is recovered by triangulation and SVD registration; then the
-//! arm follows a target moving on a circle, seen by the same rig, through IK. (The full
+//! and the camera-to-base transform is recovered by triangulation and SVD registration, then
+//! refined by maximum likelihood in pixels; then the arm follows a target moving on a circle,
+//! seen by the same rig and filtered by the target EKF, through IK. (The full
 //! simulator with dynamics, people and rig moves replaces it as `simulate` in a later issue.)
 
 use anyhow::{Context, Result, bail};
@@ -11,7 +12,9 @@ use clap::{Parser, Subcommand};
 use nalgebra::{Isometry3, Matrix3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::process::ExitCode;
 use std::time::Instant;
+use uvs_core::calibration::{Method, SolverConfig, calibrate_extrinsics};
 use uvs_core::camera::PinholeCamera;
+use uvs_core::ekf::{TargetEkf, TargetEkfConfig, TargetMeasurement};
 use uvs_core::ik::{IkSettings, IkSolver, IkStatus};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::registration::rigid_transform;
@@ -113,6 +116,7 @@ fn demo(args: &DemoArgs) -> Result<()> {
     let centre = Vector3::new(0.65, 0.0, 0.75);
     let mut q = vec![0.0, 0.3, 1.6, 0.0, 1.2, 0.0];
     let (mut p_cam, mut p_base) = (Vec::new(), Vec::new());
+    let (mut x_left, mut x_right) = (Vec::new(), Vec::new());
     let side = (args.pairs as f64).cbrt().ceil() as usize;
     let mut q_next = q.clone();
     'grid: for i in 0..side {
@@ -143,32 +147,55 @@ fn demo(args: &DemoArgs) -> Result<()> {
                     let tri = rig.triangulate(&obs.left, &obs.right, sigma)?;
                     p_cam.push(tri.p);
                     p_base.push(marker_base);
+                    x_left.push(obs.left);
+                    x_right.push(obs.right);
                 }
             }
         }
     }
     let fit = rigid_transform(&p_cam, &p_base).context("registration of the calibration pairs")?;
-    let base_T_cam = fit.b_T_a;
-    let rot_err_deg = base_T_cam
-        .rotation
-        .angle_to(&base_T_cam_true.rotation)
-        .to_degrees();
-    let trans_err_mm =
-        (base_T_cam.translation.vector - base_T_cam_true.translation.vector).norm() * 1e3;
-    // Workspace error: RMS mapping error over a grid of points filling the working volume.
-    let mut sq = 0.0;
-    let mut count = 0;
-    for x in [0.3, 0.5, 0.7, 0.9] {
-        for y in [-0.4, -0.2, 0.0, 0.2, 0.4] {
-            for z in [0.3, 0.6, 0.9, 1.2] {
-                let p = Point3::new(x, y, z);
-                let via_estimate = base_T_cam * (base_T_cam_true.inverse() * p);
-                sq += (via_estimate - p).norm_squared();
-                count += 1;
+    let solver = SolverConfig {
+        pixel_sigma_px: sigma,
+        ..SolverConfig::default()
+    };
+    let ml = calibrate_extrinsics(
+        &rig,
+        &p_base,
+        &x_left,
+        &x_right,
+        Method::MaximumLikelihood,
+        &solver,
+    )?;
+    let ml_estimate = ml
+        .estimate
+        .context("maximum-likelihood calibration found no estimate")?;
+    // Errors of an estimate: rotation (deg), translation (mm) and the RMS mapping error over a
+    // grid of points filling the working volume (mm).
+    let errors = |estimate: &Isometry3<f64>| {
+        let mut sq = 0.0;
+        let mut count = 0;
+        for x in [0.3, 0.5, 0.7, 0.9] {
+            for y in [-0.4, -0.2, 0.0, 0.2, 0.4] {
+                for z in [0.3, 0.6, 0.9, 1.2] {
+                    let p = Point3::new(x, y, z);
+                    let via_estimate = estimate * (base_T_cam_true.inverse() * p);
+                    sq += (via_estimate - p).norm_squared();
+                    count += 1;
+                }
             }
         }
-    }
-    let workspace_mm = (sq / count as f64).sqrt() * 1e3;
+        (
+            estimate
+                .rotation
+                .angle_to(&base_T_cam_true.rotation)
+                .to_degrees(),
+            (estimate.translation.vector - base_T_cam_true.translation.vector).norm() * 1e3,
+            (sq / count as f64).sqrt() * 1e3,
+        )
+    };
+    let svd_errors = errors(&fit.b_T_a);
+    let ml_errors = errors(&ml_estimate.base_T_cam);
+    let base_T_cam = ml_estimate.base_T_cam;
 
     // Phase 2: track a target on a 0.15 m circle at 0.25 m/s, seen at 30 Hz.
     let (radius, speed, frame_dt) = (0.15, 0.25, 1.0 / 30.0);
@@ -176,17 +203,36 @@ fn demo(args: &DemoArgs) -> Result<()> {
     let circle_centre = Vector3::new(0.7, 0.0, 0.7);
     let frames = (args.duration / frame_dt).round() as usize;
     let (mut errors_mm, mut solve_us, mut iterations) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut raw_mm, mut filtered_mm) = (Vec::new(), Vec::new());
+    let mut ekf = TargetEkf::new(
+        rig,
+        TargetEkfConfig {
+            pixel_sigma_px: sigma,
+            ..TargetEkfConfig::default()
+        },
+    )?;
     let mut lost = 0;
     for n in 0..frames {
         let t = n as f64 * frame_dt;
         let target_true =
             circle_centre + radius * Vector3::new(0.0, (omega * t).cos(), (omega * t).sin());
+        ekf.predict_to(t)?;
         let Some(obs) = sensor.observe(&target_true) else {
             lost += 1;
             continue;
         };
         let tri = rig.triangulate(&obs.left, &obs.right, sigma)?;
-        let target_base = (base_T_cam * Point3::from(tri.p)).coords;
+        raw_mm.push(((base_T_cam * Point3::from(tri.p)).coords - target_true).norm() * 1e3);
+        ekf.update(&TargetMeasurement {
+            t_capture_s: t,
+            left: Some(obs.left),
+            right: Some(obs.right),
+        });
+        let Some(estimate) = ekf.estimate() else {
+            continue;
+        };
+        let target_base = (base_T_cam * Point3::from(estimate.p_cam)).coords;
+        filtered_mm.push((target_base - target_true).norm() * 1e3);
         let goal = Isometry3::from_parts(Translation3::from(target_base), flange_down);
         let start = Instant::now();
         let report = ik.solve(&model, &goal, &q, &mut q_next)?;
@@ -204,22 +250,41 @@ fn demo(args: &DemoArgs) -> Result<()> {
         args.noise_px, args.seed
     );
     println!();
-    println!("calibration from the arm's own motion (triangulation + SVD registration, eqs. 1-12)");
+    println!(
+        "calibration from the arm's own motion (eqs. 1-12, then maximum likelihood in pixels)"
+    );
     println!("  pairs used                  {:>10}", p_cam.len());
     println!(
         "  spread of the pairs (m)     {:>10.3} {:.3} {:.3}",
         fit.singular_values_a.x, fit.singular_values_a.y, fit.singular_values_a.z
     );
-    println!("  rotation error (deg)        {rot_err_deg:>10.3}");
-    println!("  translation error (mm)      {trans_err_mm:>10.2}");
-    println!("  workspace RMS error (mm)    {workspace_mm:>10.2}");
+    println!("                                     SVD         ML");
     println!(
-        "  fit RMS residual (mm)       {:>10.2}",
-        fit.rms_residual * 1e3
+        "  rotation error (deg)        {:>10.3} {:>10.3}",
+        svd_errors.0, ml_errors.0
+    );
+    println!(
+        "  translation error (mm)      {:>10.2} {:>10.2}",
+        svd_errors.1, ml_errors.1
+    );
+    println!(
+        "  workspace RMS error (mm)    {:>10.2} {:>10.2}",
+        svd_errors.2, ml_errors.2
+    );
+    println!(
+        "  ML 1-sigma, largest axis (deg / mm)    {:.3} / {:.2}",
+        ml_estimate.rotation_std_deg.max(),
+        ml_estimate.translation_std_mm.max()
     );
     println!();
     println!("tracking a target on a {radius} m circle at {speed} m/s, {frames} camera frames");
     println!("  frames without the target   {lost:>10}");
+    let rms = |v: &[f64]| (v.iter().map(|e| e * e).sum::<f64>() / v.len().max(1) as f64).sqrt();
+    println!(
+        "  target error rms (mm): raw triangulation {:.2}, EKF {:.2}",
+        rms(&raw_mm),
+        rms(&filtered_mm)
+    );
     println!("  flange-target error rms (mm){rms_mm:>10.2}");
     println!(
         "  flange-target error p95 (mm){:>10.2}",
