@@ -12,6 +12,8 @@ use numpy::ndarray::{Array1, Array2, Array3, ArrayViewD};
 use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayLikeDyn};
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
+use uvs_core::calibration::{Method, SolverConfig};
+use uvs_core::camera::{Distortion, PinholeCamera};
 use uvs_core::ik::{IkSettings, IkSolver, IkStatus};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::RobotModel as CoreModel;
@@ -375,9 +377,207 @@ fn rigid_transform<'py>(
     ))
 }
 
+/// A calibrated stereo pair: intrinsics of both cameras and eq. 7's extrinsics (a point X in the
+/// left-camera frame is `R_lr·X + t_lr` in the right camera).
+#[pyclass(module = "uvs._uvs", frozen)]
+pub struct StereoRig {
+    rig: uvs_core::stereo::StereoRig,
+}
+
+fn camera(
+    k: &ArrayIn<'_>,
+    name: &str,
+    size: (u32, u32),
+    distortion: Option<&ArrayIn<'_>>,
+) -> PyResult<PinholeCamera> {
+    let k = shaped(k, name, &[Some(3), Some(3)])?;
+    if k[[0, 1]] != 0.0
+        || k[[1, 0]] != 0.0
+        || k[[2, 0]] != 0.0
+        || k[[2, 1]] != 0.0
+        || k[[2, 2]] != 1.0
+    {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew)"
+        )));
+    }
+    let cam = PinholeCamera::new(k[[0, 0]], k[[1, 1]], k[[0, 2]], k[[1, 2]], size.0, size.1)
+        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    match distortion {
+        None => Ok(cam),
+        Some(d) => {
+            let d = shaped(d, "distortion", &[Some(5)])?;
+            cam.with_distortion(Distortion {
+                k1: d[0],
+                k2: d[1],
+                p1: d[2],
+                p2: d[3],
+                k3: d[4],
+            })
+            .map_err(err)
+        }
+    }
+}
+
+#[pymethods]
+impl StereoRig {
+    /// `K_left`, `K_right`: (3, 3) camera matrices; `R_lr` (3, 3), `t_lr` (3,) in m; `size`:
+    /// (width, height) in px; `distortion`: OpenCV's (k1, k2, p1, p2, k3), the same for both
+    /// cameras, or None.
+    #[new]
+    #[pyo3(signature = (K_left, K_right, R_lr, t_lr, size, distortion=None))]
+    fn new(
+        K_left: ArrayIn<'_>,
+        K_right: ArrayIn<'_>,
+        R_lr: ArrayIn<'_>,
+        t_lr: ArrayIn<'_>,
+        size: (u32, u32),
+        distortion: Option<ArrayIn<'_>>,
+    ) -> PyResult<Self> {
+        let left = camera(&K_left, "K_left", size, distortion.as_ref())?;
+        let right = camera(&K_right, "K_right", size, distortion.as_ref())?;
+        let r = shaped(&R_lr, "R_lr", &[Some(3), Some(3)])?;
+        let t = shaped(&t_lr, "t_lr", &[Some(3)])?;
+        let rig = uvs_core::stereo::StereoRig::new(
+            left,
+            right,
+            Matrix3::from_fn(|i, j| r[[i, j]]),
+            Vector3::new(t[0], t[1], t[2]),
+        )
+        .map_err(err)?;
+        Ok(Self { rig })
+    }
+
+    /// Pixels (raw, distorted) of (N, 3) left-camera points in both images: (x_left, x_right),
+    /// each (N, 2); NaN rows for points behind a camera.
+    #[allow(clippy::type_complexity)]
+    fn project<'py>(
+        &self,
+        py: Python<'py>,
+        p_cam: ArrayIn<'py>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+        let p = shaped(&p_cam, "p_cam", &[None, Some(3)])?;
+        let n = p.shape()[0];
+        let mut l = Array2::from_elem((n, 2), f64::NAN);
+        let mut r = Array2::from_elem((n, 2), f64::NAN);
+        for i in 0..n {
+            if let Some(px) = self
+                .rig
+                .project(&Vector3::new(p[[i, 0]], p[[i, 1]], p[[i, 2]]))
+            {
+                l[[i, 0]] = px.left.x;
+                l[[i, 1]] = px.left.y;
+                r[[i, 0]] = px.right.x;
+                r[[i, 1]] = px.right.y;
+            }
+        }
+        Ok((l.into_pyarray(py), r.into_pyarray(py)))
+    }
+
+    /// Distance between the camera centres (m).
+    #[getter]
+    fn baseline(&self) -> f64 {
+        self.rig.baseline_m()
+    }
+
+    /// Projection matrices of undistorted pixels, (P_left, P_right), each (3, 4).
+    #[allow(clippy::type_complexity)]
+    fn projection_matrices<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>) {
+        let (pl, pr) = self.rig.projection_matrices();
+        (
+            Array2::from_shape_fn((3, 4), |(i, j)| pl[(i, j)]).into_pyarray(py),
+            Array2::from_shape_fn((3, 4), |(i, j)| pr[(i, j)]).into_pyarray(py),
+        )
+    }
+}
+
+/// Batch camera-to-base calibration from recorded data (like OpenCV's hand-eye functions):
+/// `p_base` (N, 3) marker points from FK, `x_left`, `x_right` (N, 2) their raw pixels.
+/// `method="ml"` (SVD, then maximum likelihood in pixels) or `"svd"` (eqs. 9–12 only).
+/// Returns `(base_T_cam (4, 4), report)`, the report a dict with `status`,
+/// `rotation_std_deg` (3,), `translation_std_mm` (3,), `rms_reprojection_px`, `points_used`,
+/// `spread_m` (3,) and `svd_base_T_cam` (4, 4). Raises `ValueError` when no estimate exists
+/// (too few or degenerate points), naming why.
+#[pyfunction]
+#[pyo3(signature = (rig, p_base, x_left, x_right, method="ml", pixel_sigma=0.3))]
+fn calibrate_extrinsics<'py>(
+    py: Python<'py>,
+    rig: &StereoRig,
+    p_base: ArrayIn<'py>,
+    x_left: ArrayIn<'py>,
+    x_right: ArrayIn<'py>,
+    method: &str,
+    pixel_sigma: f64,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, pyo3::types::PyDict>)> {
+    use pyo3::types::PyDictMethods;
+    let method = match method {
+        "ml" => Method::MaximumLikelihood,
+        "svd" => Method::Svd,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "method: expected \"ml\" or \"svd\", got {other:?}"
+            )));
+        }
+    };
+    let p = shaped(&p_base, "p_base", &[None, Some(3)])?;
+    let n = p.shape()[0];
+    let l = shaped(&x_left, "x_left", &[Some(n), Some(2)])?;
+    let r = shaped(&x_right, "x_right", &[Some(n), Some(2)])?;
+    let points: Vec<Vector3<f64>> = (0..n)
+        .map(|i| Vector3::new(p[[i, 0]], p[[i, 1]], p[[i, 2]]))
+        .collect();
+    let left: Vec<Vector2<f64>> = (0..n).map(|i| Vector2::new(l[[i, 0]], l[[i, 1]])).collect();
+    let right: Vec<Vector2<f64>> = (0..n).map(|i| Vector2::new(r[[i, 0]], r[[i, 1]])).collect();
+    let config = SolverConfig {
+        pixel_sigma_px: pixel_sigma,
+        ..SolverConfig::default()
+    };
+    let core_rig = rig.rig;
+    let report = py
+        .detach(|| {
+            uvs_core::calibration::calibrate_extrinsics(
+                &core_rig, &points, &left, &right, method, &config,
+            )
+        })
+        .map_err(err)?;
+    let Some(estimate) = report.estimate else {
+        return Err(PyValueError::new_err(format!(
+            "no estimate: {:?} (spread of the points {:?} m)",
+            report.status, report.conditioning.spread_m
+        )));
+    };
+    let dict = pyo3::types::PyDict::new(py);
+    let v3 = |v: Vector3<f64>| vec![v.x, v.y, v.z];
+    dict.set_item("status", format!("{:?}", report.status).to_lowercase())?;
+    dict.set_item(
+        "rotation_std_deg",
+        Array1::from(v3(estimate.rotation_std_deg)).into_pyarray(py),
+    )?;
+    dict.set_item(
+        "translation_std_mm",
+        Array1::from(v3(estimate.translation_std_mm)).into_pyarray(py),
+    )?;
+    dict.set_item("rms_reprojection_px", estimate.rms_reprojection_px)?;
+    dict.set_item("points_used", estimate.corners_used)?;
+    dict.set_item(
+        "spread_m",
+        Array1::from(v3(report.conditioning.spread_m)).into_pyarray(py),
+    )?;
+    dict.set_item(
+        "svd_base_T_cam",
+        pose_to_array(&estimate.svd_base_T_cam).into_pyarray(py),
+    )?;
+    Ok((pose_to_array(&estimate.base_T_cam).into_pyarray(py), dict))
+}
+
 /// The native module; the `uvs` package re-exports it.
 #[pymodule]
 mod _uvs {
     #[pymodule_export]
-    use super::{IkResult, RobotModel, rigid_transform, triangulate};
+    use super::{
+        IkResult, RobotModel, StereoRig, calibrate_extrinsics, rigid_transform, triangulate,
+    };
 }

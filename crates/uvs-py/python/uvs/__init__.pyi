@@ -61,6 +61,35 @@ class RobotModel:
     ) -> IkResult:
         """Damped-least-squares IK towards the (4, 4) pose ``T`` from the seed ``q0``."""
 
+class StereoRig:
+    """Two calibrated cameras; a left-camera point X is ``R_lr @ X + t_lr`` in the right one."""
+
+    def __init__(
+        self,
+        K_left: ArrayLike,
+        K_right: ArrayLike,
+        R_lr: ArrayLike,
+        t_lr: ArrayLike,
+        size: tuple[int, int],
+        distortion: ArrayLike | None = None,
+    ) -> None: ...
+    @property
+    def baseline(self) -> float: ...
+    def project(self, p_cam: ArrayLike) -> tuple[F64, F64]:
+        """(N, 2) raw pixels in the left and right images; NaN rows behind a camera."""
+    def projection_matrices(self) -> tuple[F64, F64]:
+        """(3, 4) projection matrices of undistorted pixels."""
+
+def calibrate_extrinsics(
+    rig: StereoRig,
+    p_base: ArrayLike,
+    x_left: ArrayLike,
+    x_right: ArrayLike,
+    method: Literal["ml", "svd"] = "ml",
+    pixel_sigma: float = 0.3,
+) -> tuple[F64, dict[str, object]]:
+    """Batch camera-to-base calibration: ``(base_T_cam (4, 4), report)``."""
+
 def triangulate(P_left: ArrayLike, P_right: ArrayLike, x_left: ArrayLike, x_right: ArrayLike) -> F64:
     """(N, 3) points from (3, 4) projection matrices and (N, 2) undistorted pixels."""
 
