@@ -48,7 +48,10 @@ use crate::ik::{IkError, IkSettings, IkSolver, StepReport};
 use crate::impedance::{Forces, ImpedanceConfig, ImpedanceError, RobotState, VirtualMass};
 use crate::kinematics::Kinematics;
 use crate::robot::{Capsule, RobotModel};
-use crate::safety::{FilterInput, FilterReport, SafetyError, SafetyFilter, SafetyFilterConfig};
+use crate::safety::{
+    ColumnMargin, DamperDistances, FilterInput, FilterReport, JointMargin, SafetyError,
+    SafetyFilter, SafetyFilterConfig,
+};
 use crate::so3;
 use crate::stereo::{StereoPixels, StereoRig};
 use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector2, Vector3, Vector6};
@@ -112,7 +115,11 @@ pub struct ControllerConfig {
     /// Which pairs the distance query reports (its influence must cover the fields' and the
     /// filter's thresholds; it is raised to them if smaller).
     pub distance: DistanceSettings,
-    /// The QP safety filter (`kind = None` is the paper's behaviour).
+    /// The QP safety filter (`kind = None` is the paper's behaviour). The default adds, to
+    /// [`SafetyFilterConfig::default`], the elbow margin on the TX90's q3 (`|q3| ≥ 0.2 rad`,
+    /// damper from 0.6 rad at 0.5 rad/s) and the base-column margin on the flange (radius
+    /// `impedance.base_radius_m`, `d_s` 0.02 m, `d_i` 0.15 m): the potential fields act on the
+    /// virtual mass, which the flange may not reach, and these rows hold for the flange itself.
     pub safety: SafetyFilterConfig,
     /// Height of the table top in the base frame (m); `None`: no table.
     pub table_height_m: Option<f64>,
@@ -177,7 +184,22 @@ impl Default for ControllerConfig {
             max_flange_speed_m_s: 1.0,
             max_flange_rate_rad_s: 2.0,
             distance: DistanceSettings::default(),
-            safety: SafetyFilterConfig::default(),
+            safety: SafetyFilterConfig {
+                elbow_margin: Some(JointMargin {
+                    joint: 2,
+                    security_rad: 0.2,
+                    influence_rad: 0.6,
+                    gain_radps: 0.5,
+                }),
+                base_column: Some(ColumnMargin {
+                    radius_m: ImpedanceConfig::default().base_radius_m,
+                    distances: DamperDistances {
+                        security_m: 0.02,
+                        influence_m: 0.15,
+                    },
+                }),
+                ..SafetyFilterConfig::default()
+            },
             table_height_m: Some(0.0),
             table_ignored_links: 2,
             static_boxes: Vec::new(),
@@ -459,6 +481,7 @@ fn empty_filter_report() -> FilterReport {
         solver_status: None,
         polished: false,
         relaxed_acceleration: false,
+        margin_rows: 0,
     }
 }
 

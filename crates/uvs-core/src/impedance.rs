@@ -194,11 +194,16 @@ impl Default for ImpedanceConfig {
             attraction_n_per_m: 100.0,
             attraction_damping_ns_per_m: 20.0,
             target_feedforward: true,
-            // The arm's length falls only quadratically with q3 near the stretch (1.5 % shorter
-            // at 0.35 rad), so the field starts early to act over centimetres, not millimetres.
+            // A soft field: the hard margin |q3| ≥ 0.2 rad is the QP filter's (see
+            // `ControllerConfig::safety`). The field closes a loop q3 → force → mass → IK → q3
+            // whose gain is |F|'(q3)·L/(K_m·a·b·sin q3) (L the shoulder–wrist length, a, b the
+            // arm and forearm): above about 1 it beats against the mass's and the IK's lag and
+            // the acceleration bound (the flange oscillated by up to 0.4 m about a static target
+            // with the former 0.8 rad / 10 N, a loop gain of ≈ 7 at q3 = 0.6). With 0.5 rad /
+            // 2 N the gain is ≈ 1.3 at 0.4 rad, and the field leaves the working postures alone.
             elbow: Barrier {
-                threshold: 0.8,
-                gain_n: 10.0,
+                threshold: 0.5,
+                gain_n: 2.0,
                 alpha: 4.0,
             },
             elbow_joint: 2,

@@ -9,6 +9,8 @@
 //! minimise   ½‖q̇ − q̇_des‖²                                  (q̇_des: the DLS step, rad/s)
 //! subject to lo ≤ q̇ ≤ hi                                     (position, velocity, acceleration)
 //!            ḋ_k ≥ −ξ·(d_k − d_s)/(d_i − d_s)                 (one velocity damper per close pair)
+//!            sign(q_e)·q̇_e ≥ −ξ_q·(|q_e| − q_s)/(q_i − q_s)   (optional: elbow margin)
+//!            ṙ ≥ −ξ·(r − r_s)/(r_i − r_s)                     (optional: tip off the base column)
 //! ```
 //!
 //! with `ḋ_k = n_kᵀ(J_p(p_robot)·q̇ − v_obstacle)` for an obstacle pair and
@@ -17,6 +19,14 @@
 //! damper lets a pair approach at most at `ξ` (m/s) at the influence distance `d_i`, and ever more
 //! slowly towards the security distance `d_s`, which it then cannot cross (Faverjon and
 //! Tournassoud's velocity damper, as used by Kanoun et al.). Inside `d_s` it demands a retreat.
+//!
+//! The same damper form keeps two margins that are not distances between shapes, each in a row
+//! of its own (config [`SafetyFilterConfig::elbow_margin`] and
+//! [`SafetyFilterConfig::base_column`], both off by default here, on in the controller's
+//! defaults): `|q_e|` of one joint (the TX90's elbow singularity is `q3 = 0`; the row is exact and
+//! linear in q̇, `±e_e`, so the singular direction of the Jacobian at the stretch does not
+//! weaken it), and the tip's distance `r` from the base z axis in the xy-plane minus the column
+//! radius, with gradient `u_xyᵀ·J_p(tip)` (`u_xy` the unit radial direction of the tip).
 //!
 //! The box `[lo, hi]` of joint `j` is the intersection of
 //! - the velocity limit `|q̇_j| ≤ v_max,j` (URDF),
@@ -29,9 +39,9 @@
 //!   empties in closed loop.
 //!
 //! Solver: clarabel, built once in [`SafetyFilter::new`] with a fixed number of rows
-//! (`2·dof + max_dampers`) and a fixed dense sparsity pattern (explicit zeros in unused damper
-//! rows, `0·q̇ ≤ 1`), presolve and equilibration off (the setup-time scaling would be stale for the
-//! next tick's data), so that each tick only calls `update_q`, `update_A`, `update_b` and `solve`.
+//! (`2·dof + max_dampers`, plus one per enabled margin) and a fixed dense sparsity pattern
+//! (explicit zeros in unused damper rows, `0·q̇ ≤ 1`), presolve and equilibration off (the
+//! setup-time scaling would be stale for the next tick's data), so that each tick only calls `update_q`, `update_A`, `update_b` and `solve`.
 //! The interior-point point is then polished: the constraints it found active are solved as
 //! equalities, and the result replaces it when its multipliers are ≥ 0 and every constraint
 //! holds, i.e. when it is the QP's exact solution ([`FilterReport::polished`]). Whatever comes
@@ -199,6 +209,35 @@ pub struct DamperDistances {
     pub influence_m: f64,
 }
 
+/// A velocity damper on one joint coordinate's distance from zero: `|q_j|` approaches `security_rad`
+/// at most at `gain_radps` at `influence_rad`, ever more slowly below, and never crosses it
+/// (`sign(q_j)·q̇_j ≥ −ξ_q·(|q_j| − q_s)/(q_i − q_s)`; inside `q_s` it demands a retreat). A joint
+/// that enters the influence margin faster than `ξ_q` is braked at the acceleration limit until
+/// it meets the damper, within the braking envelope of `q_s` (so the row never empties the QP
+/// in closed loop).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointMargin {
+    /// Index of the joint coordinate (2: the TX90's elbow q3).
+    pub joint: usize,
+    /// Security margin `q_s` (rad, ≥ 0): `|q_j|` is kept at or above it.
+    pub security_rad: f64,
+    /// Influence margin `q_i` (rad, > `q_s`): no row above it.
+    pub influence_rad: f64,
+    /// Damper gain `ξ_q` (rad/s, > 0): the largest approach speed at `q_i`.
+    pub gain_radps: f64,
+}
+
+/// A velocity damper that keeps the tip (flange origin) outside a vertical cylinder about the
+/// base z axis: the margin is the tip's distance from the axis in the xy-plane minus
+/// `radius_m`, with the gain [`SafetyFilterConfig::damper_gain_mps`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColumnMargin {
+    /// Radius of the base column (m, ≥ 0).
+    pub radius_m: f64,
+    /// Security and influence distances from the column's surface (m).
+    pub distances: DamperDistances,
+}
+
 /// Settings of the safety filter; defaults in one place ([`SafetyFilterConfig::default`]).
 ///
 /// The default distances are engineering judgements for the TX90 cell, not values from a
@@ -230,6 +269,12 @@ pub struct SafetyFilterConfig {
     pub max_dampers: usize,
     /// Iteration budget of the interior-point solver (≥ 1). Default 50 (it needs 8–15).
     pub max_iterations: u32,
+    /// Keep one joint away from zero (an elbow singularity) with a row of its own. Default
+    /// `None` (the filter knows no robot); the controller's default sets it for the TX90's q3.
+    pub elbow_margin: Option<JointMargin>,
+    /// Keep the tip off the base column with a row of its own. Default `None`; the
+    /// controller's default sets it.
+    pub base_column: Option<ColumnMargin>,
     /// Largest constraint violation accepted from the solver (rad/s for the box, m/s per unit
     /// gradient for a damper, > 0); a worse point triggers the safe stop. Default 1e-6.
     pub constraint_tolerance: f64,
@@ -260,6 +305,8 @@ impl Default for SafetyFilterConfig {
             max_dampers: 16,
             max_iterations: 50,
             constraint_tolerance: 1e-6,
+            elbow_margin: None,
+            base_column: None,
         }
     }
 }
@@ -323,6 +370,53 @@ impl SafetyFilterConfig {
                 value: 0.0,
                 expected: "at least 1",
             });
+        }
+        if let Some(m) = self.elbow_margin {
+            if !(m.security_rad.is_finite() && m.security_rad >= 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key: "elbow_margin.security_rad",
+                    value: m.security_rad,
+                    expected: "a finite margin >= 0 rad",
+                });
+            }
+            if !(m.influence_rad.is_finite() && m.influence_rad > m.security_rad) {
+                return Err(SafetyError::BadSetting {
+                    key: "elbow_margin.influence_rad",
+                    value: m.influence_rad,
+                    expected: "a finite margin greater than the security margin",
+                });
+            }
+            if !(m.gain_radps.is_finite() && m.gain_radps > 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key: "elbow_margin.gain_radps",
+                    value: m.gain_radps,
+                    expected: "a positive finite speed",
+                });
+            }
+        }
+        if let Some(c) = self.base_column {
+            if !(c.radius_m.is_finite() && c.radius_m >= 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key: "base_column.radius_m",
+                    value: c.radius_m,
+                    expected: "a finite radius >= 0 m",
+                });
+            }
+            let d = c.distances;
+            if !(d.security_m.is_finite() && d.security_m >= 0.0) {
+                return Err(SafetyError::BadSetting {
+                    key: "base_column.security_m",
+                    value: d.security_m,
+                    expected: "a finite distance >= 0 m",
+                });
+            }
+            if !(d.influence_m.is_finite() && d.influence_m > d.security_m) {
+                return Err(SafetyError::BadSetting {
+                    key: "base_column.influence_m",
+                    value: d.influence_m,
+                    expected: "a finite distance greater than the security distance",
+                });
+            }
         }
         Ok(())
     }
@@ -405,6 +499,9 @@ pub struct FilterReport {
     /// Whether the dampers could only be met with the acceleration bound widened by
     /// [`EMERGENCY_ACCELERATION_FACTOR`] for this tick (rather than stopping into the obstacle).
     pub relaxed_acceleration: bool,
+    /// Margin rows in this tick's QP (elbow margin, base column: those inside their influence);
+    /// not counted in `active_dampers`.
+    pub margin_rows: usize,
 }
 
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
@@ -448,6 +545,8 @@ pub struct SafetyFilter {
     damper_b: Vec<f64>,
     /// (urgency score, pair index) of the selected pairs, most urgent first.
     selected: Vec<(f64, usize)>,
+    /// Damper slots of the QP: `max_dampers` plus one per enabled margin.
+    slots: usize,
 }
 
 impl std::fmt::Debug for SafetyFilter {
@@ -504,11 +603,23 @@ fn safe_stop_joint(model: &RobotModel, j: usize, q: f64, v_prev: f64, a_max: f64
 
 impl SafetyFilter {
     /// A filter for `model` with `config` (validated). Builds the clarabel problem once (kind
-    /// `Qp`): 6 variables for the TX90 and `2·dof + max_dampers` rows.
+    /// `Qp`): 6 variables for the TX90 and `2·dof + max_dampers` rows, plus one per enabled
+    /// margin.
     pub fn new(model: &RobotModel, config: SafetyFilterConfig) -> Result<Self, SafetyError> {
         config.validate()?;
         let n = model.dof();
-        let md = config.max_dampers;
+        if let Some(m) = config.elbow_margin
+            && m.joint >= n
+        {
+            return Err(SafetyError::BadSetting {
+                key: "elbow_margin.joint",
+                value: m.joint as f64,
+                expected: "the index of one of the model's joint coordinates",
+            });
+        }
+        let margins =
+            usize::from(config.elbow_margin.is_some()) + usize::from(config.base_column.is_some());
+        let md = config.max_dampers + margins;
         let m = 2 * n + md;
         let per_col = 2 + md;
         let mut a_values = vec![0.0; n * per_col];
@@ -566,7 +677,8 @@ impl SafetyFilter {
             polished: vec![0.0; n],
             damper_a: vec![0.0; md * n],
             damper_b: vec![0.0; md],
-            selected: Vec::with_capacity(md),
+            selected: Vec::with_capacity(config.max_dampers),
+            slots: md,
         })
     }
 
@@ -575,7 +687,8 @@ impl SafetyFilter {
         &self.config
     }
 
-    /// Rows of the QP (`2·dof + max_dampers`), fixed at construction.
+    /// Rows of the QP (`2·dof + max_dampers`, plus one per enabled margin), fixed at
+    /// construction.
     pub fn rows(&self) -> usize {
         self.b.len()
     }
@@ -796,14 +909,73 @@ impl SafetyFilter {
         }
     }
 
-    /// Choose the damper pairs (most urgent first) and fill their rows. Returns
-    /// (rows, dropped, uncontrollable).
+    /// Fill the margin rows (elbow, base column) that are inside their influence, from row 0.
+    /// Returns their number.
+    fn build_margins(
+        &mut self,
+        model: &RobotModel,
+        kin: &Kinematics,
+        input: &FilterInput<'_>,
+    ) -> Result<usize, SafetyError> {
+        let n = self.dof;
+        let mut k = 0;
+        if let Some(m) = self.config.elbow_margin {
+            let q = input.q[m.joint];
+            if q.abs() < m.influence_rad {
+                let sign = if q < 0.0 { -1.0 } else { 1.0 };
+                let row = &mut self.damper_a[k * n..(k + 1) * n];
+                row.fill(0.0);
+                row[m.joint] = sign;
+                let damper =
+                    -m.gain_radps * (q.abs() - m.security_rad) / (m.influence_rad - m.security_rad);
+                // Entering the influence margin faster than ξ_q, the damper alone would ask for
+                // more than one tick's deceleration: ease it to what a_max reaches this tick,
+                // but never below the braking envelope of the security margin (as for the
+                // position limits), which a joint that obeyed it last tick can always obey.
+                let a = self.config.joint_acceleration_limit_radps2;
+                let reachable = sign * input.qdot_prev[m.joint] + a * input.dt;
+                let envelope = -braking_speed(q.abs() - m.security_rad, a, input.dt);
+                self.damper_b[k] = damper.min(reachable).max(envelope);
+                k += 1;
+            }
+        }
+        if let Some(c) = self.config.base_column {
+            let p = kin.tip_pose().translation.vector;
+            let radial = Vector3::new(p.x, p.y, 0.0);
+            let r = radial.norm();
+            let d = c.distances;
+            let margin = r - c.radius_m;
+            if margin < d.influence_m {
+                let u = if r > 1e-9 { radial / r } else { Vector3::x() };
+                let tip = kin.link_poses().len() - 1;
+                kin.point_jacobian(model, tip, &Vector3::zeros(), &mut self.jac)?;
+                for (g, col) in self.row.iter_mut().zip(self.jac.column_iter()) {
+                    *g = u.dot(&col.fixed_rows::<3>(0));
+                }
+                let norm = self.row.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if norm >= MIN_DAMPER_GRADIENT {
+                    let bound = -self.config.damper_gain_mps * (margin - d.security_m)
+                        / (d.influence_m - d.security_m);
+                    for (dst, src) in self.damper_a[k * n..(k + 1) * n].iter_mut().zip(&self.row) {
+                        *dst = src / norm;
+                    }
+                    self.damper_b[k] = bound / norm;
+                    k += 1;
+                }
+            }
+        }
+        Ok(k)
+    }
+
+    /// Choose the damper pairs (most urgent first) and fill their rows from row `offset`.
+    /// Returns (rows, dropped, uncontrollable).
     fn build_dampers(
         &mut self,
         model: &RobotModel,
         kin: &Kinematics,
         input: &FilterInput<'_>,
         obstacle_velocity: &impl Fn(&PairDistance) -> Vector3<f64>,
+        offset: usize,
     ) -> Result<(usize, usize, usize), SafetyError> {
         let cap = self.config.max_dampers;
         self.selected.clear();
@@ -850,10 +1022,14 @@ impl SafetyFilter {
                 bound += pair.normal.dot(&v);
             }
             let norm = self.row.iter().map(|v| v * v).sum::<f64>().sqrt();
-            for (dst, src) in self.damper_a[k * n..(k + 1) * n].iter_mut().zip(&self.row) {
+            let slot = offset + k;
+            for (dst, src) in self.damper_a[slot * n..(slot + 1) * n]
+                .iter_mut()
+                .zip(&self.row)
+            {
                 *dst = src / norm;
             }
-            self.damper_b[k] = bound / norm;
+            self.damper_b[slot] = bound / norm;
         }
         Ok((rows, candidates - rows, uncontrollable))
     }
@@ -889,6 +1065,7 @@ impl SafetyFilter {
             solver_status: None,
             polished: false,
             relaxed_acceleration: false,
+            margin_rows: 0,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
             report.correction_norm = out
@@ -919,9 +1096,12 @@ impl SafetyFilter {
             report.status = FilterStatus::Unfiltered;
             return finish(report, out);
         }
-        let (rows, dropped, uncontrollable) =
-            self.build_dampers(model, kin, input, obstacle_velocity)?;
-        report.active_dampers = rows;
+        let margins = self.build_margins(model, kin, input)?;
+        let (pair_rows, dropped, uncontrollable) =
+            self.build_dampers(model, kin, input, obstacle_velocity, margins)?;
+        let rows = margins + pair_rows;
+        report.active_dampers = pair_rows;
+        report.margin_rows = margins;
         report.dropped_dampers = dropped;
         report.uncontrollable_pairs = uncontrollable;
         let mut relaxed = false;
@@ -943,7 +1123,7 @@ impl SafetyFilter {
 
                 // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
                 let n = self.dof;
-                let md = self.config.max_dampers;
+                let md = self.slots;
                 let per_col = 2 + md;
                 for (ql, d) in self.q_lin.iter_mut().zip(des) {
                     *ql = -d;

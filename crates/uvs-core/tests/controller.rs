@@ -441,3 +441,84 @@ fn circle(t: f64) -> Option<Vector3<f64>> {
 fn rms(v: &[f64]) -> f64 {
     (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
 }
+#[test]
+fn target_out_of_reach_keeps_the_elbow_bent() {
+    let accel = ControllerConfig::default()
+        .safety
+        .joint_acceleration_limit_radps2;
+    let rec = Sim::new(calibrated(SafetyFilterKind::Qp), 2).run(6.0, 1.0, out_of_reach, no_people);
+    let threshold = ControllerConfig::default().impedance.elbow.threshold;
+    eprintln!(
+        "target out of reach: min |q3| {:.3} rad (field threshold {threshold} rad)",
+        rec.min_abs_q3
+    );
+    // The field is soft: it balances the attraction inside its threshold, but never lets the
+    // elbow reach the singularity.
+    assert!(rec.min_abs_q3 > 0.1, "{}", rec.min_abs_q3);
+    assert_limits(&rec, accel);
+}
+
+#[test]
+fn target_at_the_base_keeps_the_arm_off_its_own_column() {
+    let cfg = ControllerConfig::default();
+    let accel = cfg.safety.joint_acceleration_limit_radps2;
+    let rec = Sim::new(calibrated(SafetyFilterKind::Qp), 3).run(6.0, 1.0, to_the_base, no_people);
+    eprintln!(
+        "target at the base: flange radius from the base axis >= {:.3} m, min self distance {:.4} m",
+        rec.flange_min_radius_m, rec.min_self_m
+    );
+    assert!(
+        rec.flange_min_radius_m > cfg.impedance.base_radius_m,
+        "{}",
+        rec.flange_min_radius_m
+    );
+    assert!(
+        rec.min_self_m >= cfg.safety.self_collision.security_m - 1e-4,
+        "{}",
+        rec.min_self_m
+    );
+    assert_limits(&rec, accel);
+}
+
+#[test]
+fn uncalibrated_start_calibrates_then_tracks() {
+    let mut sim = Sim::new(ControllerConfig::default(), 6);
+    let rec = sim.run(30.0, 25.0, hold_target, no_people);
+    let first_tracking = rec.modes.iter().position(|m| *m == Mode::Tracking);
+    let estimate = sim.ctrl.calibrator().estimate().copied();
+    let (rot_deg, trans_mm) = estimate.map_or((f64::NAN, f64::NAN), |e| {
+        (
+            e.base_T_cam
+                .rotation
+                .angle_to(&base_T_cam().rotation)
+                .to_degrees(),
+            (e.base_T_cam.translation.vector - base_T_cam().translation.vector).norm() * 1e3,
+        )
+    });
+    eprintln!(
+        "uncalibrated start: tracking from {:?} s, calibration error {rot_deg:.3} deg / {trans_mm:.2} mm, \
+         final tracking RMS {:.1} mm",
+        first_tracking.map(|k| k as f64 * DT),
+        rms(&rec.tracking) * 1e3
+    );
+    assert_eq!(rec.modes[0], Mode::Uncalibrated);
+    assert!(rec.modes.contains(&Mode::Calibrating));
+    assert!(first_tracking.is_some(), "never calibrated");
+    assert!(rot_deg < 0.2 && trans_mm < 5.0);
+    assert!(rms(&rec.tracking) < 0.02, "{}", rms(&rec.tracking));
+    // Before calibration, the arm never chased the target.
+    let before = first_tracking.unwrap_or(0);
+    assert!(rec.modes[..before].iter().all(|m| *m != Mode::Tracking));
+}
+
+fn out_of_reach(t: f64) -> Option<Vector3<f64>> {
+    // Pulled away to 1.7 m from the base, far beyond the ≈1 m reach.
+    let s = (t / 3.0).min(1.0);
+    Some(Vector3::new(0.6 + 1.1 * s, 0.0, 0.7))
+}
+
+fn to_the_base(t: f64) -> Option<Vector3<f64>> {
+    // The target comes to the robot's own base column.
+    let s = (t / 3.0).min(1.0);
+    Some(Vector3::new(0.6 - 0.55 * s, 0.15 - 0.15 * s, 0.7 - 0.2 * s))
+}

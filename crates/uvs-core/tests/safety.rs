@@ -19,8 +19,9 @@ use uvs_core::ik::{IkSettings, IkSolver};
 use uvs_core::kinematics::{Kinematics, transform_point};
 use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::{
-    FilterInput, FilterReport, FilterStatus, SafeStopReason, SafetyError, SafetyFilter,
-    SafetyFilterConfig, SafetyFilterKind, static_obstacles,
+    ColumnMargin, DamperDistances, FilterInput, FilterReport, FilterStatus, JointMargin,
+    SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig, SafetyFilterKind,
+    static_obstacles,
 };
 use uvs_core::so3;
 
@@ -1403,4 +1404,255 @@ fn allocations_per_tick() {
     // The counter works: a Vec allocates.
     let (_, n) = allocations_in(|| std::hint::black_box(Vec::<u64>::with_capacity(16)));
     assert_eq!(n, 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Margin rows: the elbow joint and the base column.
+
+fn elbow_margin() -> JointMargin {
+    JointMargin {
+        joint: 2,
+        security_rad: 0.2,
+        influence_rad: 0.6,
+        gain_radps: 0.5,
+    }
+}
+
+#[test]
+fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        elbow_margin: Some(elbow_margin()),
+        ..wide_box()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    assert_eq!(filter.rows(), 2 * 6 + cfg.max_dampers + 1);
+    for sign in [1.0, -1.0] {
+        let mut q = Q_MID;
+        q[2] = 0.4 * sign;
+        kin.forward(&model, &q).expect("valid");
+        let prev = [0.0; 6];
+        let mut des = [0.1, -0.2, 0.0, 0.3, 0.0, 0.1];
+        des[2] = -2.0 * sign;
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let mut out = [0.0; 6];
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.status, FilterStatus::Filtered);
+        assert_eq!(report.margin_rows, 1);
+        assert_eq!(report.active_dampers, 0);
+        // sign(q3)·q̇3 ≥ −ξ(|q3| − q_s)/(q_i − q_s) = −0.25 binds; the rest is untouched.
+        let bound = -0.5 * (0.4 - 0.2) / (0.6 - 0.2);
+        assert!((out[2] * sign - bound).abs() < 1e-9, "{}", out[2]);
+        for j in [0, 1, 3, 4, 5] {
+            assert!((out[j] - des[j]).abs() < 1e-9, "joint {j}: {}", out[j]);
+        }
+        // Moving away from the singularity passes unchanged.
+        des[2] = 1.0 * sign;
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.status, FilterStatus::Passed);
+        assert_eq!(out, des);
+    }
+    // Beyond the influence margin there is no row.
+    kin.forward(&model, &Q_MID).expect("valid");
+    let des = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0];
+    let input = FilterInput {
+        q: &Q_MID,
+        qdot_prev: &[0.0; 6],
+        qdot_desired: &des,
+        pairs: &[],
+        obstacles: &[],
+        dt: DT,
+    };
+    let mut out = [0.0; 6];
+    let report = run(&mut filter, &model, &kin, &input, &mut out);
+    assert_eq!(report.margin_rows, 0);
+    assert_eq!(report.status, FilterStatus::Passed);
+}
+
+#[test]
+fn closed_loop_the_elbow_never_crosses_its_security_margin() {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        elbow_margin: Some(elbow_margin()),
+        ..SafetyFilterConfig::default()
+    };
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    let mut q = Q_MID.to_vec();
+    q[2] = 0.9;
+    let mut prev = vec![0.0; 6];
+    let mut out = vec![0.0; 6];
+    let mut min_q3 = f64::INFINITY;
+    for _ in 0..4000 {
+        kin.forward(&model, &q).expect("valid");
+        let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert!(
+            matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
+            "{report:?}"
+        );
+        assert_within_limits(&model, &q, &prev, &out, a_max);
+        for j in 0..6 {
+            q[j] += out[j] * DT;
+        }
+        prev.copy_from_slice(&out);
+        min_q3 = min_q3.min(q[2]);
+    }
+    assert!(min_q3 >= 0.2 - 1e-9, "{min_q3}");
+    assert!(min_q3 < 0.21, "it approaches the margin: {min_q3}");
+}
+
+#[test]
+fn the_base_column_row_keeps_the_flange_radial_speed_above_its_bound() {
+    let (model, mut kin) = tx90();
+    let column = ColumnMargin {
+        radius_m: 0.15,
+        distances: DamperDistances {
+            security_m: 0.02,
+            influence_m: 0.15,
+        },
+    };
+    let cfg = SafetyFilterConfig {
+        base_column: Some(column),
+        ..wide_box()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    let mut rng = StdRng::seed_from_u64(11);
+    let radius = |kin: &Kinematics| kin.tip_pose().translation.vector.xy().norm();
+    let mut tested = 0;
+    while tested < 50 {
+        let q = random_q(&model, &mut rng, 0.3);
+        kin.forward(&model, &q).expect("valid");
+        let r = radius(&kin);
+        let margin = r - column.radius_m;
+        if !(0.03..0.14).contains(&margin) {
+            continue;
+        }
+        tested += 1;
+        let des: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let input = FilterInput {
+            q: &q,
+            qdot_prev: &[0.0; 6],
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let mut out = [0.0; 6];
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.margin_rows, 1);
+        // ṙ by central finite differences of the forward kinematics.
+        let h = 1e-6;
+        let at = |s: f64, kin: &mut Kinematics| {
+            let qs: Vec<f64> = q.iter().zip(&out).map(|(q, v)| q + s * v).collect();
+            kin.forward(&model, &qs).expect("valid");
+            radius(kin)
+        };
+        let rdot = (at(h, &mut kin) - at(-h, &mut kin)) / (2.0 * h);
+        let bound = damper_bound(&cfg, 0.02, 0.15, margin);
+        assert!(rdot >= bound - 1e-6, "ṙ {rdot} under {bound}");
+        if report.status == FilterStatus::Filtered {
+            assert!(
+                (rdot - bound).abs() < 1e-5,
+                "the row binds: {rdot} vs {bound}"
+            );
+        }
+    }
+}
+
+#[test]
+fn margin_settings_are_validated() {
+    let model = RobotModel::tx90();
+    let base = SafetyFilterConfig::default();
+    let column = ColumnMargin {
+        radius_m: 0.15,
+        distances: DamperDistances {
+            security_m: 0.02,
+            influence_m: 0.15,
+        },
+    };
+    let cases = [
+        (
+            SafetyFilterConfig {
+                elbow_margin: Some(JointMargin {
+                    influence_rad: 0.1,
+                    ..elbow_margin()
+                }),
+                ..base
+            },
+            "elbow_margin.influence_rad",
+        ),
+        (
+            SafetyFilterConfig {
+                elbow_margin: Some(JointMargin {
+                    gain_radps: 0.0,
+                    ..elbow_margin()
+                }),
+                ..base
+            },
+            "elbow_margin.gain_radps",
+        ),
+        (
+            SafetyFilterConfig {
+                base_column: Some(ColumnMargin {
+                    radius_m: -1.0,
+                    ..column
+                }),
+                ..base
+            },
+            "base_column.radius_m",
+        ),
+        (
+            SafetyFilterConfig {
+                base_column: Some(ColumnMargin {
+                    distances: DamperDistances {
+                        security_m: 0.2,
+                        influence_m: 0.1,
+                    },
+                    ..column
+                }),
+                ..base
+            },
+            "base_column.influence_m",
+        ),
+    ];
+    for (cfg, key) in cases {
+        let err = cfg.validate().expect_err(key);
+        assert!(err.to_string().contains(key), "{err}");
+        assert!(SafetyFilter::new(&model, cfg).is_err());
+    }
+    let cfg = SafetyFilterConfig {
+        elbow_margin: Some(JointMargin {
+            joint: 6,
+            ..elbow_margin()
+        }),
+        ..base
+    };
+    cfg.validate()
+        .expect("the joint index is checked against the model");
+    let err = SafetyFilter::new(&model, cfg).expect_err("no joint 6");
+    assert!(err.to_string().contains("elbow_margin.joint"), "{err}");
 }
