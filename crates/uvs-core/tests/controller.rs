@@ -447,10 +447,17 @@ fn target_out_of_reach_keeps_the_elbow_bent() {
         .safety
         .joint_acceleration_limit_radps2;
     let rec = Sim::new(calibrated(SafetyFilterKind::Qp), 2).run(6.0, 1.0, out_of_reach, no_people);
+    let none =
+        Sim::new(calibrated(SafetyFilterKind::None), 2).run(6.0, 1.0, out_of_reach, no_people);
     let threshold = ControllerConfig::default().impedance.elbow.threshold;
     eprintln!(
-        "target out of reach: min |q3| {:.3} rad (field threshold {threshold} rad)",
-        rec.min_abs_q3
+        "target out of reach: min |q3| {:.3} rad with the QP, {:.4} rad without (field threshold \
+         {threshold} rad)",
+        rec.min_abs_q3, none.min_abs_q3
+    );
+    assert!(
+        none.min_abs_q3 <= rec.min_abs_q3,
+        "the margin row is what holds the elbow"
     );
     // The field is soft: it balances the attraction inside its threshold, but never lets the
     // elbow reach the singularity.
@@ -463,9 +470,12 @@ fn target_at_the_base_keeps_the_arm_off_its_own_column() {
     let cfg = ControllerConfig::default();
     let accel = cfg.safety.joint_acceleration_limit_radps2;
     let rec = Sim::new(calibrated(SafetyFilterKind::Qp), 3).run(6.0, 1.0, to_the_base, no_people);
+    let none =
+        Sim::new(calibrated(SafetyFilterKind::None), 3).run(6.0, 1.0, to_the_base, no_people);
     eprintln!(
-        "target at the base: flange radius from the base axis >= {:.3} m, min self distance {:.4} m",
-        rec.flange_min_radius_m, rec.min_self_m
+        "target at the base: flange radius from the base axis >= {:.3} m, min self distance \
+         {:.4} m with the QP; {:.3} m and {:.4} m without",
+        rec.flange_min_radius_m, rec.min_self_m, none.flange_min_radius_m, none.min_self_m
     );
     assert!(
         rec.flange_min_radius_m > cfg.impedance.base_radius_m,
