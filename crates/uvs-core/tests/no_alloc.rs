@@ -1,25 +1,34 @@
 //! The hot paths allocate nothing: FK, Jacobians, IK (pose solve and differential step),
 //! triangulation, registration, the target EKF and the online calibrator run under a counting global allocator that must see zero
-//! allocations once the workspaces exist.
+//! allocations once the workspaces exist; so does a controller tick (camera frames, skeletons,
+//! online calibration, IK, distances, the virtual mass), except for clarabel's one allocation
+//! per QP solve.
 //!
 //! One test in its own binary, so no other test thread allocates while it counts.
 
 #![allow(unsafe_code)]
 
 use nalgebra::{
-    Isometry3, Matrix2, Matrix3, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector3, Vector6,
+    Isometry3, Matrix2, Matrix3, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector2, Vector3,
+    Vector6,
 };
+use rand::{SeedableRng, rngs::StdRng};
+use rand_distr::{Distribution, Normal};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use uvs_core::calibration::{
     CalibrationState, CalibratorConfig, MarkerModel, MarkerObservation, OnlineCalibrator,
 };
 use uvs_core::camera::PinholeCamera;
+use uvs_core::controller::{
+    CameraFrame, Controller, ControllerConfig, Mode, SkeletonFrame, TickInput,
+};
 use uvs_core::ekf::{TargetEkf, TargetEkfConfig, TargetMeasurement};
 use uvs_core::ik::{IkSettings, IkSolver};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::registration::rigid_transform;
 use uvs_core::robot::RobotModel;
+use uvs_core::safety::SafetyFilterKind;
 use uvs_core::stereo::StereoRig;
 use uvs_core::triangulation::{View, triangulate_linear};
 
@@ -203,10 +212,320 @@ fn hot_paths_do_not_allocate() {
         frames.len()
     );
 
+    controller_ticks();
+
     // The counter works: a Vec allocates.
     let n = allocations_in(|| {
         let v: Vec<u64> = Vec::with_capacity(std::hint::black_box(16));
         std::hint::black_box(v);
     });
     assert_eq!(n, 1);
+}
+
+const DT: f64 = 0.001;
+const FRAME_TICKS: usize = 33;
+
+/// The rig of `tests/controller.rs`.
+fn controller_rig() -> StereoRig {
+    let cam = PinholeCamera::from_hfov(640, 480, 60f64.to_radians()).expect("camera");
+    StereoRig::new(cam, cam, Matrix3::identity(), Vector3::new(-0.2, 0.0, 0.0)).expect("rig")
+}
+
+/// The rig 2 m in front of the robot, looking back at the working volume.
+fn controller_base_T_cam() -> Isometry3<f64> {
+    let eye = Vector3::new(2.1, -0.1, 1.0);
+    let look = (Vector3::new(0.55, 0.0, 0.6) - eye).normalize();
+    Isometry3::from_parts(
+        Translation3::from(eye),
+        UnitQuaternion::face_towards(&look, &Vector3::z()),
+    )
+}
+
+/// A Kinect v2 skeleton (25 joints) of a person standing at `(x, y)` facing −x, right arm
+/// raised forwards by `reach` (0 = hanging, 1 = horizontal towards the robot).
+fn person(x: f64, y: f64, reach: f64) -> Vec<Vector3<f64>> {
+    let p = |dx: f64, dy: f64, z: f64| Vector3::new(x + dx, y + dy, z);
+    let shoulder = p(0.0, -0.2, 1.45);
+    let angle = reach * std::f64::consts::FRAC_PI_2;
+    let dir = Vector3::new(-angle.sin(), 0.0, -angle.cos());
+    let elbow = shoulder + dir * 0.3;
+    let wrist = elbow + dir * 0.27;
+    let hand = wrist + dir * 0.08;
+    let mut j = vec![Vector3::zeros(); 25];
+    j[0] = p(0.0, 0.0, 1.0);
+    j[1] = p(0.0, 0.0, 1.25);
+    j[2] = p(0.0, 0.0, 1.55);
+    j[3] = p(0.0, 0.0, 1.7);
+    j[4] = p(0.0, 0.2, 1.45);
+    j[5] = p(0.0, 0.22, 1.17);
+    j[6] = p(0.0, 0.23, 0.92);
+    j[7] = p(0.0, 0.23, 0.84);
+    j[8] = shoulder;
+    j[9] = elbow;
+    j[10] = wrist;
+    j[11] = hand;
+    j[12] = p(0.0, 0.1, 0.95);
+    j[13] = p(0.0, 0.1, 0.5);
+    j[14] = p(0.0, 0.1, 0.08);
+    j[15] = p(-0.1, 0.1, 0.02);
+    j[16] = p(0.0, -0.1, 0.95);
+    j[17] = p(0.0, -0.1, 0.5);
+    j[18] = p(0.0, -0.1, 0.08);
+    j[19] = p(-0.1, -0.1, 0.02);
+    j[20] = p(0.0, 0.0, 1.45);
+    j[21] = p(0.0, 0.23, 0.78);
+    j[22] = p(-0.03, 0.23, 0.86);
+    j[23] = hand + dir * 0.05;
+    j[24] = wrist + Vector3::new(-0.03, 0.03, 0.0);
+    j
+}
+
+/// Every tick's input of a closed-loop run, recorded so that a second controller can be fed
+/// the same run without building anything while it is counted.
+struct Recording {
+    /// Measured joints per tick (the kinematic robot: last tick's `q_cmd`), plus the final one.
+    q: Vec<Vec<f64>>,
+    camera: Vec<Option<CameraFrame>>,
+    /// The people of each tick's skeleton frame (every `FRAME_TICKS` ticks; empty otherwise).
+    people: Vec<Vec<Vec<Vector3<f64>>>>,
+}
+
+/// Run `config` in closed loop for `ticks` on the kinematic TX90, seen by the rig at
+/// `controller_base_T_cam()` (30 Hz, one frame of latency, 0.3 px noise): the target marker at
+/// `target` and the EE marker, and `people(t)` every `FRAME_TICKS` ticks.
+fn record(
+    config: &ControllerConfig,
+    ticks: usize,
+    target: Vector3<f64>,
+    people: impl Fn(f64) -> Vec<Vec<Vector3<f64>>>,
+) -> Recording {
+    let model = RobotModel::tx90();
+    let rig = controller_rig();
+    let truth = controller_base_T_cam();
+    let mut ctrl = Controller::new(model.clone(), rig, config.clone()).expect("valid config");
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(7);
+    let noise = Normal::new(0.0, 0.3).expect("valid");
+    let mut pixels = |p_base: &Vector3<f64>| {
+        let p_cam = (truth.inverse() * Point3::from(*p_base)).coords;
+        let Some(px) = rig.project(&p_cam) else {
+            return (None, None);
+        };
+        let mut n = || Vector2::new(noise.sample(&mut rng), noise.sample(&mut rng));
+        let (l, r) = (px.left + n(), px.right + n());
+        (
+            rig.left().contains(&l).then_some(l),
+            rig.right().contains(&r).then_some(r),
+        )
+    };
+    let corners = config.target_corners;
+    let marker = config.ee_marker.points_flange().to_vec();
+    let facing = UnitQuaternion::face_towards(&(truth.translation.vector - target), &Vector3::z());
+    let mut rec = Recording {
+        q: vec![vec![0.0, 0.2, 1.5, 0.0, 1.2, 0.0]],
+        camera: Vec::with_capacity(ticks),
+        people: Vec::with_capacity(ticks),
+    };
+    for k in 0..ticks {
+        let t = k as f64 * DT;
+        let camera = (k % FRAME_TICKS == 0 && k >= FRAME_TICKS).then(|| {
+            let mut frame = CameraFrame {
+                t_capture_s: t - FRAME_TICKS as f64 * DT,
+                ..CameraFrame::default()
+            };
+            for (i, c) in corners.iter().enumerate() {
+                (frame.target_left[i], frame.target_right[i]) = pixels(&(target + facing * c));
+            }
+            kin.forward(&model, &rec.q[k - FRAME_TICKS]).expect("valid");
+            let flange = *kin.tip_pose();
+            for (i, m) in marker.iter().enumerate() {
+                (frame.marker_left[i], frame.marker_right[i]) =
+                    pixels(&(flange * Point3::from(*m)).coords);
+            }
+            frame
+        });
+        let skeletons = if k % FRAME_TICKS == 0 {
+            people(t)
+        } else {
+            Vec::new()
+        };
+        let refs: Vec<&[Vector3<f64>]> = skeletons.iter().map(Vec::as_slice).collect();
+        let tick = ctrl.step(&TickInput {
+            t_s: t,
+            q: &rec.q[k],
+            camera: camera.as_ref(),
+            skeleton: (k % FRAME_TICKS == 0).then_some(SkeletonFrame {
+                t_capture_s: t,
+                people: &refs,
+            }),
+        });
+        assert!(tick.diagnostics.fault.is_none(), "fault at {t}");
+        rec.q.push(tick.q_cmd.to_vec());
+        rec.camera.push(camera);
+        rec.people.push(skeletons);
+    }
+    rec
+}
+
+/// What a replay saw, in counters only (nothing allocates while they are kept).
+#[derive(Debug, Default)]
+struct Replay {
+    /// Allocations in the counted ticks.
+    allocations: usize,
+    counted_ticks: usize,
+    /// Counted ticks in which clarabel ran (`filter.iterations > 0`).
+    solver_ticks: usize,
+    /// Counted ticks in which the filter had to relax the acceleration bound (up to two solves).
+    relaxed_ticks: usize,
+    /// Counted ticks with a human pair reported (inside the influence distance).
+    human_pair_ticks: usize,
+    min_human_m: f64,
+    stopped_ticks: usize,
+    /// Counted camera frames with all EE marker corners in both images.
+    marker_frames: usize,
+    calibration_updates: usize,
+    reestimations: usize,
+    calibrated_ticks: usize,
+    /// Ticks whose `q_cmd` differed from the recording (the replay must be the same run).
+    diverged: usize,
+}
+
+/// Feed `rec` to a fresh controller built from `config`: the first `warmup` ticks uncounted,
+/// the rest under the counting allocator.
+fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
+    let mut ctrl =
+        Controller::new(RobotModel::tx90(), controller_rig(), config.clone()).expect("valid");
+    let refs: Vec<Vec<&[Vector3<f64>]>> = rec
+        .people
+        .iter()
+        .map(|p| p.iter().map(Vec::as_slice).collect())
+        .collect();
+    let mut out = Replay {
+        min_human_m: f64::INFINITY,
+        ..Replay::default()
+    };
+    let run = |ctrl: &mut Controller, ticks: std::ops::Range<usize>, out: &mut Replay| {
+        for k in ticks {
+            let t = k as f64 * DT;
+            let camera = rec.camera[k].as_ref();
+            let tick = ctrl.step(&TickInput {
+                t_s: t,
+                q: &rec.q[k],
+                camera,
+                skeleton: (k % FRAME_TICKS == 0).then_some(SkeletonFrame {
+                    t_capture_s: t,
+                    people: &refs[k],
+                }),
+            });
+            out.diverged += usize::from(tick.q_cmd != rec.q[k + 1].as_slice());
+            let d = tick.diagnostics;
+            out.counted_ticks += 1;
+            out.solver_ticks += usize::from(d.filter.iterations > 0);
+            out.relaxed_ticks += usize::from(d.filter.relaxed_acceleration);
+            out.human_pair_ticks += usize::from(d.min_human_distance_m.is_finite());
+            out.min_human_m = out.min_human_m.min(d.min_human_distance_m);
+            out.stopped_ticks += usize::from(d.mode == Mode::Stopped);
+            out.calibration_updates += usize::from(d.calibration_update.is_some());
+            out.reestimations += usize::from(
+                d.calibration_update
+                    .is_some_and(|u| u.reestimation.is_some()),
+            );
+            out.calibrated_ticks += usize::from(d.calibration == CalibrationState::Calibrated);
+            out.marker_frames += usize::from(camera.is_some_and(|f| {
+                f.marker_left
+                    .iter()
+                    .chain(&f.marker_right)
+                    .all(Option::is_some)
+            }));
+        }
+    };
+    let mut warm = Replay::default();
+    run(&mut ctrl, 0..warmup, &mut warm);
+    assert_eq!(
+        warm.diverged, 0,
+        "the replay's warm-up differs from the recording"
+    );
+    let ticks = rec.camera.len();
+    out.allocations = allocations_in(|| run(&mut ctrl, warmup..ticks, &mut out));
+    assert_eq!(out.diverged, 0, "the replay differs from the recording");
+    out
+}
+
+/// A person 1.05 m in front of the robot raises the right arm towards it while walking
+/// sideways at 0.3 m/s (the sweep of `tests/controller.rs`).
+fn sweeping_person(t: f64) -> Vec<Vec<Vector3<f64>>> {
+    vec![person(1.05, -0.8 + 0.3 * t, (t / 2.0).min(1.0))]
+}
+
+/// `Controller::step` allocates nothing per tick in uvs code: with the filter off (fixed and
+/// online calibration) not at all; with the QP at most once per tick in which clarabel ran.
+fn controller_ticks() {
+    let hold = Vector3::new(0.65, 0.0, 0.9);
+    // 4 s of 1 kHz ticks, the last 3 s counted: the warm-up second holds the filter's first
+    // clarabel solve (two allocations; one per solve after that, see `uvs_core::safety`).
+    let ticks = 4000;
+    let warmup = 1000;
+
+    let mut none = ControllerConfig {
+        fixed_base_T_cam: Some(controller_base_T_cam()),
+        ..ControllerConfig::default()
+    };
+    none.safety.kind = SafetyFilterKind::None;
+    let rec = record(&none, ticks, hold, sweeping_person);
+    let r = replay(&none, &rec, warmup);
+    eprintln!("controller, filter off, fixed base_T_cam: {r:?}");
+    assert!(
+        r.human_pair_ticks > 0,
+        "the person never came within the influence distance"
+    );
+    assert_eq!(
+        r.allocations, 0,
+        "a tick without the QP allocated {} times",
+        r.allocations
+    );
+
+    let qp = ControllerConfig {
+        fixed_base_T_cam: Some(controller_base_T_cam()),
+        ..ControllerConfig::default()
+    };
+    let rec = record(&qp, ticks, hold, sweeping_person);
+    let r = replay(&qp, &rec, warmup);
+    // clarabel allocates once per solve; a tick that relaxes the acceleration bound solves twice.
+    let solves = r.solver_ticks + r.relaxed_ticks;
+    eprintln!(
+        "controller, QP filter: {} allocations in {} ticks; clarabel ran in {} ticks \
+         ({} of them solved twice, relaxing the acceleration bound) ({r:?})",
+        r.allocations, r.counted_ticks, r.solver_ticks, r.relaxed_ticks
+    );
+    assert!(
+        r.human_pair_ticks > 0,
+        "the person never came within the influence distance"
+    );
+    assert!(r.solver_ticks > 0, "the QP never ran");
+    assert!(
+        r.allocations <= solves,
+        "{} allocations, clarabel ran in {} ticks, {} of them twice",
+        r.allocations,
+        r.solver_ticks,
+        r.relaxed_ticks
+    );
+
+    // From the uncalibrated start through collecting, re-estimation (SVD + maximum likelihood)
+    // and watching, every tick counted (30 s: the calibration takes about 13 s here).
+    let mut online = ControllerConfig::default();
+    online.safety.kind = SafetyFilterKind::None;
+    let rec = record(&online, 30_000, hold, sweeping_person);
+    let r = replay(&online, &rec, 0);
+    eprintln!("controller, filter off, online calibration: {r:?}");
+    assert!(r.marker_frames > 0, "the EE marker was never seen");
+    assert!(r.calibration_updates > 0, "the calibrator never ran");
+    assert!(
+        r.reestimations > 0 && r.calibrated_ticks > 0,
+        "never re-estimated and calibrated"
+    );
+    assert_eq!(
+        r.allocations, 0,
+        "a tick with online calibration allocated {} times",
+        r.allocations
+    );
 }
