@@ -573,11 +573,151 @@ fn calibrate_extrinsics<'py>(
     Ok((pose_to_array(&estimate.base_T_cam).into_pyarray(py), dict))
 }
 
+/// snake_case name of a Debug-printed enum variant (`NeedsStereo` → `needs_stereo`).
+fn snake(debug: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in debug.chars().enumerate() {
+        if c.is_ascii_uppercase() {
+            if i > 0 {
+                out.push('_');
+            }
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The target filter (EKF) in the left-camera frame: predict to a time, update with the
+/// stereo pixels of the target's centre at their capture time.
+#[pyclass(module = "uvs._uvs")]
+pub struct TargetEkf {
+    ekf: uvs_core::ekf::TargetEkf,
+}
+
+#[pymethods]
+impl TargetEkf {
+    /// `rig`: the stereo rig; keywords override the defaults of the Rust `TargetEkfConfig`
+    /// (`pixel_sigma` px, `acceleration_psd` m²/s³, `gate_probability`, `lost_after` s,
+    /// `constant_acceleration` to use the (p, v, a) model).
+    #[new]
+    #[pyo3(signature = (rig, *, pixel_sigma=None, acceleration_psd=None, gate_probability=None, lost_after=None, constant_acceleration=false))]
+    fn new(
+        rig: &StereoRig,
+        pixel_sigma: Option<f64>,
+        acceleration_psd: Option<f64>,
+        gate_probability: Option<f64>,
+        lost_after: Option<f64>,
+        constant_acceleration: bool,
+    ) -> PyResult<Self> {
+        let d = uvs_core::ekf::TargetEkfConfig::default();
+        let config = uvs_core::ekf::TargetEkfConfig {
+            pixel_sigma_px: pixel_sigma.unwrap_or(d.pixel_sigma_px),
+            acceleration_psd_m2_s3: acceleration_psd.unwrap_or(d.acceleration_psd_m2_s3),
+            gate_probability: gate_probability.unwrap_or(d.gate_probability),
+            lost_after_s: lost_after.unwrap_or(d.lost_after_s),
+            motion_model: if constant_acceleration {
+                uvs_core::ekf::MotionModel::ConstantAcceleration
+            } else {
+                uvs_core::ekf::MotionModel::ConstantVelocity
+            },
+            ..d
+        };
+        let ekf = uvs_core::ekf::TargetEkf::new(rig.rig, config).map_err(err)?;
+        Ok(Self { ekf })
+    }
+
+    /// Advance the filter's clock to `t` (s); returns the track status.
+    fn predict_to(&mut self, t: f64) -> PyResult<String> {
+        let status = self.ekf.predict_to(t).map_err(err)?;
+        Ok(snake(&format!("{status:?}")))
+    }
+
+    /// Update with the pixels (raw, (2,) each; None = not seen) captured at `t_capture` (s);
+    /// returns the outcome: "initialised", "accepted", "gated", "non_finite", "too_old", …
+    #[pyo3(signature = (t_capture, left=None, right=None))]
+    fn update(
+        &mut self,
+        t_capture: f64,
+        left: Option<ArrayIn<'_>>,
+        right: Option<ArrayIn<'_>>,
+    ) -> PyResult<String> {
+        let pixel = |a: Option<ArrayIn<'_>>, name: &str| -> PyResult<Option<Vector2<f64>>> {
+            match a {
+                None => Ok(None),
+                Some(a) => {
+                    // Non-finite pixels are the filter's to reject and count, not an error.
+                    let v = a.as_array();
+                    if v.shape() != [2] {
+                        return Err(PyValueError::new_err(format!(
+                            "{name}: expected shape (2), got {:?}",
+                            v.shape()
+                        )));
+                    }
+                    Ok(Some(Vector2::new(v[[0]], v[[1]])))
+                }
+            }
+        };
+        let measurement = uvs_core::ekf::TargetMeasurement {
+            t_capture_s: t_capture,
+            left: pixel(left, "left")?,
+            right: pixel(right, "right")?,
+        };
+        Ok(snake(&format!(
+            "{:?}",
+            self.ekf.update(&measurement).status
+        )))
+    }
+
+    /// The estimate at the filter's clock as a dict (`t`, `p_cam` (3,), `v_cam` (3,),
+    /// `cov_p_cam` (3, 3), `status`, `since_update`), or None before the first update.
+    fn estimate<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+        use pyo3::types::PyDictMethods;
+        let Some(e) = self.ekf.estimate() else {
+            return Ok(None);
+        };
+        let dict = pyo3::types::PyDict::new(py);
+        let v3 = |v: Vector3<f64>| Array1::from(vec![v.x, v.y, v.z]);
+        dict.set_item("t", e.t_s)?;
+        dict.set_item("p_cam", v3(e.p_cam).into_pyarray(py))?;
+        dict.set_item("v_cam", v3(e.v_cam).into_pyarray(py))?;
+        dict.set_item(
+            "cov_p_cam",
+            Array2::from_shape_fn((3, 3), |(i, j)| e.cov_p_cam[(i, j)]).into_pyarray(py),
+        )?;
+        dict.set_item("status", snake(&format!("{:?}", e.status)))?;
+        dict.set_item("since_update", e.since_update_s)?;
+        Ok(Some(dict))
+    }
+
+    /// Counts of every update outcome so far, as a dict.
+    fn counters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        use pyo3::types::PyDictMethods;
+        let c = self.ekf.counters();
+        let dict = pyo3::types::PyDict::new(py);
+        for (k, v) in [
+            ("initialised", c.initialised),
+            ("accepted", c.accepted),
+            ("gated", c.gated),
+            ("non_finite", c.non_finite),
+            ("no_view", c.no_view),
+            ("out_of_order", c.out_of_order),
+            ("too_old", c.too_old),
+            ("in_future", c.in_future),
+        ] {
+            dict.set_item(k, v)?;
+        }
+        Ok(dict)
+    }
+}
+
 /// The native module; the `uvs` package re-exports it.
 #[pymodule]
 mod _uvs {
     #[pymodule_export]
     use super::{
-        IkResult, RobotModel, StereoRig, calibrate_extrinsics, rigid_transform, triangulate,
+        IkResult, RobotModel, StereoRig, TargetEkf, calibrate_extrinsics, rigid_transform,
+        triangulate,
     };
 }

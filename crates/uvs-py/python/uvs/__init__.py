@@ -5,12 +5,21 @@ Arrays in and out are float64 numpy arrays; shapes are checked and a wrong one r
 matrices named for their frames: ``base_T_cam`` maps camera-frame points to the base frame.
 """
 
-from ._uvs import IkResult, RobotModel, StereoRig, calibrate_extrinsics, rigid_transform, triangulate
+from ._uvs import (
+    IkResult,
+    RobotModel,
+    StereoRig,
+    TargetEkf,
+    calibrate_extrinsics,
+    rigid_transform,
+    triangulate,
+)
 
 __all__ = [
     "IkResult",
     "RobotModel",
     "StereoRig",
+    "TargetEkf",
     "calibrate_extrinsics",
     "rigid_transform",
     "triangulate",

@@ -80,6 +80,27 @@ class StereoRig:
     def projection_matrices(self) -> tuple[F64, F64]:
         """(3, 4) projection matrices of undistorted pixels."""
 
+class TargetEkf:
+    """The target filter in the left-camera frame (stereo pixel updates at capture time)."""
+
+    def __init__(
+        self,
+        rig: StereoRig,
+        *,
+        pixel_sigma: float | None = None,
+        acceleration_psd: float | None = None,
+        gate_probability: float | None = None,
+        lost_after: float | None = None,
+        constant_acceleration: bool = False,
+    ) -> None: ...
+    def predict_to(self, t: float) -> str:
+        """Advance the clock to ``t`` (s); returns the track status."""
+    def update(self, t_capture: float, left: ArrayLike | None = None, right: ArrayLike | None = None) -> str:
+        """Update with raw pixels captured at ``t_capture``; returns the outcome."""
+    def estimate(self) -> dict[str, object] | None:
+        """``t``, ``p_cam`` (3,), ``v_cam`` (3,), ``cov_p_cam`` (3, 3), ``status``, ``since_update``."""
+    def counters(self) -> dict[str, int]: ...
+
 def calibrate_extrinsics(
     rig: StereoRig,
     p_base: ArrayLike,
