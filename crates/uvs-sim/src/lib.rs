@@ -5,4 +5,6 @@
 //! points into noisy pixels, the way two webcams on a tripod would. The rapier arm, the human and
 //! the scenarios build on it (see the project's issues).
 
+pub mod scenario;
 pub mod sensor;
+pub mod world;

@@ -1,0 +1,466 @@
+//! Scenario files: every built-in parses and validates, the default covers the paper's phases,
+//! bad files are refused with the source, key and reason, and the script is continuous.
+
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use uvs_sim::scenario::{
+    Camera, KINECT_V2_JOINTS, Scenario, ScenarioError, builtin, builtin_names,
+};
+
+fn default() -> Scenario {
+    Scenario::builtin("default").expect("default scenario is valid")
+}
+
+/// A small valid scenario to break in the error tests.
+const MINIMAL: &str = r#"
+name = "minimal"
+description = "test"
+duration_s = 10.0
+
+[rig]
+position_m = [1.6, -1.2, 0.8]
+look_at_m = [0.6, 0.0, 0.3]
+
+[[rig_events]]
+t_s = 2.0
+duration_s = 1.0
+translation_m = [0.1, 0.0, 0.0]
+
+[[rig_events]]
+t_s = 5.0
+duration_s = 2.0
+translation_m = [0.2, 0.3, 0.0]
+rpy_deg = [0.0, 0.0, 30.0]
+
+[person]
+keyframes = [
+  { t_s = 0.0, position_m = [1.3, 0.0], heading_deg = 180.0 },
+  { t_s = 5.0, position_m = [1.3, 0.5], heading_deg = 180.0 },
+]
+
+[target]
+mode = "in_hand"
+"#;
+
+fn parse(text: &str) -> Result<Scenario, ScenarioError> {
+    Scenario::from_toml_str(text, "test.toml")
+}
+
+fn error_text(text: &str) -> String {
+    parse(text).expect_err("must be refused").to_string()
+}
+
+#[test]
+fn every_builtin_parses_validates_and_matches_its_listing() {
+    let names: Vec<_> = builtin_names().collect();
+    for expected in [
+        "default",
+        "track",
+        "rig-move",
+        "human-avoid",
+        "table",
+        "singularity",
+        "self-collision",
+        "occlusion",
+        "stress",
+    ] {
+        assert!(
+            names.iter().any(|(n, _)| *n == expected),
+            "{expected} missing"
+        );
+    }
+    for (name, description) in names {
+        let text = builtin(name).expect("listed");
+        let s = Scenario::from_toml_str(text, name).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(s.name, name);
+        assert_eq!(
+            s.description, description,
+            "{name}: listing and file differ"
+        );
+        assert!(s.duration_s > 0.0);
+        // The script evaluates to finite values over the whole episode.
+        let mut t = 0.0;
+        while t <= s.duration_s {
+            assert!(
+                s.person_skeleton(t)
+                    .iter()
+                    .all(|p| p.iter().all(|v| v.is_finite()))
+            );
+            assert!(
+                s.target_pose(t)
+                    .translation
+                    .vector
+                    .iter()
+                    .all(|v| v.is_finite())
+            );
+            assert!(
+                s.rig_pose(t)
+                    .translation
+                    .vector
+                    .iter()
+                    .all(|v| v.is_finite())
+            );
+            t += 0.1;
+        }
+    }
+    assert!(builtin("nope").is_none());
+    assert!(matches!(
+        Scenario::builtin("nope"),
+        Err(ScenarioError::UnknownBuiltin { .. })
+    ));
+}
+
+#[test]
+fn the_builtin_files_load_from_disk_too() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/scenarios");
+    for (name, _) in builtin_names() {
+        let s = Scenario::load(format!("{dir}/{name}.toml")).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(s, Scenario::builtin(name).expect("valid"));
+    }
+    let e = Scenario::load(format!("{dir}/missing.toml")).expect_err("no such file");
+    assert!(e.to_string().contains("missing.toml"), "{e}");
+}
+
+fn sample(s: &Scenario, dt: f64) -> impl Iterator<Item = f64> + '_ {
+    let n = (s.duration_s / dt).round() as usize;
+    (0..=n).map(move |i| i as f64 * dt)
+}
+
+#[test]
+fn the_default_scenario_covers_every_phase_of_the_experiment() {
+    let s = default();
+    assert!((50.0..=70.0).contains(&s.duration_s));
+    assert!(
+        !s.controller.fixed_calibration,
+        "starts uncalibrated: no fixed base_T_cam"
+    );
+    // The target starts in front of the robot, within reach, for calibration and tracking.
+    let p0 = s.target_pose(5.0).translation.vector;
+    assert!(p0.norm() < 1.0 && p0.z > s.table_height_m, "{p0}");
+    // The person walks while carrying the target.
+    let walked = (s.person_skeleton(16.0)[0] - s.person_skeleton(12.0)[0]).norm();
+    assert!(walked > 0.5, "walked {walked} m");
+    // The target dips below the table top.
+    assert!(
+        sample(&s, 0.05).any(|t| s.target_pose(t).translation.z < s.table_height_m),
+        "never below the table"
+    );
+    // The target is pulled out of reach.
+    assert!(
+        sample(&s, 0.05).any(|t| s.target_pose(t).translation.vector.norm() > 1.2),
+        "never out of reach"
+    );
+    // The target comes close to the robot base (within 0.35 m of the J1 axis).
+    assert!(
+        sample(&s, 0.05).any(|t| s.target_pose(t).translation.vector.xy().norm() < 0.35),
+        "never close to the base"
+    );
+    // The rig is moved after tracking started, and the episode continues after it.
+    let e = s.rig_events.first().expect("a rig event");
+    assert!(e.t_s > 30.0 && e.t_s + e.duration_s + 3.0 < s.duration_s);
+    let moved = s.rig_pose(s.duration_s).translation.vector - s.rig_pose(0.0).translation.vector;
+    assert!(moved.norm() > 0.2);
+    // The other (left, non-target) hand passes close to a point in the robot's workspace.
+    let workspace = Vector3::new(0.6, 0.0, 0.4);
+    let closest = sample(&s, 0.05)
+        .map(|t| (s.person_skeleton(t)[7] - workspace).norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(closest < 0.3, "left hand comes only to {closest} m");
+}
+
+#[test]
+fn the_target_in_hand_follows_the_hand_joint() {
+    let s = default();
+    for t in [0.0, 5.0, 17.3, 31.0, 45.0] {
+        let hand = s.person_skeleton(t)[11];
+        let target = s.target_pose(t).translation.vector;
+        assert!((hand - target).norm() < 0.1, "t = {t}");
+    }
+}
+
+#[test]
+fn an_unknown_key_is_refused_by_name() {
+    let text = MINIMAL.replace("[rig]\n", "[rig]\nfocal_px = 500.0\n");
+    let e = error_text(&text);
+    assert!(e.contains("focal_px"), "{e}");
+    assert!(e.contains("test.toml"), "{e}");
+    assert!(e.contains("line"), "TOML position kept: {e}");
+    // Inside an inline keyframe too.
+    let text = MINIMAL.replace(
+        "heading_deg = 180.0 },\n  { t_s = 5.0",
+        "heading_deg = 180.0, speed = 1.0 },\n  { t_s = 5.0",
+    );
+    let err = parse(&text).expect_err("refused");
+    assert!(err.to_string().contains("unknown field `speed`"), "{err}");
+    match &err {
+        ScenarioError::Parse { key, .. } => {
+            assert_eq!(key.as_deref(), Some("person.keyframes[0].speed"), "{err}")
+        }
+        other => panic!("{other}"),
+    }
+}
+
+#[test]
+fn a_wrong_type_names_the_key_and_the_expected_type() {
+    let text = MINIMAL.replace("duration_s = 10.0", "duration_s = \"ten\"");
+    let err = parse(&text).expect_err("refused");
+    let e = err.to_string();
+    assert!(e.contains("duration_s"), "{e}");
+    assert!(e.contains("f64") || e.contains("float"), "{e}");
+    assert!(e.contains("line 4"), "{e}");
+    let text = MINIMAL.replace(
+        "t_s = 5.0\nduration_s = 2.0",
+        "t_s = 5.0\nduration_s = true",
+    );
+    let err = parse(&text).expect_err("refused");
+    match &err {
+        ScenarioError::Parse { key, .. } => {
+            assert_eq!(key.as_deref(), Some("rig_events[1].duration_s"), "{err}")
+        }
+        other => panic!("{other}"),
+    }
+}
+
+#[test]
+fn an_out_of_range_value_names_the_key_path() {
+    let cases = [
+        (
+            MINIMAL.replace(
+                "t_s = 5.0\nduration_s = 2.0",
+                "t_s = 5.0\nduration_s = -2.0",
+            ),
+            "rig_events[1].duration_s",
+        ),
+        (
+            MINIMAL.replace("duration_s = 10.0", "duration_s = 0.0"),
+            "duration_s",
+        ),
+        (
+            MINIMAL.replace("[rig]\n", "[rig]\ndetection_probability = 1.5\n"),
+            "rig.detection_probability",
+        ),
+        (
+            MINIMAL.replace("[rig]\n", "[rig]\nhfov_deg = nan\n"),
+            "rig.hfov_deg",
+        ),
+        (
+            MINIMAL.replace("[rig]\n", "[rig]\npixel_noise_px = -0.1\n"),
+            "rig.pixel_noise_px",
+        ),
+        (
+            MINIMAL.replace(
+                "[target]\n",
+                "[skeleton]\ndropout_probability = -0.5\n[target]\n",
+            ),
+            "skeleton.dropout_probability",
+        ),
+        (
+            MINIMAL.replace(
+                "heading_deg = 180.0 },\n  { t_s = 5.0",
+                "heading_deg = inf },\n  { t_s = 5.0",
+            ),
+            "person.keyframes[0].heading_deg",
+        ),
+        (
+            MINIMAL.replace("t_s = 5.0, position_m", "t_s = 11.0, position_m"),
+            "person.keyframes[1].t_s",
+        ),
+        (
+            MINIMAL.replace("mode = \"in_hand\"", "mode = \"keyframes\""),
+            "target.keyframes",
+        ),
+    ];
+    for (text, key) in cases {
+        let err = parse(&text).expect_err(key);
+        let e = err.to_string();
+        assert!(e.contains("test.toml"), "{e}");
+        assert!(e.contains(&format!("`{key}`")), "expected `{key}` in: {e}");
+        assert!(matches!(err, ScenarioError::Invalid { .. }), "{e}");
+    }
+}
+
+#[test]
+fn keyframes_out_of_order_are_refused() {
+    let text = MINIMAL.replace("t_s = 5.0, position_m", "t_s = 0.0, position_m");
+    let e = error_text(&text);
+    assert!(e.contains("person.keyframes[1].t_s"), "{e}");
+    assert!(e.contains("increasing"), "{e}");
+    // Overlapping rig events.
+    let text = MINIMAL.replace("t_s = 5.0\nduration_s = 2.0", "t_s = 2.5\nduration_s = 2.0");
+    let e = error_text(&text);
+    assert!(e.contains("rig_events[1].t_s"), "{e}");
+}
+
+/// Largest joint speed of the scripted skeleton (finite differences at 100 Hz).
+fn max_joint_speed(s: &Scenario) -> f64 {
+    let dt = 0.01;
+    let mut prev = s.person_skeleton(0.0);
+    let mut worst: f64 = 0.0;
+    for t in sample(s, dt).skip(1) {
+        let now = s.person_skeleton(t);
+        for j in 0..KINECT_V2_JOINTS {
+            worst = worst.max((now[j] - prev[j]).norm() / dt);
+        }
+        prev = now;
+    }
+    worst
+}
+
+#[test]
+fn the_scripted_motion_is_continuous() {
+    for (name, _) in builtin_names() {
+        let s = Scenario::builtin(name).expect("valid");
+        let bound = if name == "stress" { 5.0 } else { 3.0 };
+        let v = max_joint_speed(&s);
+        assert!(v <= bound, "{name}: a joint moves at {v} m/s");
+        // The target too (it is in a hand or on its own keyframes).
+        let dt = 0.01;
+        let mut prev = s.target_pose(0.0);
+        for t in sample(&s, dt).skip(1) {
+            let now = s.target_pose(t);
+            let speed = (now.translation.vector - prev.translation.vector).norm() / dt;
+            let rate = now.rotation.angle_to(&prev.rotation) / dt;
+            assert!(
+                speed <= bound && rate <= 10.0,
+                "{name} at {t}: {speed} m/s, {rate} rad/s"
+            );
+            prev = now;
+        }
+    }
+}
+
+#[test]
+fn the_skeleton_is_a_plausible_body() {
+    let s = default();
+    for t in [0.0, 10.0, 24.0, 31.0, 40.0] {
+        let j = s.person_skeleton(t);
+        let floor = s.floor_height_m;
+        // Head above the shoulders above the pelvis; feet on the floor.
+        assert!(j[3].z > j[20].z && j[20].z > j[0].z, "t = {t}");
+        assert!((j[15].z - floor).abs() < 0.05 && (j[19].z - floor).abs() < 0.05);
+        // Arm segment lengths are constant (the arm solver keeps its links).
+        let upper = (j[5] - j[4]).norm();
+        let fore = (j[6] - j[5]).norm();
+        assert!(
+            (upper - 0.30).abs() < 1e-9 && (fore - 0.26).abs() < 1e-9,
+            "t = {t}"
+        );
+    }
+}
+
+#[test]
+fn a_carried_rig_move_starts_and_ends_at_the_given_poses() {
+    let s = parse(MINIMAL).expect("valid");
+    let p0 = s.rig.base_T_cam;
+    assert_eq!(s.rig_pose(0.0), p0);
+    assert_eq!(s.rig_pose(2.0), p0, "move starts at its t_s");
+    let after_first = Isometry3::from_parts(
+        (p0.translation.vector + Vector3::new(0.1, 0.0, 0.0)).into(),
+        p0.rotation,
+    );
+    let close = |a: &Isometry3<f64>, b: &Isometry3<f64>| {
+        (a.translation.vector - b.translation.vector).norm() < 1e-12
+            && a.rotation.angle_to(&b.rotation) < 1e-12
+    };
+    assert!(close(&s.rig_pose(3.0), &after_first));
+    assert!(close(&s.rig_pose(5.0), &after_first));
+    let yaw = UnitQuaternion::from_euler_angles(0.0, 0.0, 30f64.to_radians());
+    let after_second = Isometry3::from_parts(
+        (after_first.translation.vector + Vector3::new(0.2, 0.3, 0.0)).into(),
+        yaw * after_first.rotation,
+    );
+    assert!(close(&s.rig_pose(7.0), &after_second));
+    assert!(close(&s.rig_pose(10.0), &after_second));
+    // Smooth in between: halfway in time is halfway in space (smoothstep is symmetric), and
+    // the camera centre moves on the straight line.
+    let mid = s.rig_pose(6.0).translation.vector;
+    let expect = (after_first.translation.vector + after_second.translation.vector) / 2.0;
+    assert!((mid - expect).norm() < 1e-12);
+    // Zero speed at both ends of a carried move.
+    let v_start =
+        (s.rig_pose(5.001).translation.vector - s.rig_pose(5.0).translation.vector).norm() / 0.001;
+    assert!(v_start < 0.01, "{v_start}");
+    // The rig looks at its look_at point (camera z axis towards it, image y down).
+    let look = Point3::new(0.6, 0.0, 0.3);
+    let in_cam = p0.inverse() * look;
+    assert!(in_cam.x.abs() < 1e-9 && in_cam.y.abs() < 1e-9 && in_cam.z > 0.0);
+    let down_in_cam = p0.inverse_transform_vector(&-Vector3::z());
+    assert!(down_in_cam.y > 0.0, "image y points down");
+}
+
+#[test]
+fn an_instant_rig_move_and_occlusions_switch_at_their_times() {
+    let s = Scenario::builtin("rig-move").expect("valid");
+    let knock = s.rig_events[0];
+    assert_eq!(knock.duration_s, 0.0);
+    assert_eq!(s.rig_pose(knock.t_s - 1e-9), s.rig.base_T_cam);
+    assert!(
+        (s.rig_pose(knock.t_s).translation.vector - s.rig.base_T_cam.translation.vector).norm()
+            > 0.09
+    );
+    let o = Scenario::builtin("occlusion").expect("valid");
+    assert!(!o.occluded(11.9, Camera::Left));
+    assert!(o.occluded(12.0, Camera::Left) && !o.occluded(12.0, Camera::Right));
+    assert!(o.occluded(17.0, Camera::Right) && !o.occluded(17.0, Camera::Left));
+    assert!(o.occluded(21.0, Camera::Left) && o.occluded(21.0, Camera::Right));
+    assert!(!o.occluded(23.0, Camera::Left));
+}
+
+#[test]
+fn the_script_is_deterministic() {
+    let a = Scenario::builtin("stress").expect("valid");
+    let b = Scenario::builtin("stress").expect("valid");
+    for t in [0.0, 13.37, 44.7, 60.0] {
+        assert_eq!(a.person_skeleton(t), b.person_skeleton(t));
+        assert_eq!(a.target_pose(t), b.target_pose(t));
+        assert_eq!(a.rig_pose(t), b.rig_pose(t));
+    }
+}
+
+#[test]
+fn defaults_apply_and_reach_the_controller_config() {
+    let s = parse(MINIMAL).expect("valid");
+    assert_eq!(s.rig.rate_hz, 30.0);
+    assert!((s.rig.latency_s - 1.0 / 30.0).abs() < 1e-15, "one frame");
+    assert_eq!(s.rig.pixel_noise_px, 0.3);
+    assert_eq!(s.rig.rig.left().width(), 640);
+    assert_eq!(s.skeleton.noise_m, 0.03);
+    assert_eq!(s.skeleton.rate_hz, 30.0);
+    assert_eq!(s.q0_rad.len(), 6);
+    let c = s.controller_config(uvs_core::controller::ControllerConfig::default());
+    assert_eq!(c.table_height_m, Some(0.0));
+    assert!(c.fixed_base_T_cam.is_none());
+    c.validate().expect("a valid controller config");
+}
+
+#[test]
+fn controller_overrides_and_a_relative_urdf_are_applied() {
+    let text = MINIMAL.replace(
+        "[target]\n",
+        "[robot]\nurdf = \"../robots/tx90.urdf\"\n[controller]\nsafety_filter = \"none\"\nprotective_distance_m = 0.2\nfixed_calibration = true\n[target]\n",
+    );
+    let s = parse(&text).expect("valid");
+    let c = s.controller_config(uvs_core::controller::ControllerConfig::default());
+    assert_eq!(c.safety.kind, uvs_core::safety::SafetyFilterKind::None);
+    assert_eq!(c.protective_distance_m, 0.2);
+    assert_eq!(c.fixed_base_T_cam, Some(s.rig.base_T_cam));
+    let dir = std::env::temp_dir().join(format!("uvs-scenario-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("s.toml");
+    std::fs::write(&file, &text).expect("write");
+    let loaded = Scenario::load(&file).expect("valid");
+    assert_eq!(
+        loaded.urdf.as_deref(),
+        Some(
+            dir.join("../robots/tx90.urdf")
+                .display()
+                .to_string()
+                .as_str()
+        )
+    );
+    std::fs::remove_dir_all(&dir).expect("clean up");
+    let e = error_text(&MINIMAL.replace(
+        "[target]\n",
+        "[controller]\nsafety_filter = \"cbf\"\n[target]\n",
+    ));
+    assert!(e.contains("cbf") && e.contains("qp"), "{e}");
+}
