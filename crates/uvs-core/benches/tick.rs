@@ -19,42 +19,11 @@ use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::SafetyFilterKind;
 use uvs_core::stereo::StereoRig;
 
-const TICKS: usize = 20_000;
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::person;
 
-/// A Kinect v2 skeleton standing at `(x, y)`, right arm reaching towards −x by `reach`.
-fn person(x: f64, y: f64, reach: f64) -> Vec<Vector3<f64>> {
-    let p = |dx: f64, dy: f64, z: f64| Vector3::new(x + dx, y + dy, z);
-    let shoulder = p(0.0, -0.2, 1.45);
-    let angle = reach * std::f64::consts::FRAC_PI_2;
-    let dir = Vector3::new(-angle.sin(), 0.0, -angle.cos());
-    let (elbow, wrist) = (shoulder + dir * 0.3, shoulder + dir * 0.57);
-    let hand = wrist + dir * 0.08;
-    let mut j = vec![Vector3::zeros(); 25];
-    let spine = [(0, 1.0), (1, 1.25), (2, 1.55), (3, 1.7), (20, 1.45)];
-    for (i, z) in spine {
-        j[i] = p(0.0, 0.0, z);
-    }
-    j[4] = p(0.0, 0.2, 1.45);
-    j[5] = p(0.0, 0.22, 1.17);
-    j[6] = p(0.0, 0.23, 0.92);
-    j[7] = p(0.0, 0.23, 0.84);
-    j[8] = shoulder;
-    j[9] = elbow;
-    j[10] = wrist;
-    j[11] = hand;
-    for (i, (dy, z)) in [(0.1, 0.95), (0.1, 0.5), (0.1, 0.08), (0.1, 0.02)]
-        .iter()
-        .enumerate()
-    {
-        j[12 + i] = p(0.0, *dy, *z);
-        j[16 + i] = p(0.0, -dy, *z);
-    }
-    j[21] = p(0.0, 0.23, 0.78);
-    j[22] = p(-0.03, 0.23, 0.86);
-    j[23] = hand + dir * 0.05;
-    j[24] = wrist + Vector3::new(-0.03, 0.03, 0.0);
-    j
-}
+const TICKS: usize = 20_000;
 
 fn report(name: &str, mut us: Vec<f64>) -> (f64, f64) {
     us.sort_by(f64::total_cmp);

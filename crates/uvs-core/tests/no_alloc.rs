@@ -32,6 +32,9 @@ use uvs_core::safety::SafetyFilterKind;
 use uvs_core::stereo::StereoRig;
 use uvs_core::triangulation::{View, triangulate_linear};
 
+mod common;
+use common::{base_T_cam, person, rig};
+
 struct Counting;
 static COUNTING: AtomicBool = AtomicBool::new(false);
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -225,61 +228,6 @@ fn hot_paths_do_not_allocate() {
 const DT: f64 = 0.001;
 const FRAME_TICKS: usize = 33;
 
-/// The rig of `tests/controller.rs`.
-fn controller_rig() -> StereoRig {
-    let cam = PinholeCamera::from_hfov(640, 480, 60f64.to_radians()).expect("camera");
-    StereoRig::new(cam, cam, Matrix3::identity(), Vector3::new(-0.2, 0.0, 0.0)).expect("rig")
-}
-
-/// The rig 2 m in front of the robot, looking back at the working volume.
-fn controller_base_T_cam() -> Isometry3<f64> {
-    let eye = Vector3::new(2.1, -0.1, 1.0);
-    let look = (Vector3::new(0.55, 0.0, 0.6) - eye).normalize();
-    Isometry3::from_parts(
-        Translation3::from(eye),
-        UnitQuaternion::face_towards(&look, &Vector3::z()),
-    )
-}
-
-/// A Kinect v2 skeleton (25 joints) of a person standing at `(x, y)` facing −x, right arm
-/// raised forwards by `reach` (0 = hanging, 1 = horizontal towards the robot).
-fn person(x: f64, y: f64, reach: f64) -> Vec<Vector3<f64>> {
-    let p = |dx: f64, dy: f64, z: f64| Vector3::new(x + dx, y + dy, z);
-    let shoulder = p(0.0, -0.2, 1.45);
-    let angle = reach * std::f64::consts::FRAC_PI_2;
-    let dir = Vector3::new(-angle.sin(), 0.0, -angle.cos());
-    let elbow = shoulder + dir * 0.3;
-    let wrist = elbow + dir * 0.27;
-    let hand = wrist + dir * 0.08;
-    let mut j = vec![Vector3::zeros(); 25];
-    j[0] = p(0.0, 0.0, 1.0);
-    j[1] = p(0.0, 0.0, 1.25);
-    j[2] = p(0.0, 0.0, 1.55);
-    j[3] = p(0.0, 0.0, 1.7);
-    j[4] = p(0.0, 0.2, 1.45);
-    j[5] = p(0.0, 0.22, 1.17);
-    j[6] = p(0.0, 0.23, 0.92);
-    j[7] = p(0.0, 0.23, 0.84);
-    j[8] = shoulder;
-    j[9] = elbow;
-    j[10] = wrist;
-    j[11] = hand;
-    j[12] = p(0.0, 0.1, 0.95);
-    j[13] = p(0.0, 0.1, 0.5);
-    j[14] = p(0.0, 0.1, 0.08);
-    j[15] = p(-0.1, 0.1, 0.02);
-    j[16] = p(0.0, -0.1, 0.95);
-    j[17] = p(0.0, -0.1, 0.5);
-    j[18] = p(0.0, -0.1, 0.08);
-    j[19] = p(-0.1, -0.1, 0.02);
-    j[20] = p(0.0, 0.0, 1.45);
-    j[21] = p(0.0, 0.23, 0.78);
-    j[22] = p(-0.03, 0.23, 0.86);
-    j[23] = hand + dir * 0.05;
-    j[24] = wrist + Vector3::new(-0.03, 0.03, 0.0);
-    j
-}
-
 /// Every tick's input of a closed-loop run, recorded so that a second controller can be fed
 /// the same run without building anything while it is counted.
 struct Recording {
@@ -291,7 +239,7 @@ struct Recording {
 }
 
 /// Run `config` in closed loop for `ticks` on the kinematic TX90, seen by the rig at
-/// `controller_base_T_cam()` (30 Hz, one frame of latency, 0.3 px noise): the target marker at
+/// `base_T_cam()` (30 Hz, one frame of latency, 0.3 px noise): the target marker at
 /// `target` and the EE marker, and `people(t)` every `FRAME_TICKS` ticks.
 fn record(
     config: &ControllerConfig,
@@ -300,8 +248,8 @@ fn record(
     people: impl Fn(f64) -> Vec<Vec<Vector3<f64>>>,
 ) -> Recording {
     let model = RobotModel::tx90();
-    let rig = controller_rig();
-    let truth = controller_base_T_cam();
+    let rig = rig();
+    let truth = base_T_cam();
     let mut ctrl = Controller::new(model.clone(), rig, config.clone()).expect("valid config");
     let mut kin = Kinematics::new(&model);
     let mut rng = StdRng::seed_from_u64(7);
@@ -393,8 +341,7 @@ struct Replay {
 /// Feed `rec` to a fresh controller built from `config`: the first `warmup` ticks uncounted,
 /// the rest under the counting allocator.
 fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
-    let mut ctrl =
-        Controller::new(RobotModel::tx90(), controller_rig(), config.clone()).expect("valid");
+    let mut ctrl = Controller::new(RobotModel::tx90(), rig(), config.clone()).expect("valid");
     let refs: Vec<Vec<&[Vector3<f64>]>> = rec
         .people
         .iter()
@@ -467,7 +414,7 @@ fn controller_ticks() {
     let warmup = 1000;
 
     let mut none = ControllerConfig {
-        fixed_base_T_cam: Some(controller_base_T_cam()),
+        fixed_base_T_cam: Some(base_T_cam()),
         ..ControllerConfig::default()
     };
     none.safety.kind = SafetyFilterKind::None;
@@ -485,7 +432,7 @@ fn controller_ticks() {
     );
 
     let qp = ControllerConfig {
-        fixed_base_T_cam: Some(controller_base_T_cam()),
+        fixed_base_T_cam: Some(base_T_cam()),
         ..ControllerConfig::default()
     };
     let rec = record(&qp, ticks, hold, sweeping_person);
