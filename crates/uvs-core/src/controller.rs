@@ -438,6 +438,8 @@ pub struct Controller {
     waypoint_since_s: f64,
     mass: Option<VirtualMass>,
     obstacles: Vec<Obstacle>,
+    /// How many of `obstacles` are fixed (table, boxes); the people follow them.
+    static_obstacles: usize,
     /// The pairs the potential fields see (without the links standing on the table).
     field_pairs: Vec<PairDistance>,
     /// Obstacle kinds, parallel to `obstacles`.
@@ -560,6 +562,11 @@ impl Controller {
             pairs: 0,
             fault: None,
         };
+        let mut obstacles = Vec::with_capacity(max_obstacles);
+        obstacles.extend(fixed_obstacles(&config));
+        let static_obstacles = obstacles.len();
+        let mut kinds = Vec::with_capacity(max_obstacles);
+        kinds.extend(obstacles.iter().map(|o| o.kind));
         Ok(Self {
             ik: IkSolver::new(&model, config.ik)?,
             distances: DistanceQuery::new(&model, max_obstacles, config.distance)?,
@@ -571,11 +578,12 @@ impl Controller {
             waypoint_index: 0,
             waypoint_since_s: 0.0,
             mass: None,
-            obstacles: Vec::with_capacity(max_obstacles),
+            obstacles,
+            static_obstacles,
             field_pairs: Vec::with_capacity(
                 model.links().len() * (max_obstacles + model.links().len()),
             ),
-            kinds: Vec::with_capacity(max_obstacles),
+            kinds,
             people: Vec::with_capacity(people_cap),
             people_previous: Vec::with_capacity(people_cap),
             people_velocity: vec![Vector3::zeros(); people_cap],
@@ -730,7 +738,7 @@ impl Controller {
         self.kin.forward_unchecked(&self.model, &self.q_cmd);
         let flange = *self.kin.tip_pose();
         self.diagnostics.flange = flange;
-        self.rebuild_obstacles();
+        self.update_people_obstacles();
         if self
             .distances
             .compute(self.kin.link_poses(), &self.obstacles)
@@ -874,7 +882,7 @@ impl Controller {
         }
         let velocities = &self.people_velocity;
         let kinds = &self.kinds;
-        let people_start = self.obstacles.len() - self.people.len();
+        let people_start = self.static_obstacles;
         let obstacle_velocity = |p: &PairDistance| match p.other {
             PairOther::Obstacle(i) if kinds[i] == ObstacleKind::Human && i >= people_start => {
                 velocities[i - people_start]
@@ -1044,33 +1052,36 @@ impl Controller {
         result
     }
 
-    fn rebuild_obstacles(&mut self) {
-        self.obstacles.clear();
-        self.kinds.clear();
-        if let Some(h) = self.config.table_height_m {
-            self.obstacles.push(Obstacle {
-                shape: ObstacleShape::HalfSpace {
-                    point: Vector3::new(0.0, 0.0, h),
-                    normal: Unit::new_unchecked(Vector3::z()),
-                },
-                kind: ObstacleKind::Table,
-            });
-        }
-        for (pose, half) in &self.config.static_boxes {
-            self.obstacles.push(Obstacle {
-                shape: ObstacleShape::Cuboid {
-                    base_T_box: *pose,
-                    half_extents: *half,
-                },
-                kind: ObstacleKind::Static,
-            });
-        }
+    /// Replace the people's capsules at the end of the obstacle list; the table and the boxes
+    /// at its start were placed once by [`Self::new`].
+    fn update_people_obstacles(&mut self) {
+        self.obstacles.truncate(self.static_obstacles);
+        self.kinds.truncate(self.static_obstacles);
         for c in &self.people {
             self.obstacles.push(Obstacle {
                 shape: ObstacleShape::Capsule(*c),
                 kind: ObstacleKind::Human,
             });
+            self.kinds.push(ObstacleKind::Human);
         }
-        self.kinds.extend(self.obstacles.iter().map(|o| o.kind));
     }
+}
+
+/// The cell's fixed obstacles: the table top (if any) and the static boxes, in that order.
+fn fixed_obstacles(config: &ControllerConfig) -> impl Iterator<Item = Obstacle> + '_ {
+    let table = config.table_height_m.map(|h| Obstacle {
+        shape: ObstacleShape::HalfSpace {
+            point: Vector3::new(0.0, 0.0, h),
+            normal: Unit::new_unchecked(Vector3::z()),
+        },
+        kind: ObstacleKind::Table,
+    });
+    let boxes = config.static_boxes.iter().map(|(pose, half)| Obstacle {
+        shape: ObstacleShape::Cuboid {
+            base_T_box: *pose,
+            half_extents: *half,
+        },
+        kind: ObstacleKind::Static,
+    });
+    table.into_iter().chain(boxes)
 }
