@@ -19,6 +19,10 @@ use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::RobotModel as CoreModel;
 use uvs_core::{registration, triangulation};
 
+mod controller;
+mod distance;
+mod online;
+
 type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 /// `(R, t)` as numpy arrays.
 type RotationTranslation<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
@@ -715,6 +719,12 @@ impl TargetEkf {
 /// The native module; the `uvs` package re-exports it.
 #[pymodule]
 mod _uvs {
+    #[pymodule_export]
+    use super::controller::Controller;
+    #[pymodule_export]
+    use super::distance::capsule_distance;
+    #[pymodule_export]
+    use super::online::OnlineCalibrator;
     #[pymodule_export]
     use super::{
         IkResult, RobotModel, StereoRig, TargetEkf, calibrate_extrinsics, rigid_transform,

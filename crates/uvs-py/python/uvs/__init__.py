@@ -6,21 +6,27 @@ matrices named for their frames: ``base_T_cam`` maps camera-frame points to the 
 """
 
 from ._uvs import (
+    Controller,
     IkResult,
+    OnlineCalibrator,
     RobotModel,
     StereoRig,
     TargetEkf,
     calibrate_extrinsics,
+    capsule_distance,
     rigid_transform,
     triangulate,
 )
 
 __all__ = [
+    "Controller",
     "IkResult",
+    "OnlineCalibrator",
     "RobotModel",
     "StereoRig",
     "TargetEkf",
     "calibrate_extrinsics",
+    "capsule_distance",
     "rigid_transform",
     "triangulate",
 ]
