@@ -1,0 +1,168 @@
+"""uvs.Controller: ticks with a known rig pose, online calibration, people, and bad input."""
+
+import numpy as np
+import pytest
+
+import uvs
+
+F, W, H = 554.26, 640, 480
+K = np.array([[F, 0, W / 2], [0, F, H / 2], [0, 0, 1.0]])
+Q0 = np.array([0.0, 0.1, 1.8, 0.0, -0.5, 0.0])
+DT = 0.001
+
+
+def rig():
+    return uvs.StereoRig(K, K, np.eye(3), [-0.2, 0.0, 0.0], size=(W, H))
+
+
+def look_at(eye, target):
+    z = (target - eye) / np.linalg.norm(target - eye)
+    x = np.cross(z, [0, 0, 1.0])
+    x /= np.linalg.norm(x)
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    T[:3, 3] = eye
+    return T
+
+
+BASE_T_CAM = look_at(np.array([2.1, -0.1, 1.0]), np.array([0.55, 0.0, 0.6]))
+
+
+def target_pixels(p_base, side=0.08):
+    """Corners of a target marker at p_base facing the camera (its z axis towards the rig)."""
+    cam_T_base = np.linalg.inv(BASE_T_CAM)
+    centre = cam_T_base[:3, :3] @ p_base + cam_T_base[:3, 3]
+    h = side / 2
+    corners = centre + np.array([[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0.0]])
+    return rig().project(corners)
+
+
+def person(x, y):
+    """A Kinect v2 skeleton (25, 3) of a person standing upright at (x, y)."""
+    j = np.zeros((25, 3))
+    j[:, 0], j[:, 1] = x, y
+    j[:, 2] = np.linspace(0.05, 1.7, 25)
+    return j
+
+
+def test_tracks_a_target_with_a_known_rig_and_returns_finite_commands():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM, "table_height": None})
+    np.testing.assert_allclose(ctrl.base_T_cam, BASE_T_CAM, atol=1e-12)
+    target = robot.fk(Q0)[:3, 3] + [0.0, 0.1, 0.05]
+    left, right = target_pixels(target)
+    q = Q0.copy()
+    start = robot.fk(Q0)[:3, 3]
+    lo, hi = robot.limits.T
+    for k in range(1500):
+        t = k * DT
+        camera = None
+        if k % 33 == 0:
+            camera = {"t_capture": t, "target_left": left, "target_right": right}
+        out = ctrl.step(t, q, camera=camera)
+        assert out["q_cmd"].shape == (6,) and out["qdot_cmd"].dtype == np.float64
+        assert np.all(np.isfinite(out["q_cmd"])) and np.all(np.isfinite(out["qdot_cmd"]))
+        assert np.all(out["q_cmd"] >= lo) and np.all(out["q_cmd"] <= hi)
+        assert np.all(np.abs(out["qdot_cmd"]) <= robot.velocity_limits + 1e-9)
+        assert out["fault"] is None
+        # The diagnostics' flange is FK at the command before this tick's step.
+        np.testing.assert_allclose(out["flange"], robot.fk(q), atol=1e-9)
+        q = out["q_cmd"]  # a perfect robot
+    assert out["mode"] == "tracking" and ctrl.mode == "tracking"
+    assert out["calibration"] == "calibrated"
+    np.testing.assert_allclose(out["target_base"], target, atol=2e-3)
+    # The goal is the target, or a stand-off from it along the marker's face normal (the
+    # marker faces the rig: its normal is minus the optical axis), and the flange has come most
+    # of the way to it.
+    goal = out["mass_goal"]
+    normal = -BASE_T_CAM[:3, 2]
+    offset = goal - target
+    assert np.linalg.norm(np.cross(offset, normal)) <= 0.02 * max(np.linalg.norm(offset), 1e-3)
+    assert offset @ normal >= 0
+    flange = robot.fk(q)[:3, 3]
+    assert np.linalg.norm(flange - goal) < 0.25 * np.linalg.norm(start - goal)
+    assert out["min_table_distance"] == np.inf  # no table
+    assert out["min_human_distance"] == np.inf
+
+
+def test_without_a_fixed_pose_it_explores_to_calibrate():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig())
+    assert ctrl.base_T_cam is None
+    q = Q0.copy()
+    for k in range(300):
+        out = ctrl.step(k * DT, q)
+        q = out["q_cmd"]
+    assert out["mode"] == "uncalibrated" and out["calibration"] == "uncalibrated"
+    assert out["base_T_cam"] is None and out["target_base"] is None
+    # The exploration moves the arm although no target is known.
+    assert np.linalg.norm(robot.fk(q)[:3, 3] - robot.fk(Q0)[:3, 3]) > 1e-3
+    assert np.linalg.norm(out["mass_goal"] - robot.fk(Q0)[:3, 3]) > 1e-3
+    assert np.isfinite(out["min_table_distance"])
+
+
+def test_a_person_inside_the_protective_distance_stops_the_arm():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM, "protective_distance": 0.3})
+    flange = robot.fk(Q0)[:3, 3]
+    far = ctrl.step(0.0, Q0, skeleton=(0.0, [person(flange[0] + 2.0, flange[1])]))
+    assert far["mode"] != "stopped" and far["min_human_distance"] > 0.3
+    near = ctrl.step(DT, Q0, skeleton=(DT, [person(flange[0] + 0.25, flange[1])]))
+    assert near["min_human_distance"] < 0.3
+    assert near["mode"] == "stopped"
+
+
+def test_bad_joint_values_are_a_safe_stop_not_an_exception():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM})
+    ctrl.step(0.0, Q0)
+    q = Q0.copy()
+    q[2] = np.nan
+    out = ctrl.step(DT, q)
+    assert out["fault"] == "bad_joint_state"
+    assert np.all(np.isfinite(out["q_cmd"])) and np.all(np.isfinite(out["qdot_cmd"]))
+    assert ctrl.step(2 * DT, Q0)["fault"] is None
+
+
+def test_config_keys_are_checked():
+    robot, r = uvs.RobotModel.tx90(), rig()
+    with pytest.raises(ValueError, match='unknown key "gain"'):
+        uvs.Controller(robot, r, {"gain": 1.0})
+    with pytest.raises(ValueError, match="safety_filter"):
+        uvs.Controller(robot, r, {"safety_filter": "lp"})
+    with pytest.raises(TypeError, match="protective_distance"):
+        uvs.Controller(robot, r, {"protective_distance": "near"})
+    with pytest.raises(ValueError, match="protective_distance_m"):
+        uvs.Controller(robot, r, {"protective_distance": -1.0})
+    with pytest.raises(ValueError, match=r"fixed_base_T_cam: expected shape \(4, 4\)"):
+        uvs.Controller(robot, r, {"fixed_base_T_cam": np.eye(3)})
+    with pytest.raises(ValueError, match="not a rigid transform"):
+        uvs.Controller(robot, r, {"fixed_base_T_cam": 2 * np.eye(4)})
+    with pytest.raises(ValueError, match="dt_s"):
+        uvs.Controller(robot, r, {"dt": 0.0})
+    c = uvs.Controller(robot, r, {"safety_filter": "none", "dt": 0.002, "marker_side": 0.05})
+    assert c.dt == 0.002
+
+
+def test_step_rejects_bad_shapes_and_keys():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM})
+    with pytest.raises(ValueError, match=r"q: expected shape \(6\)"):
+        ctrl.step(0.0, np.zeros(5))
+    with pytest.raises(ValueError, match=r"target_left.*expected shape \(4, 2\)"):
+        ctrl.step(0.0, Q0, camera={"t_capture": 0.0, "target_left": np.zeros((3, 2))})
+    with pytest.raises(ValueError, match='unknown key "target"'):
+        ctrl.step(0.0, Q0, camera={"t_capture": 0.0, "target": np.zeros((4, 2))})
+    with pytest.raises(ValueError, match="missing key \"t_capture\""):
+        ctrl.step(0.0, Q0, camera={"target_left": np.zeros((4, 2))})
+    with pytest.raises(ValueError, match="infinite pixel"):
+        ctrl.step(0.0, Q0, camera={"t_capture": 0.0, "marker_left": np.full((4, 2), np.inf)})
+    with pytest.raises(ValueError, match=r"skeleton person 0: expected shape \(25, 3\)"):
+        ctrl.step(0.0, Q0, skeleton=(0.0, [np.zeros((24, 3))]))
+    with pytest.raises(ValueError, match="at most 2"):
+        ctrl.step(0.0, Q0, skeleton=(0.0, [person(3, 0)] * 3))
+    with pytest.raises(TypeError):
+        ctrl.step(0.0, Q0, skeleton=np.zeros((25, 3)))
+    # Nothing above reached the controller: its first tick is still ahead.
+    out = ctrl.step(0.0, Q0)
+    np.testing.assert_allclose(out["q_cmd"], Q0, atol=1e-2)
