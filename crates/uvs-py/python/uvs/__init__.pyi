@@ -116,3 +116,119 @@ def triangulate(P_left: ArrayLike, P_right: ArrayLike, x_left: ArrayLike, x_righ
 
 def rigid_transform(A: ArrayLike, B: ArrayLike) -> tuple[F64, F64]:
     """``(R, t)`` with ``B ≈ R·A + t`` for (N, 3) point sets (least squares)."""
+
+CalibrationState = Literal["uncalibrated", "collecting", "calibrated", "suspect", "recalibrating"]
+
+class OnlineCalibrator:
+    """Online camera-to-base calibration, fed per camera frame (the Rust ``OnlineCalibrator``).
+
+    Corner pixels are (4, 2) raw pixels in OpenCV's corner order, a NaN row for a corner not
+    seen; a corner is used when it is seen in both images.
+    """
+
+    def __init__(
+        self,
+        rig: StereoRig,
+        model: RobotModel,
+        *,
+        marker_side: float = 0.06,
+        flange_T_marker: ArrayLike | None = None,
+        pixel_sigma: float | None = None,
+        estimate_offset: bool | None = None,
+        capacity: int | None = None,
+        min_pairs: int | None = None,
+        min_spread: float | None = None,
+        min_rotation_spread: float | None = None,
+        false_alarm_probability: float | None = None,
+        consecutive_failures: int | None = None,
+        confirm_frames: int | None = None,
+        history_len: int = 1000,
+    ) -> None:
+        """``flange_T_marker`` (4, 4): the marker's pose on the flange (None: the flange frame)."""
+    def push_joints(self, t: float, q: ArrayLike) -> None:
+        """Record the measured joints (dof,) at ``t`` (s, increasing)."""
+    def observe(self, t_capture: float, left: ArrayLike | None = None, right: ArrayLike | None = None) -> dict[str, object]:
+        """One frame; the flange pose is FK of the joints interpolated at ``t_capture``.
+
+        Returns ``state``, ``transition`` (``(t, from, to)`` or None), ``frame_test`` (dict with
+        ``statistic``, ``dof``, ``threshold``, ``consistent``, or None), ``pair`` (``"added"``,
+        ``"replaced"``, ``"near_duplicate"``, ``"would_lose_spread"``, ``"no_corners"``,
+        ``"not_offered"``), ``reestimation`` (``"candidate"``, ``"refined"``,
+        ``"fit_inconsistent"``, ``"unstable"``, ``"failed:<status>"`` or None), ``conditioning``.
+        """
+    def observe_pose(
+        self, base_T_flange: ArrayLike, t_capture: float, left: ArrayLike | None = None, right: ArrayLike | None = None
+    ) -> dict[str, object]:
+        """As ``observe`` with the (4, 4) flange pose at the capture time given directly."""
+    def reset(self, t: float) -> None:
+        """Forget pairs and estimate; back to ``"uncalibrated"`` (the joint history is kept)."""
+    @property
+    def state(self) -> CalibrationState: ...
+    @property
+    def state_since(self) -> float:
+        """Time (s) of the transition into the current state (-inf before the first)."""
+    @property
+    def base_T_cam(self) -> F64 | None:
+        """(4, 4) estimate in ``"calibrated"`` and ``"suspect"``, else None."""
+    def estimate(self) -> dict[str, object] | None:
+        """``base_T_cam``, ``status``, ``rotation_std_deg`` (3,), ``translation_std_mm`` (3,),
+        ``offset_flange`` (3,), ``offset_std_mm`` (3,), ``offset_status``, ``covariance`` (9, 9),
+        ``rms_reprojection_px``, ``robust_sigma_px``, ``sigma_used_px``, ``pairs_used``,
+        ``corners_used``; or None."""
+    @property
+    def pair_count(self) -> int: ...
+    def conditioning(self) -> dict[str, object]:
+        """``pairs``, ``spread_m`` (3,), ``rotation_spread_rad``, ``well_conditioned``."""
+    @property
+    def needs_exploration(self) -> bool: ...
+    @property
+    def transitions(self) -> list[tuple[float, CalibrationState, CalibrationState]]:
+        """Logged transitions ``(t, from, to)``, oldest first."""
+    @property
+    def transitions_total(self) -> int: ...
+
+Mode = Literal["uncalibrated", "calibrating", "tracking", "suspect", "recalibrating", "holding", "stopped"]
+
+class Controller:
+    """The whole controller (the Rust ``Controller``), one tick per ``step``.
+
+    ``config`` keys (all optional): ``dt`` (s), ``fixed_base_T_cam`` (4, 4; None: calibrate
+    online), ``protective_distance`` (m), ``resume_hysteresis`` (m), ``safety_filter``
+    (``"qp"`` or ``"none"``), ``table_height`` (m; None: no table), ``max_flange_speed`` (m/s),
+    ``pixel_sigma`` (px), ``marker_side`` (m), ``flange_T_marker`` (4, 4), ``target_side`` (m),
+    ``max_people``. Unknown keys raise ``ValueError``.
+    """
+
+    def __init__(self, model: RobotModel, rig: StereoRig, config: dict[str, object] | None = None) -> None: ...
+    def step(
+        self,
+        t: float,
+        q: ArrayLike,
+        camera: dict[str, object] | None = None,
+        skeleton: tuple[float, list[ArrayLike]] | None = None,
+    ) -> dict[str, object]:
+        """One tick at ``t`` (s) with the measured joints ``q`` (dof,).
+
+        ``camera``: ``{"t_capture": float, "target_left"|"target_right"|"marker_left"|
+        "marker_right": (4, 2) raw corner pixels, NaN rows for corners not detected}``.
+        ``skeleton``: ``(t_capture, [(25, 3) Kinect v2 joints in base, ...])``.
+        Returns ``q_cmd``, ``qdot_cmd`` (dof,), ``mode``, ``calibration``, ``fault``, ``flange``
+        (4, 4), ``base_T_cam``, ``target_base``, ``target_velocity_base``, ``target_cam``,
+        ``target_status``, ``mass_goal``, ``mass_position``, ``min_human_distance``,
+        ``min_table_distance``, ``min_self_distance``, ``tracking_error``, ``pairs``,
+        ``filter_status``, ``calibration_update``.
+        """
+    @property
+    def mode(self) -> Mode: ...
+    @property
+    def base_T_cam(self) -> F64 | None: ...
+    @property
+    def calibration_state(self) -> CalibrationState: ...
+    @property
+    def dt(self) -> float: ...
+
+def capsule_distance(
+    a0: ArrayLike, a1: ArrayLike, ra: float, b0: ArrayLike, b1: ArrayLike, rb: float
+) -> tuple[float, F64, F64, F64]:
+    """Signed distance of capsule A (axis ``a0``-``a1``, radius ``ra``) to capsule B:
+    ``(distance, p_a (3,), p_b (3,), normal (3,) from B towards A)``; negative = penetration."""
