@@ -97,3 +97,99 @@ def test_wrong_types_are_errors_naming_the_argument():
         uvs.capsule_distance("abc", [1, 0, 0], 0.1, [0, 0, 1], [1, 0, 1], 0.1)
     with pytest.raises(TypeError):
         uvs.capsule_distance([0, 0, 0], [1, 0, 0], "thick", [0, 0, 1], [1, 0, 1], 0.1)
+
+
+Q = np.array([0.2, 0.3, 1.5, 0.1, -0.4, 0.3])
+
+
+def test_robot_capsules_move_with_the_links():
+    robot = uvs.RobotModel.tx90()
+    caps = robot.capsules(Q)
+    assert caps and all(name in robot.link_names for name, *_ in caps)
+    name, a, b, r = caps[-1]
+    assert a.shape == b.shape == (3,) and r > 0
+    # The capsules are rigid with their links: each one's axis length does not depend on q.
+    lengths = [np.linalg.norm(b - a) for _, a, b, _ in caps]
+    lengths0 = [np.linalg.norm(b - a) for _, a, b, _ in robot.capsules(np.zeros(6))]
+    np.testing.assert_allclose(lengths, lengths0, atol=1e-12)
+    assert not np.allclose(robot.capsules(np.zeros(6))[-1][1], a)
+
+
+def test_distances_to_a_capsule_match_capsule_distance_and_coal():
+    robot = uvs.RobotModel.tx90()
+    flange = robot.fk(Q)[:3, 3]
+    pole = (flange + [0.15, -0.3, -0.4], flange + [0.15, 0.3, 0.4], 0.05)
+    influence = 0.3
+    pairs = robot.distances(Q, capsules=[pole], influence=influence, self_collision=False)
+    got = sorted(p["distance"] for p in pairs if p["other"] == ("capsule", 0))
+    expected = []
+    for _, a, b, r in robot.capsules(Q):
+        d = uvs.capsule_distance(a, b, r, *pole)[0]
+        if d <= influence:
+            expected.append(d)
+            if d > 1e-3:
+                assert d == pytest.approx(coal_capsule_distance(a, b, r, *pole)[0], abs=1e-9)
+    assert len(expected) >= 2
+    np.testing.assert_allclose(got, sorted(expected), atol=1e-12)
+    for p in pairs:
+        # p_robot - p_other is the distance along the normal (from the pole towards the robot).
+        assert np.dot(p["p_robot"] - p["p_other"], p["normal"]) == pytest.approx(p["distance"], abs=1e-9)
+
+
+def test_distances_to_the_table_are_the_closed_form():
+    robot = uvs.RobotModel.tx90()
+    h, influence = 0.2, 0.5
+    pairs = robot.distances(Q, table_height=h, influence=influence, self_collision=False)
+    got = sorted(p["distance"] for p in pairs)
+    closed = sorted(min(a[2], b[2]) - r - h for _, a, b, r in robot.capsules(Q))
+    np.testing.assert_allclose(got, [d for d in closed if d <= influence], atol=1e-12)
+    assert all(p["other"] == ("table", 0) for p in pairs)
+    np.testing.assert_allclose(pairs[0]["normal"], [0, 0, 1])
+
+
+def test_distances_to_a_box_match_coal():
+    robot = uvs.RobotModel.tx90()
+    flange = robot.fk(Q)[:3, 3]
+    base_T_box = np.eye(4)
+    c, s_ = np.cos(0.4), np.sin(0.4)
+    base_T_box[:3, :3] = [[c, -s_, 0], [s_, c, 0], [0, 0, 1]]
+    base_T_box[:3, 3] = flange + [0.0, 0.0, -0.35]
+    half = np.array([0.2, 0.15, 0.05])
+    pairs = robot.distances(Q, boxes=[(base_T_box, half)], influence=0.3, self_collision=False)
+    assert pairs
+    box = coal.CollisionObject(coal.Box(*(2 * half)), coal.Transform3s(base_T_box[:3, :3], base_T_box[:3, 3]))
+    caps = {name: [] for name, *_ in robot.capsules(Q)}
+    for name, a, b, r in robot.capsules(Q):
+        caps[name].append((a, b, r))
+    for p in pairs:
+        assert p["other"] == ("box", 0)
+        candidates = []
+        for a, b, r in caps[p["link"]]:
+            axis = b - a
+            z = axis / np.linalg.norm(axis)
+            x = np.cross(z, [1.0, 0, 0] if abs(z[0]) < 0.9 else [0, 1.0, 0])
+            x /= np.linalg.norm(x)
+            R = np.column_stack([x, np.cross(z, x), z])
+            cap = coal.CollisionObject(coal.Capsule(r, np.linalg.norm(axis)), coal.Transform3s(R, (a + b) / 2))
+            candidates.append(coal.distance(cap, box, coal.DistanceRequest(), coal.DistanceResult()))
+        assert min(abs(p["distance"] - d) for d in candidates) < 1e-6
+
+
+def test_distances_bad_input():
+    robot = uvs.RobotModel.tx90()
+    with pytest.raises(ValueError, match=r"q: expected shape \(6\)"):
+        robot.distances(np.zeros(5))
+    with pytest.raises(ValueError, match=r"capsules\[0\]\.b: expected shape \(3\)"):
+        robot.distances(Q, capsules=[([0, 0, 1], [0, 1], 0.1)])
+    with pytest.raises(ValueError, match=r"capsules\[0\]\.radius"):
+        robot.distances(Q, capsules=[([0, 0, 1], [0, 1, 1], -0.1)])
+    with pytest.raises(ValueError, match=r"boxes\[0\]\.base_T_box: not a rigid transform"):
+        robot.distances(Q, boxes=[(2 * np.eye(4), [0.1, 0.1, 0.1])])
+    with pytest.raises(ValueError, match="half extents"):
+        robot.distances(Q, boxes=[(np.eye(4), [0.1, 0.0, 0.1])])
+    with pytest.raises(ValueError, match="table_height"):
+        robot.distances(Q, table_height=np.nan)
+    with pytest.raises(ValueError, match="influence_m"):
+        robot.distances(Q, influence=0.0)
+    with pytest.raises(ValueError, match="capsules"):
+        robot.distances(Q, capsules=[([0, 0, 1], [0, 1, 1])])  # no radius

@@ -102,3 +102,28 @@ pub(crate) fn capsule_distance<'py>(
     let arr = |v: Vector3<f64>| Array1::from(vec![v.x, v.y, v.z]).into_pyarray(py);
     Ok((d, arr(pa), arr(pb), arr(n)))
 }
+
+/// The robot's collision capsules in the base frame at `q`, as (link index, capsule).
+pub(crate) fn robot_capsules(
+    model: &uvs_core::robot::RobotModel,
+    link_poses: &[nalgebra::Isometry3<f64>],
+) -> Vec<(usize, uvs_core::robot::Capsule)> {
+    model
+        .links()
+        .iter()
+        .zip(link_poses)
+        .enumerate()
+        .flat_map(|(i, (l, pose))| {
+            l.capsules.iter().map(move |c| {
+                (
+                    i,
+                    uvs_core::robot::Capsule {
+                        a: (pose * nalgebra::Point3::from(c.a)).coords,
+                        b: (pose * nalgebra::Point3::from(c.b)).coords,
+                        radius: c.radius,
+                    },
+                )
+            })
+        })
+        .collect()
+}

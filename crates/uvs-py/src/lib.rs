@@ -288,6 +288,146 @@ impl RobotModel {
         })
     }
 
+    /// The collision capsules of the chain in the base frame at `q`: a list of
+    /// `(link_name, a (3,), b (3,), radius)` (axis end points in m).
+    #[allow(clippy::type_complexity)]
+    fn capsules<'py>(
+        &self,
+        py: Python<'py>,
+        q: ArrayIn<'py>,
+    ) -> PyResult<
+        Vec<(
+            String,
+            Bound<'py, PyArray1<f64>>,
+            Bound<'py, PyArray1<f64>>,
+            f64,
+        )>,
+    > {
+        let q = self.q_vec(&q, "q")?;
+        let kin = self.forward(&q)?;
+        let v = |p: &Vector3<f64>| Array1::from(vec![p.x, p.y, p.z]).into_pyarray(py);
+        Ok(distance::robot_capsules(&self.model, kin.link_poses())
+            .iter()
+            .map(|(i, c)| {
+                (
+                    self.model.links()[*i].name.clone(),
+                    v(&c.a),
+                    v(&c.b),
+                    c.radius,
+                )
+            })
+            .collect())
+    }
+
+    /// uvs-core's distance query at `q`: every pair of a robot capsule and an obstacle (and,
+    /// with `self_collision`, of two links at least 3 joints apart) closer than `influence`
+    /// (m). Obstacles: `capsules`, a list of `(a (3,), b (3,), radius)`; `boxes`, a list of
+    /// `(base_T_box (4, 4), half_extents (3,))`; `table_height`, the top of a table (the
+    /// solid below z = table_height). Returns a list of dicts: `link` (name), `other`
+    /// (`("capsule", i)`, `("box", i)`, `("table", 0)` or `("link", name)`), `distance` (m,
+    /// negative = penetration), `p_robot`, `p_other` (3,), `normal` (3,, from the other
+    /// towards the robot).
+    #[pyo3(signature = (q, *, capsules=None, boxes=None, table_height=None, influence=0.3, self_collision=true))]
+    #[allow(clippy::type_complexity, clippy::too_many_arguments)]
+    fn distances<'py>(
+        &self,
+        py: Python<'py>,
+        q: ArrayIn<'py>,
+        capsules: Option<Vec<(ArrayIn<'py>, ArrayIn<'py>, f64)>>,
+        boxes: Option<Vec<(ArrayIn<'py>, ArrayIn<'py>)>>,
+        table_height: Option<f64>,
+        influence: f64,
+        self_collision: bool,
+    ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+        use pyo3::types::PyDictMethods;
+        use uvs_core::distance::{
+            DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape, PairOther,
+        };
+        let q = self.q_vec(&q, "q")?;
+        let mut obstacles = Vec::new();
+        // (kind name, index within its kind) of every obstacle.
+        let mut names: Vec<(&'static str, usize)> = Vec::new();
+        if let Some(h) = table_height {
+            if !h.is_finite() {
+                return Err(PyValueError::new_err(format!(
+                    "table_height: expected a finite height, got {h}"
+                )));
+            }
+            obstacles.push(Obstacle {
+                shape: ObstacleShape::HalfSpace {
+                    point: Vector3::new(0.0, 0.0, h),
+                    normal: Vector3::z_axis(),
+                },
+                kind: ObstacleKind::Table,
+            });
+            names.push(("table", 0));
+        }
+        for (i, (a, b, r)) in capsules.unwrap_or_default().iter().enumerate() {
+            let p = |x: &ArrayIn<'_>, n: &str| -> PyResult<Vector3<f64>> {
+                let v = shaped(x, &format!("capsules[{i}].{n}"), &[Some(3)])?;
+                Ok(Vector3::new(v[0], v[1], v[2]))
+            };
+            if !(r.is_finite() && *r >= 0.0) {
+                return Err(PyValueError::new_err(format!(
+                    "capsules[{i}].radius: expected a finite radius >= 0, got {r}"
+                )));
+            }
+            obstacles.push(Obstacle {
+                shape: ObstacleShape::Capsule(uvs_core::robot::Capsule {
+                    a: p(a, "a")?,
+                    b: p(b, "b")?,
+                    radius: *r,
+                }),
+                kind: ObstacleKind::Static,
+            });
+            names.push(("capsule", i));
+        }
+        for (i, (pose, half)) in boxes.unwrap_or_default().iter().enumerate() {
+            let base_T_box = array_to_pose(pose, &format!("boxes[{i}].base_T_box"))?;
+            let h = shaped(half, &format!("boxes[{i}].half_extents"), &[Some(3)])?;
+            obstacles.push(Obstacle {
+                shape: ObstacleShape::Cuboid {
+                    base_T_box,
+                    half_extents: Vector3::new(h[0], h[1], h[2]),
+                },
+                kind: ObstacleKind::Static,
+            });
+            names.push(("box", i));
+        }
+        let settings = DistanceSettings {
+            influence_m: influence,
+            self_collision,
+            ..DistanceSettings::default()
+        };
+        let mut query = DistanceQuery::new(&self.model, obstacles.len(), settings).map_err(err)?;
+        let kin = self.forward(&q)?;
+        let pairs = py
+            .detach(|| {
+                query
+                    .compute(kin.link_poses(), &obstacles)
+                    .map(<[_]>::to_vec)
+            })
+            .map_err(err)?;
+        let links = self.model.links();
+        let v = |p: &Vector3<f64>| Array1::from(vec![p.x, p.y, p.z]).into_pyarray(py);
+        pairs
+            .iter()
+            .map(|p| {
+                let d = pyo3::types::PyDict::new(py);
+                d.set_item("link", &links[p.link].name)?;
+                match p.other {
+                    PairOther::Obstacle(k) => d.set_item("other", names[k])?,
+                    PairOther::Link(l) => d.set_item("other", ("link", &links[l].name))?,
+                }
+                d.set_item("distance", p.distance_m)?;
+                d.set_item("p_robot", v(&p.p_robot))?;
+                d.set_item("p_other", v(&p.p_other))?;
+                d.set_item("normal", v(&p.normal))?;
+                Ok(d)
+            })
+            .collect()
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "RobotModel(name='{}', dof={}, base='{}', tip='{}')",

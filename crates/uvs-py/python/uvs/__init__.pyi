@@ -60,6 +60,21 @@ class RobotModel:
         rotation_weight: float | None = None,
     ) -> IkResult:
         """Damped-least-squares IK towards the (4, 4) pose ``T`` from the seed ``q0``."""
+    def capsules(self, q: ArrayLike) -> list[tuple[str, F64, F64, float]]:
+        """Collision capsules in the base frame at ``q``: ``(link_name, a (3,), b (3,), radius)``."""
+    def distances(
+        self,
+        q: ArrayLike,
+        *,
+        capsules: list[tuple[ArrayLike, ArrayLike, float]] | None = None,
+        boxes: list[tuple[ArrayLike, ArrayLike]] | None = None,
+        table_height: float | None = None,
+        influence: float = 0.3,
+        self_collision: bool = True,
+    ) -> list[dict[str, object]]:
+        """uvs-core's distance query: pairs closer than ``influence`` as dicts with ``link``,
+        ``other`` (``("capsule", i)``, ``("box", i)``, ``("table", 0)``, ``("link", name)``),
+        ``distance``, ``p_robot``, ``p_other``, ``normal`` (from the other towards the robot)."""
 
 class StereoRig:
     """Two calibrated cameras; a left-camera point X is ``R_lr @ X + t_lr`` in the right one."""
