@@ -122,6 +122,12 @@ def test_bad_joint_values_are_a_safe_stop_not_an_exception():
     assert out["fault"] == "bad_joint_state"
     assert np.all(np.isfinite(out["q_cmd"])) and np.all(np.isfinite(out["qdot_cmd"]))
     assert ctrl.step(2 * DT, Q0)["fault"] is None
+    # A skeleton with an untracked (NaN) joint is ignored and reported, the tick goes on.
+    bad = person(3.0, 0.0)
+    bad[7] = np.nan
+    out = ctrl.step(3 * DT, Q0, skeleton=(3 * DT, [bad]))
+    assert out["fault"] == "bad_skeleton"
+    assert np.all(np.isfinite(out["q_cmd"]))
 
 
 def test_config_keys_are_checked():
@@ -140,6 +146,12 @@ def test_config_keys_are_checked():
         uvs.Controller(robot, r, {"fixed_base_T_cam": 2 * np.eye(4)})
     with pytest.raises(ValueError, match="dt_s"):
         uvs.Controller(robot, r, {"dt": 0.0})
+    with pytest.raises(TypeError):
+        uvs.Controller(robot, r, [("dt", 0.001)])
+    with pytest.raises(TypeError, match="keys must be strings"):
+        uvs.Controller(robot, r, {1: 0.001})
+    with pytest.raises(ValueError, match="target_side"):
+        uvs.Controller(robot, r, {"target_side": 0.0})
     c = uvs.Controller(robot, r, {"safety_filter": "none", "dt": 0.002, "marker_side": 0.05})
     assert c.dt == 0.002
 
