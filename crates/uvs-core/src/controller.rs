@@ -24,8 +24,9 @@
 //! the flange; `Tracking`: the target (mapped to base with the calibration); `Suspect`: hold
 //! (never chase a target whose base position is in doubt); `Recalibrating`: a new exploration;
 //! `Holding`: the target is lost, decelerate and hold; `Stopped`: a person is inside the
-//! protective distance, the joints decelerate to rest at the acceleration limit, until the
-//! person is back beyond the protective distance plus a hysteresis.
+//! protective distance: the target is ignored and the mass only answers the repulsive fields,
+//! so the arm comes to rest or gives way to a person who keeps coming (a frozen arm would be
+//! walked into), until the person is back beyond the protective distance plus a hysteresis.
 //!
 //! **Never NaN.** Every input is checked; a tick with bad input (or any internal failure) is a
 //! fault: the command decelerates to rest within the limits and the fault is reported.
@@ -139,6 +140,12 @@ pub struct ControllerConfig {
     /// The arm resumes once every person is beyond `protective_distance_m` plus this (m).
     /// Default 0.10.
     pub resume_hysteresis_m: f64,
+    /// Distance (m, ≥ 0) the flange keeps in front of the target, along the marker's face
+    /// normal (its z axis, which faces the robot when a person shows it). The target is usually
+    /// in a person's hand: a goal *at* the marker would put the arm inside the hand's
+    /// protective distance and stop it. Without an orientation estimate the offset points from
+    /// the target towards the flange. Default 0.35.
+    pub tracking_standoff_m: f64,
     /// Target filter.
     pub ekf: TargetEkfConfig,
     /// The target marker's corners in its own frame (m), for its orientation; OpenCV's order.
@@ -207,6 +214,7 @@ impl Default for ControllerConfig {
             max_people: 2,
             protective_distance_m: 0.10,
             resume_hysteresis_m: 0.10,
+            tracking_standoff_m: 0.35,
             ekf: TargetEkfConfig::default(),
             target_corners: square_corners(0.08),
             calibrator: CalibratorConfig::default(),
@@ -246,6 +254,7 @@ impl ControllerConfig {
         for (key, value) in [
             ("protective_distance_m", self.protective_distance_m),
             ("resume_hysteresis_m", self.resume_hysteresis_m),
+            ("tracking_standoff_m", self.tracking_standoff_m),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(ControllerError::BadConfig {
@@ -306,6 +315,22 @@ pub enum Mode {
 }
 
 impl Mode {
+    /// Every mode, in the order of the supervisor's diagram.
+    pub const ALL: [Mode; 7] = [
+        Self::Uncalibrated,
+        Self::Calibrating,
+        Self::Tracking,
+        Self::Suspect,
+        Self::Recalibrating,
+        Self::Holding,
+        Self::Stopped,
+    ];
+
+    /// The mode with this [`Self::name`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
     /// Lower-case name, for logs.
     pub fn name(self) -> &'static str {
         match self {
@@ -850,12 +875,9 @@ impl Controller {
         self.diagnostics.mass = mass;
         self.diagnostics.forces = forces;
 
-        if self.mode == Mode::Stopped {
-            self.safe_stop(dt);
-            self.diagnostics.filter = empty_filter_report();
-            self.integrate(dt);
-            return self.tick_output();
-        }
+        // `Stopped` runs the same path with the mass held where it is: no pull towards the
+        // target, only the fields, so the arm gives way to a person who keeps coming (a frozen
+        // arm is simply walked into), and the filter's dampers bound every approach.
 
         // Differential IK towards the mass pose, then the safety filter.
         let e_p = mass.x - flange.translation.vector;
@@ -927,14 +949,21 @@ impl Controller {
                 let Some((p, v)) = self.diagnostics.target_base else {
                     return hold;
                 };
-                let r = match (self.ekf.orientation_estimate(), self.base_T_cam()) {
+                let estimate = match (self.ekf.orientation_estimate(), self.base_T_cam()) {
                     (Some(o), Some(b)) if o.status != TrackStatus::Lost => {
-                        b.rotation * o.cam_R_target
+                        Some(b.rotation * o.cam_R_target)
                     }
-                    _ => mass.orientation,
+                    _ => None,
+                };
+                let r = estimate.unwrap_or(mass.orientation);
+                let away = match estimate {
+                    Some(r) => r * Vector3::z(),
+                    None => (flange.translation.vector - p)
+                        .try_normalize(1e-9)
+                        .unwrap_or_else(Vector3::zeros),
                 };
                 self.exploration = None;
-                (p, v, r)
+                (p + away * self.config.tracking_standoff_m, v, r)
             }
             Mode::Uncalibrated | Mode::Calibrating | Mode::Recalibrating => {
                 let restart = match &self.exploration {

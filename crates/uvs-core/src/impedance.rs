@@ -182,6 +182,11 @@ pub struct ImpedanceConfig {
     pub orientation_offset: UnitQuaternion<f64>,
     /// Largest angular speed of the desired orientation (rad/s).
     pub max_orientation_rate_rad_s: f64,
+    /// Farthest the mass may lead the flange (m). The fields are computed from the arm, not
+    /// the mass: when the arm cannot follow (held by the safety filter, at a limit), a field
+    /// larger than the capped attraction would otherwise push the mass away for ever. The mass
+    /// is kept on this leash and loses its outward speed at it. Default 0.1.
+    pub max_lead_m: f64,
 }
 
 impl Default for ImpedanceConfig {
@@ -230,10 +235,13 @@ impl Default for ImpedanceConfig {
                 gain_n: 20.0,
                 alpha: 30.0,
             },
+            // Balances the capped attraction (60 N) at 0.19 m from a person: the arm can hold
+            // a target a person shows at the tracking standoff without being pushed back, and
+            // the QP filter keeps the hard 0.10 m.
             human: Barrier {
-                threshold: 0.40,
+                threshold: 0.30,
                 gain_n: 30.0,
-                alpha: 8.0,
+                alpha: 10.0,
             },
             obstacle: Barrier {
                 threshold: 0.15,
@@ -251,6 +259,7 @@ impl Default for ImpedanceConfig {
                 std::f64::consts::FRAC_PI_2,
             ),
             max_orientation_rate_rad_s: 1.0,
+            max_lead_m: 0.1,
         }
     }
 }
@@ -314,6 +323,12 @@ impl ImpedanceConfig {
             self.max_orientation_rate_rad_s,
             |v| v > 0.0,
             "a positive finite rate",
+        )?;
+        check(
+            "max_lead_m",
+            self.max_lead_m,
+            |v| v > 0.0,
+            "a positive finite distance",
         )?;
         if !self.orientation_offset.coords.iter().all(|v| v.is_finite()) {
             return Err(ImpedanceError::BadConfig {
@@ -565,6 +580,16 @@ impl VirtualMass {
             + (fields + x_t * km + c.origin * c.stiffness_n_per_m - self.x * ks + v_ff * bm) * dt;
         self.v = rhs / (c.mass_kg + dt * bs + dt * dt * ks);
         self.x += self.v * dt;
+        let lead = self.x - robot.p_flange;
+        let n = lead.norm();
+        if n > c.max_lead_m {
+            let out = lead / n;
+            self.x = robot.p_flange + out * c.max_lead_m;
+            let outward = self.v.dot(&out);
+            if outward > 0.0 {
+                self.v -= out * outward;
+            }
+        }
 
         let goal = r_t * c.orientation_offset;
         let error = so3::rotation_error(&goal, &self.orientation);

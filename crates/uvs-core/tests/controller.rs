@@ -56,7 +56,9 @@ fn start_q() -> Vec<f64> {
 }
 
 impl Sim {
-    fn new(config: ControllerConfig, seed: u64) -> Self {
+    fn new(mut config: ControllerConfig, seed: u64) -> Self {
+        // The targets here are free points, not markers in a hand: track them directly.
+        config.tracking_standoff_m = 0.0;
         let model = RobotModel::tx90();
         Self {
             ctrl: Controller::new(model.clone(), rig(), config).expect("valid config"),
