@@ -1,10 +1,14 @@
 //! # uvs-sim
 //!
-//! The simulated world uvs is tested against. So far: a synthetic stereo sensor that knows the
-//! true pose of the rig in the robot base (which the controller does not) and turns base-frame
-//! points into noisy pixels, the way two webcams on a tripod would. The rapier arm, the human and
-//! the scenarios build on it (see the project's issues).
+//! The simulated world uvs is tested against, and the main job's embedded default: no hardware
+//! needed. [`world`] is the rapier cell (the arm as a motor-driven multibody, table, column, the
+//! person as kinematic capsules, contacts); [`scenario`] the typed scenario files and their
+//! script; [`sensor`] the stereo rig, skeleton tracker and encoders; [`episode`] plays a scenario
+//! against the controller at 1 kHz and hands every tick to a recorder; [`metrics`] turns the
+//! ticks into the run's [`metrics::Summary`].
 
+pub mod episode;
+pub mod metrics;
 pub mod scenario;
 pub mod sensor;
 pub mod world;

@@ -59,6 +59,14 @@ const THUMB_LEFT: usize = 22;
 const HAND_TIP_RIGHT: usize = 23;
 const THUMB_RIGHT: usize = 24;
 
+/// The Kinect v2 joints of a hand (wrist, hand, hand tip, thumb): what holds an in-hand target.
+pub fn hand_joints(hand: Hand) -> &'static [usize] {
+    match hand {
+        Hand::Left => &[WRIST_LEFT, HAND_LEFT, HAND_TIP_LEFT, THUMB_LEFT],
+        Hand::Right => &[WRIST_RIGHT, HAND_RIGHT, HAND_TIP_RIGHT, THUMB_RIGHT],
+    }
+}
+
 /// Body proportions of a 1.75 m person (m), scaled by `person.height_m / 1.75`.
 const REFERENCE_HEIGHT_M: f64 = 1.75;
 const UPPER_ARM_M: f64 = 0.30;
@@ -396,7 +404,10 @@ struct TargetFile {
     #[serde(default = "default_hand_offset")]
     offset_m: [f64; 3],
     /// `in_hand`: marker orientation relative to the body frame, roll-pitch-yaw (deg); the
-    /// marker's z axis is its face normal. Default `[0, 90, 0]`: the face looks forward.
+    /// marker's z axis is its face normal, its y axis up the printed square (OpenCV's marker
+    /// frame). Default `[90, 0, 120]`: upright, the face looking forward turned 30° to the
+    /// person's left (towards the built-in scenarios' rig, at the robot's right); a printed
+    /// marker is not detected edge-on.
     #[serde(default = "default_hand_rpy")]
     rpy_deg: [f64; 3],
     /// `keyframes`: the script (`[[target.keyframes]]`), strictly increasing in time.
@@ -408,10 +419,10 @@ fn default_hand_offset() -> [f64; 3] {
     [0.05, 0.0, 0.0]
 }
 fn default_hand_rpy() -> [f64; 3] {
-    [0.0, 90.0, 0.0]
+    [90.0, 0.0, 120.0]
 }
 fn default_keyframe_rpy() -> [f64; 3] {
-    [0.0, -90.0, 0.0]
+    [90.0, 0.0, -60.0]
 }
 
 /// How the target moves.
@@ -444,8 +455,9 @@ struct TargetKeyframeFile {
     /// Marker centre in base (m).
     p_base_m: [f64; 3],
     /// Orientation, roll-pitch-yaw about the base axes (deg); the marker's z axis is its face
-    /// normal. Default `[0, -90, 0]`: the face looks along base -x (towards the robot from a
-    /// target on its +x side).
+    /// normal, its y axis up the printed square. Default `[90, 0, -60]`: upright, the face
+    /// looking along base -x (towards the robot from a target on its +x side) turned 30°
+    /// towards base -y (where the built-in scenarios' rig stands).
     #[serde(default = "default_keyframe_rpy")]
     rpy_deg: [f64; 3],
 }

@@ -1,0 +1,855 @@
+//! The episode runner: a [`Scenario`] played against the controller at 1 kHz.
+//!
+//! Each tick, in this order: the script places the person (true skeleton → kinematic capsules
+//! in the world) and the target at the tick's time; the sensors capture from the true world (the
+//! stereo rig at its rate from the true rig pose, the skeleton tracker, the encoders every tick)
+//! and deliver what is due; the controller steps on the delivered data; its command goes to the
+//! world's joint motors and the world advances 1 ms. The ground truth of the tick (true
+//! distances, poses, modes) goes to the [`Metrics`] and, with everything else, to a
+//! [`Recorder`] — the CLI's MCAP logger, or `()` for none.
+//!
+//! The controller never sees the truth: it gets the rig model (intrinsics and stereo
+//! extrinsics), its own configuration and the sensor data. The true rig pose, the true
+//! end-effector marker (the nominal one moved by [`EpisodeOptions::marker_error_m`], the
+//! simulator's secret) and the person's true skeleton stay here.
+//!
+//! A scenario, a seed and the same build give the same episode: every random stream is seeded
+//! from the seed, and nothing depends on wall time except the timings reported.
+
+use std::time::Instant;
+
+use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use thiserror::Error;
+use uvs_core::calibration::CalibrationState;
+use uvs_core::controller::{
+    CameraFrame, Controller, ControllerConfig, ControllerError, Diagnostics, Mode, SkeletonFrame,
+    TickInput,
+};
+use uvs_core::distance::{
+    DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
+    PairOther,
+};
+use uvs_core::human::{HumanError, HumanModel, SkeletonLayout};
+use uvs_core::kinematics::Kinematics;
+use uvs_core::robot::{Capsule, RobotError, RobotModel};
+
+use crate::metrics::{Metrics, MetricsConfig, Sample, Summary};
+use crate::scenario::{Camera, KINECT_V2_JOINTS, Scenario, TargetSpec};
+use crate::sensor::{
+    CameraSensor, CameraSettings, CaptureReport, JointSensor, MarkerInView, SensorError,
+    SkeletonReading, SkeletonSensor, SkeletonSettings,
+};
+use crate::world::{ContactEvent, TICK_S, World, WorldConfig, WorldError};
+
+/// Why an episode could not start.
+#[derive(Debug, Error)]
+pub enum EpisodeError {
+    /// The scenario's URDF could not be read.
+    #[error("robot.urdf `{path}`: {reason}")]
+    Urdf {
+        /// The path.
+        path: String,
+        /// What went wrong.
+        reason: String,
+    },
+    /// The robot model.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// The world.
+    #[error(transparent)]
+    World(#[from] WorldError),
+    /// The controller refused its configuration.
+    #[error(transparent)]
+    Controller(#[from] ControllerError),
+    /// A sensor setting.
+    #[error(transparent)]
+    Sensor(#[from] SensorError),
+    /// The ground-truth distance query.
+    #[error(transparent)]
+    Distance(#[from] DistanceError),
+    /// The body model.
+    #[error(transparent)]
+    Human(#[from] HumanError),
+    /// An option out of range.
+    #[error("episode option `{key}` = {value}: expected {expected}")]
+    BadOption {
+        /// The option.
+        key: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must be.
+        expected: &'static str,
+    },
+}
+
+/// How to run a scenario beyond what its file says.
+#[derive(Debug, Clone)]
+pub struct EpisodeOptions {
+    /// Seed of every random stream; `None`: the scenario's `seed_default`.
+    pub seed: Option<u64>,
+    /// Episode length (s); `None`: the scenario's `duration_s`.
+    pub duration_s: Option<f64>,
+    /// The controller configuration the scenario's overrides are applied to.
+    pub controller: ControllerConfig,
+    /// The world settings the scenario's cell (table, floor, initial joints) is applied to.
+    /// Default: [`WorldConfig::default`] with 2 substeps instead of 4 (half the physics time;
+    /// the `track` scenario's summary changed by less than 0.1 mm in every distance).
+    pub world: WorldConfig,
+    /// Where the true end-effector marker sits relative to the nominal one the controller is
+    /// told about, in the flange frame (m): a marker is never glued exactly where the drawing
+    /// says. Default (4, −3, 5) mm; the calibrator estimates it.
+    pub marker_error_m: Vector3<f64>,
+    /// Largest angle between the target marker's face normal and a camera (rad). Default 80°.
+    pub max_view_angle_rad: f64,
+}
+
+impl Default for EpisodeOptions {
+    fn default() -> Self {
+        Self {
+            seed: None,
+            duration_s: None,
+            controller: ControllerConfig::default(),
+            world: WorldConfig {
+                substeps: 2,
+                ..WorldConfig::default()
+            },
+            marker_error_m: Vector3::new(0.004, -0.003, 0.005),
+            max_view_angle_rad: CameraSettings::default().max_view_angle_rad,
+        }
+    }
+}
+
+/// Something notable that happened in a tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Event {
+    /// The controller changed mode.
+    Mode {
+        /// Previous mode.
+        from: Mode,
+        /// New mode.
+        to: Mode,
+    },
+    /// The calibrator changed state.
+    Calibration {
+        /// Previous state.
+        from: CalibrationState,
+        /// New state.
+        to: CalibrationState,
+    },
+    /// A scripted rig move started.
+    RigMoveStarted {
+        /// Index into the scenario's rig events.
+        index: usize,
+    },
+    /// A scripted rig move ended (the rig is still again).
+    RigMoveEnded {
+        /// Index into the scenario's rig events.
+        index: usize,
+    },
+    /// The arm touched something (see [`ContactEvent`]); reported when it starts.
+    Contact(ContactEvent),
+}
+
+/// The true distances of a tick (m; infinite when there is nothing of that kind).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrueDistances {
+    /// Arm to person.
+    pub human_m: f64,
+    /// Arm to table (links the base stands on excluded).
+    pub table_m: f64,
+    /// Link to link (pairs that can collide).
+    pub self_m: f64,
+}
+
+/// Everything about one tick, for a [`Recorder`].
+#[derive(Debug)]
+pub struct TickRecord<'a> {
+    /// Tick index (0-based).
+    pub index: usize,
+    /// Simulated time (s).
+    pub t_s: f64,
+    /// Wall time since the start of the episode (s).
+    pub wall_s: f64,
+    /// True joint angles (rad) at the start of the tick.
+    pub q: &'a [f64],
+    /// True joint speeds (rad/s).
+    pub qd: &'a [f64],
+    /// What the encoders reported.
+    pub q_measured: &'a [f64],
+    /// The controller's joint command.
+    pub q_cmd: &'a [f64],
+    /// The controller's joint speed command.
+    pub qdot_cmd: &'a [f64],
+    /// Everything else the controller did.
+    pub diagnostics: &'a Diagnostics,
+    /// True link poses in base.
+    pub link_poses: &'a [Isometry3<f64>],
+    /// True flange pose.
+    pub flange: Isometry3<f64>,
+    /// True target pose.
+    pub target: Isometry3<f64>,
+    /// Whether the controller's latest camera frame shows the target in both images.
+    pub target_seen: bool,
+    /// True pose of the left camera in base.
+    pub rig: Isometry3<f64>,
+    /// The controller's estimate of it.
+    pub rig_estimate: Option<Isometry3<f64>>,
+    /// The person's true joints (Kinect v2 order, base).
+    pub person: &'a [Vector3<f64>; KINECT_V2_JOINTS],
+    /// The person's true capsules.
+    pub person_capsules: &'a [Capsule],
+    /// The robot's true collision capsules (link index, capsule in base).
+    pub robot_capsules: &'a [(usize, Capsule)],
+    /// A camera frame captured this tick, with what each corner met.
+    pub capture: Option<&'a CaptureReport>,
+    /// The camera frame delivered to the controller this tick.
+    pub camera: Option<&'a CameraFrame>,
+    /// The skeleton frame delivered to the controller this tick.
+    pub skeleton: Option<&'a SkeletonReading>,
+    /// True distances.
+    pub truth: TrueDistances,
+    /// Wall time of the controller's step (µs).
+    pub controller_tick_us: f64,
+    /// Events of this tick.
+    pub events: &'a [Event],
+}
+
+/// Receives every tick of an episode (the CLI logs them). An error stops the episode.
+pub trait Recorder {
+    /// The recorder's error.
+    type Error;
+    /// One tick.
+    fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error>;
+}
+
+/// No recorder.
+impl Recorder for () {
+    type Error = std::convert::Infallible;
+    fn record(&mut self, _: &TickRecord<'_>) -> Result<(), Self::Error> {
+        Ok(())
+    }
+}
+
+/// Wall time spent in each part of the episode (s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Profile {
+    /// The scripted person and target, and placing them in the world.
+    pub script_s: f64,
+    /// Camera, skeleton and encoder sensors (ray casts included).
+    pub sensors_s: f64,
+    /// `Controller::step`.
+    pub controller_s: f64,
+    /// The rapier world step.
+    pub physics_s: f64,
+    /// Ground-truth kinematics and distances, metrics.
+    pub truth_s: f64,
+    /// The recorder.
+    pub recorder_s: f64,
+}
+
+/// A scenario being played.
+pub struct Episode {
+    scenario: Scenario,
+    seed: u64,
+    duration_s: f64,
+    ticks_total: usize,
+    model: RobotModel,
+    world: World,
+    controller: Controller,
+    camera: CameraSensor,
+    skeleton: SkeletonSensor,
+    joints: JointSensor,
+    human: HumanModel,
+    holding_segments: Vec<bool>,
+    truth_query: DistanceQuery,
+    truth_obstacles: Vec<Obstacle>,
+    table_ignored_links: usize,
+    kin: Kinematics,
+    marker_points: [Vector3<f64>; 4],
+    target_corners: [Vector3<f64>; 4],
+    // Per-tick buffers, sized once.
+    person_capsules: Vec<Capsule>,
+    robot_capsules: Vec<(usize, Capsule)>,
+    occluders_target: Vec<Capsule>,
+    occluders_marker: Vec<Capsule>,
+    qd: Vec<f64>,
+    q_true: Vec<f64>,
+    q_measured: Vec<f64>,
+    q_cmd: Vec<f64>,
+    qdot_cmd: Vec<f64>,
+    events: Vec<Event>,
+    // State.
+    tick: usize,
+    target_seen: bool,
+    last_skeleton: Option<SkeletonReading>,
+    previous_mode: Mode,
+    previous_calibration: CalibrationState,
+    metrics: Metrics,
+    profile: Profile,
+    started: Option<Instant>,
+}
+
+impl std::fmt::Debug for Episode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Episode")
+            .field("scenario", &self.scenario.name)
+            .field("seed", &self.seed)
+            .field("tick", &self.tick)
+            .field("ticks_total", &self.ticks_total)
+            .finish_non_exhaustive()
+    }
+}
+
+fn stream_seed(seed: u64, stream: u64) -> u64 {
+    // Independent streams per sensor: adding one does not change the others' draws.
+    seed.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        .wrapping_add(stream.wrapping_mul(0xD1B5_4A32_D192_ED03))
+}
+
+fn seconds(since: Instant) -> f64 {
+    since.elapsed().as_secs_f64()
+}
+
+/// The robot model a scenario names (its URDF, or the built-in TX90).
+///
+/// # Errors
+/// [`EpisodeError::Urdf`] when the file cannot be read, [`EpisodeError::Robot`] when it does not
+/// describe a usable chain.
+pub fn scenario_robot(scenario: &Scenario) -> Result<RobotModel, EpisodeError> {
+    match &scenario.urdf {
+        None => Ok(RobotModel::tx90()),
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| EpisodeError::Urdf {
+                path: path.clone(),
+                reason: e.to_string(),
+            })?;
+            Ok(RobotModel::from_urdf_str(&text, path, None, None)?)
+        }
+    }
+}
+
+impl Episode {
+    /// Prepare `scenario` with `options`: build the robot, the world, the sensors and the
+    /// controller (uncalibrated unless the scenario fixes the calibration).
+    ///
+    /// # Errors
+    /// Any part that refuses its settings, named.
+    pub fn new(scenario: &Scenario, options: EpisodeOptions) -> Result<Self, EpisodeError> {
+        let seed = options.seed.unwrap_or(scenario.seed_default);
+        let duration_s = options.duration_s.unwrap_or(scenario.duration_s);
+        if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 86_400.0) {
+            return Err(EpisodeError::BadOption {
+                key: "duration_s",
+                value: duration_s,
+                expected: "a duration in (0, 86400] s",
+            });
+        }
+        if !options.marker_error_m.iter().all(|v| v.is_finite())
+            || options.marker_error_m.norm() > 0.05
+        {
+            return Err(EpisodeError::BadOption {
+                key: "marker_error_m",
+                value: options.marker_error_m.norm(),
+                expected: "a finite offset of at most 0.05 m",
+            });
+        }
+        let model = scenario_robot(scenario)?;
+        let config = scenario.controller_config(options.controller.clone());
+        let dt = config.dt_s;
+        if (dt - TICK_S).abs() > 1e-12 {
+            return Err(EpisodeError::BadOption {
+                key: "controller.dt_s",
+                value: dt,
+                expected: "the world's tick, 0.001 s",
+            });
+        }
+        // The script moves a Kinect v2 person with the controller's body radii.
+        let human = HumanModel::new(SkeletonLayout::KinectV2, *config.human.radii())?;
+        let segments = SkeletonLayout::KinectV2.segments();
+        let hand_joints: &[usize] = match &scenario.target {
+            TargetSpec::InHand { hand, .. } => crate::scenario::hand_joints(*hand),
+            TargetSpec::Keyframes(_) => &[],
+        };
+        let holding_segments = segments
+            .iter()
+            .map(|s| hand_joints.contains(&s.from) || hand_joints.contains(&s.to))
+            .collect();
+
+        let world_config = WorldConfig {
+            table_height_m: scenario.table_height_m,
+            floor_height_m: scenario.floor_height_m,
+            max_human_capsules: segments.len(),
+            q0: scenario.q0_rad.clone(),
+            ..options.world
+        };
+        let world = World::new(&model, world_config)?;
+
+        let nominal = config.ee_marker.points_flange();
+        let mut marker_points = [Vector3::zeros(); 4];
+        for (dst, p) in marker_points.iter_mut().zip(nominal) {
+            *dst = p + options.marker_error_m;
+        }
+        let target_corners = config.target_corners;
+        let table_ignored_links = config.table_ignored_links;
+
+        let r = &scenario.rig;
+        let camera = CameraSensor::new(
+            r.rig,
+            CameraSettings {
+                rate_hz: r.rate_hz,
+                latency_s: r.latency_s,
+                pixel_noise_px: r.pixel_noise_px,
+                detection_probability: r.detection_probability,
+                max_view_angle_rad: options.max_view_angle_rad,
+                ..CameraSettings::default()
+            },
+            stream_seed(seed, 1),
+        )?;
+        let s = &scenario.skeleton;
+        let skeleton = SkeletonSensor::new(
+            SkeletonSettings {
+                rate_hz: s.rate_hz,
+                latency_s: s.latency_s,
+                noise_m: s.noise_m,
+                dropout_probability: s.dropout_probability,
+            },
+            stream_seed(seed, 2),
+        )?;
+        let joints = JointSensor::new(model.dof(), scenario.joint_noise_rad, stream_seed(seed, 3))?;
+
+        let mut truth_obstacles = vec![Obstacle {
+            shape: ObstacleShape::HalfSpace {
+                point: Vector3::new(0.0, 0.0, scenario.table_height_m),
+                normal: Unit::new_unchecked(Vector3::z()),
+            },
+            kind: ObstacleKind::Table,
+        }];
+        for b in &scenario.boxes {
+            truth_obstacles.push(Obstacle {
+                shape: ObstacleShape::Cuboid {
+                    base_T_box: b.base_T_box,
+                    half_extents: b.half_extents_m,
+                },
+                kind: ObstacleKind::Static,
+            });
+        }
+        let fixed = truth_obstacles.len();
+        let truth_query = DistanceQuery::new(
+            &model,
+            fixed + segments.len(),
+            DistanceSettings {
+                influence_m: 1e3,
+                self_collision: true,
+                self_min_joint_gap: config.distance.self_min_joint_gap,
+            },
+        )?;
+        let robot_capsules: Vec<(usize, Capsule)> =
+            truth_query.robot_capsules().map(|(l, c)| (l, *c)).collect();
+        let n_robot = robot_capsules.len();
+
+        let mut rig_move_times_s: Vec<f64> = scenario.rig_events.iter().map(|e| e.t_s).collect();
+        rig_move_times_s.retain(|t| *t < duration_s);
+        let ticks_total = (duration_s / dt).round() as usize;
+        let metrics = Metrics::new(
+            MetricsConfig {
+                scenario: scenario.name.clone(),
+                seed,
+                dt_s: dt,
+                lower: model.lower_limits().to_vec(),
+                upper: model.upper_limits().to_vec(),
+                velocity_limits: model.velocity_limits().to_vec(),
+                rig_move_times_s,
+                tracking_standoff_m: config.tracking_standoff_m,
+                orientation_offset: config.impedance.orientation_offset,
+            },
+            ticks_total,
+        );
+        let controller = Controller::new(model.clone(), r.rig, config)?;
+        let dof = model.dof();
+        let kin = Kinematics::new(&model);
+        Ok(Self {
+            scenario: scenario.clone(),
+            seed,
+            duration_s,
+            ticks_total,
+            world,
+            controller,
+            camera,
+            skeleton,
+            joints,
+            human,
+            holding_segments,
+            truth_query,
+            truth_obstacles,
+            table_ignored_links,
+            kin,
+            marker_points,
+            target_corners,
+            person_capsules: vec![
+                Capsule {
+                    a: Vector3::zeros(),
+                    b: Vector3::zeros(),
+                    radius: 0.0,
+                };
+                segments.len()
+            ],
+            robot_capsules,
+            occluders_target: Vec::with_capacity(n_robot + segments.len()),
+            occluders_marker: Vec::with_capacity(n_robot + segments.len()),
+            qd: vec![0.0; dof],
+            q_true: vec![0.0; dof],
+            q_measured: vec![0.0; dof],
+            q_cmd: vec![0.0; dof],
+            qdot_cmd: vec![0.0; dof],
+            events: Vec::with_capacity(16),
+            tick: 0,
+            target_seen: false,
+            last_skeleton: None,
+            previous_mode: Mode::Uncalibrated,
+            previous_calibration: CalibrationState::Uncalibrated,
+            metrics,
+            profile: Profile::default(),
+            started: None,
+            model,
+        })
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The seed in use.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The robot model.
+    pub fn model(&self) -> &RobotModel {
+        &self.model
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    /// The world.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// Episode length (s).
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// Ticks run so far.
+    pub fn ticks_done(&self) -> usize {
+        self.tick
+    }
+
+    /// Ticks in the episode.
+    pub fn ticks_total(&self) -> usize {
+        self.ticks_total
+    }
+
+    /// Whether every tick has run.
+    pub fn finished(&self) -> bool {
+        self.tick >= self.ticks_total
+    }
+
+    /// Simulated time of the next tick (s).
+    pub fn time_s(&self) -> f64 {
+        self.tick as f64 * TICK_S
+    }
+
+    /// Wall time per part so far.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
+    }
+
+    /// The true end-effector marker corners in the flange frame (the simulator's secret).
+    pub fn true_marker_points(&self) -> &[Vector3<f64>; 4] {
+        &self.marker_points
+    }
+
+    /// The summary of the ticks run so far.
+    pub fn summary(&self) -> Summary {
+        self.metrics.summary()
+    }
+
+    /// Run the remaining ticks, handing each to `recorder`, and return the summary.
+    ///
+    /// # Errors
+    /// The recorder's first error (the episode stops there; [`Self::summary`] still covers the
+    /// ticks run).
+    pub fn run<R: Recorder>(&mut self, recorder: &mut R) -> Result<Summary, R::Error> {
+        while !self.finished() {
+            self.step(recorder)?;
+        }
+        Ok(self.summary())
+    }
+
+    /// Run one tick (nothing once finished).
+    ///
+    /// # Errors
+    /// The recorder's error.
+    pub fn step<R: Recorder>(&mut self, recorder: &mut R) -> Result<(), R::Error> {
+        if self.finished() {
+            return Ok(());
+        }
+        let started = *self.started.get_or_insert_with(Instant::now);
+        let t = self.time_s();
+        self.events.clear();
+
+        // Script: the person and the target at t.
+        let clock = Instant::now();
+        let person = self.scenario.person_skeleton(t);
+        let n = self
+            .human
+            .capsules(&person, &mut self.person_capsules)
+            .unwrap_or(0);
+        self.world.set_human_capsules(&self.person_capsules[..n]);
+        let target = self.scenario.target_pose(t);
+        self.world.set_target_pose(Some(target));
+        let rig = self.scenario.rig_pose(t);
+        for (i, e) in self.scenario.rig_events.iter().enumerate() {
+            let tick = |x: f64| (x / TICK_S).round() as usize;
+            if tick(e.t_s) == self.tick {
+                self.events.push(Event::RigMoveStarted { index: i });
+            }
+            if tick(e.t_s + e.duration_s) == self.tick {
+                self.events.push(Event::RigMoveEnded { index: i });
+            }
+        }
+        self.profile.script_s += seconds(clock);
+
+        // Truth of the arm now.
+        let clock = Instant::now();
+        self.q_true.copy_from_slice(self.world.q());
+        self.world.qd(&mut self.qd);
+        self.kin.forward_unchecked(&self.model, &self.q_true);
+        let flange = *self.kin.tip_pose();
+        for ((_, world), (link, local)) in self.robot_capsules.iter_mut().zip(
+            self.model
+                .links()
+                .iter()
+                .enumerate()
+                .flat_map(|(i, l)| l.capsules.iter().map(move |c| (i, c))),
+        ) {
+            let pose = self.kin.link_poses()[link];
+            *world = Capsule {
+                a: (pose * Point3::from(local.a)).coords,
+                b: (pose * Point3::from(local.b)).coords,
+                radius: local.radius,
+            };
+        }
+        self.profile.truth_s += seconds(clock);
+
+        // Sensors.
+        let clock = Instant::now();
+        let mut capture = None;
+        if self.camera.capture_due(t) {
+            let tip_link = self.model.links().len().saturating_sub(1);
+            self.occluders_target.clear();
+            self.occluders_marker.clear();
+            for (link, c) in &self.robot_capsules {
+                self.occluders_target.push(*c);
+                if *link != tip_link {
+                    self.occluders_marker.push(*c);
+                }
+            }
+            for (c, holding) in self.person_capsules[..n].iter().zip(&self.holding_segments) {
+                self.occluders_marker.push(*c);
+                if !holding {
+                    self.occluders_target.push(*c);
+                }
+            }
+            let target_view = MarkerInView {
+                corners: self
+                    .target_corners
+                    .map(|c| (target * Point3::from(c)).coords),
+                normal: Some(target.rotation * Vector3::z()),
+                occluders: &self.occluders_target,
+            };
+            let marker_view = MarkerInView {
+                corners: self
+                    .marker_points
+                    .map(|c| (flange * Point3::from(c)).coords),
+                normal: None,
+                occluders: &self.occluders_marker,
+            };
+            let blind = [
+                self.scenario.occluded(t, Camera::Left),
+                self.scenario.occluded(t, Camera::Right),
+            ];
+            capture = Some(
+                *self
+                    .camera
+                    .capture(t, &rig, Some(&target_view), &marker_view, blind),
+            );
+        }
+        let frame = self.camera.deliver(t);
+        if let Some(f) = &frame {
+            self.target_seen = f.target_left.iter().any(Option::is_some)
+                && f.target_right.iter().any(Option::is_some);
+        }
+        self.skeleton.sample(t, &person);
+        let skeleton = self.skeleton.deliver(t);
+        if skeleton.is_some() {
+            self.last_skeleton = skeleton;
+        }
+        self.q_measured
+            .copy_from_slice(self.joints.read(&self.q_true));
+        self.profile.sensors_s += seconds(clock);
+
+        // Controller.
+        let clock = Instant::now();
+        let people: [&[Vector3<f64>]; 1] = [skeleton.as_ref().map_or(&[][..], |s| &s.joints[..])];
+        let tick = self.controller.step(&TickInput {
+            t_s: t,
+            q: &self.q_measured,
+            camera: frame.as_ref(),
+            skeleton: skeleton.as_ref().map(|s| SkeletonFrame {
+                t_capture_s: s.t_capture_s,
+                people: &people,
+            }),
+        });
+        let controller_s = seconds(clock);
+        self.profile.controller_s += controller_s;
+        let diagnostics = *tick.diagnostics;
+        self.q_cmd.copy_from_slice(tick.q_cmd);
+        self.qdot_cmd.copy_from_slice(tick.qdot_cmd);
+        // The world refuses a non-finite command and keeps the last one; the controller never
+        // gives one (its own tests), and the motors never see one either way.
+        self.world.set_command(&self.q_cmd);
+
+        // Truth: distances, events, metrics.
+        let clock = Instant::now();
+        let truth = self.true_distances(n);
+        if diagnostics.mode != self.previous_mode {
+            self.events.push(Event::Mode {
+                from: self.previous_mode,
+                to: diagnostics.mode,
+            });
+            self.previous_mode = diagnostics.mode;
+        }
+        let calibration = self.controller.calibrator().state();
+        let calibration = if self.controller.config().fixed_base_T_cam.is_some() {
+            CalibrationState::Calibrated
+        } else {
+            calibration
+        };
+        if calibration != self.previous_calibration {
+            self.events.push(Event::Calibration {
+                from: self.previous_calibration,
+                to: calibration,
+            });
+            self.previous_calibration = calibration;
+        }
+        let rig_estimate = self.controller.base_T_cam();
+        self.profile.truth_s += seconds(clock);
+
+        // Physics: the command acts over the next millisecond.
+        let clock = Instant::now();
+        self.world.step();
+        self.profile.physics_s += seconds(clock);
+        let mut contacts_started = 0;
+        for c in self.world.contacts() {
+            if c.started {
+                contacts_started += 1;
+                if self.events.len() < self.events.capacity() {
+                    self.events.push(Event::Contact(*c));
+                }
+            }
+        }
+
+        let wall_s = seconds(started);
+        let controller_tick_us = controller_s * 1e6;
+        let clock = Instant::now();
+        self.metrics.observe(&Sample {
+            t_s: t,
+            wall_s,
+            mode: diagnostics.mode,
+            calibration,
+            q: &self.q_true,
+            qd: &self.qd,
+            flange,
+            target_seen: self.target_seen.then_some(target),
+            rig_true: rig,
+            rig_estimate,
+            min_human_m: truth.human_m,
+            min_table_m: truth.table_m,
+            min_self_m: truth.self_m,
+            controller_tick_us,
+            contacts_started,
+        });
+        self.profile.truth_s += seconds(clock);
+
+        let clock = Instant::now();
+        let result = recorder.record(&TickRecord {
+            index: self.tick,
+            t_s: t,
+            wall_s,
+            q: &self.q_true,
+            qd: &self.qd,
+            q_measured: &self.q_measured,
+            q_cmd: &self.q_cmd,
+            qdot_cmd: &self.qdot_cmd,
+            diagnostics: &diagnostics,
+            link_poses: self.kin.link_poses(),
+            flange,
+            target,
+            target_seen: self.target_seen,
+            rig,
+            rig_estimate,
+            person: &person,
+            person_capsules: &self.person_capsules[..n],
+            robot_capsules: &self.robot_capsules,
+            capture: capture.as_ref(),
+            camera: frame.as_ref(),
+            skeleton: skeleton.as_ref(),
+            truth,
+            controller_tick_us,
+            events: &self.events,
+        });
+        self.profile.recorder_s += seconds(clock);
+        self.tick += 1;
+        result
+    }
+
+    fn true_distances(&mut self, n_person: usize) -> TrueDistances {
+        self.truth_obstacles.truncate(1 + self.scenario.boxes.len());
+        for c in &self.person_capsules[..n_person] {
+            self.truth_obstacles.push(Obstacle {
+                shape: ObstacleShape::Capsule(*c),
+                kind: ObstacleKind::Human,
+            });
+        }
+        let mut d = TrueDistances {
+            human_m: f64::INFINITY,
+            table_m: f64::INFINITY,
+            self_m: f64::INFINITY,
+        };
+        let Ok(pairs) = self
+            .truth_query
+            .compute(self.kin.link_poses(), &self.truth_obstacles)
+        else {
+            return d;
+        };
+        for p in pairs {
+            match p.other {
+                PairOther::Link(_) => d.self_m = d.self_m.min(p.distance_m),
+                PairOther::Obstacle(i) => match self.truth_obstacles[i].kind {
+                    ObstacleKind::Human => d.human_m = d.human_m.min(p.distance_m),
+                    ObstacleKind::Table if p.link >= self.table_ignored_links => {
+                        d.table_m = d.table_m.min(p.distance_m);
+                    }
+                    _ => {}
+                },
+            }
+        }
+        d
+    }
+}

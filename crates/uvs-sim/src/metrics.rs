@@ -1,0 +1,477 @@
+//! Episode metrics: a [`Metrics`] accumulator fed one [`Sample`] per control tick, and the
+//! [`Summary`] it produces (serialisable to the `summary.json` of a run).
+//!
+//! The accumulator needs only what a log of the run holds (true and estimated poses, modes,
+//! distances, timings), so `uvs-cli report` derives the same summary from an MCAP file without
+//! the simulator. Definitions, all over the ticks of the episode:
+//!
+//! * **tracking**: the flange's distance to the tracking goal, the true target position moved
+//!   by the controller's standoff along the true marker normal, and the angle between the flange
+//!   orientation and the true target orientation times the controller's orientation offset; over
+//!   the ticks in `Tracking` mode whose latest camera frame shows the target in both images.
+//!   These include the phases where the script puts the target out of the arm's reach or behind
+//!   a safety bound on purpose.
+//! * **calibration**: `time_to_first_s` is the first entry into `Calibrated`; the errors compare
+//!   the last estimate of `base_T_cam` with the truth at the end; `workspace_error_mm` is the RMS
+//!   distance between where the estimate and the truth put the points of [`WORKSPACE_GRID`]
+//!   (seen from the true camera); `count` counts new estimates (entries into `Calibrated` from
+//!   `Collecting` or `Recalibrating`).
+//! * **rig moves**: for each scripted move, detection is the first tick at or after its start in
+//!   `Suspect` or `Recalibrating`, recalibration the first entry into `Calibrated` after that;
+//!   times are from the start of the move, errors at the recalibration.
+//! * **safety**: true signed distances of the true arm (the table ignores the links the base
+//!   stands on, as the controller does), true joint angles and speeds, contacts that started.
+//! * **timing**: wall time of `Controller::step` per tick, and simulated over wall time.
+
+use std::collections::BTreeMap;
+
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use uvs_core::calibration::CalibrationState;
+use uvs_core::controller::Mode;
+
+/// The grid the workspace calibration error is taken over (base frame, m): x from 0.2 to 1.0,
+/// y from −0.6 to 0.6, z from 0 to 1.2, 0.2 m apart (5 × 7 × 7 = 245 points), the volume in
+/// front of the arm where the person works.
+pub const WORKSPACE_GRID: ([f64; 3], [f64; 3], f64) = ([0.2, -0.6, 0.0], [1.0, 0.6, 1.2], 0.2);
+
+/// What the metrics need from one tick.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Simulated time (s).
+    pub t_s: f64,
+    /// Wall time since the start of the episode (s), at the end of this tick.
+    pub wall_s: f64,
+    /// The controller's mode.
+    pub mode: Mode,
+    /// The calibrator's state.
+    pub calibration: CalibrationState,
+    /// True joint angles (rad).
+    pub q: &'a [f64],
+    /// True joint speeds (rad/s).
+    pub qd: &'a [f64],
+    /// True flange pose in base.
+    pub flange: Isometry3<f64>,
+    /// True target pose in base when the latest camera frame shows it in both images.
+    pub target_seen: Option<Isometry3<f64>>,
+    /// True pose of the left camera in base.
+    pub rig_true: Isometry3<f64>,
+    /// The controller's estimate of it.
+    pub rig_estimate: Option<Isometry3<f64>>,
+    /// True smallest distance of the arm to a person (m; infinite without one).
+    pub min_human_m: f64,
+    /// True smallest clearance to the table (m).
+    pub min_table_m: f64,
+    /// True smallest distance between two links that can collide (m).
+    pub min_self_m: f64,
+    /// Wall time of the controller's step (µs).
+    pub controller_tick_us: f64,
+    /// Contacts that started this tick.
+    pub contacts_started: usize,
+}
+
+/// Fixed facts the metrics need about the run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MetricsConfig {
+    /// Scenario name.
+    pub scenario: String,
+    /// Seed.
+    pub seed: u64,
+    /// Control period (s).
+    pub dt_s: f64,
+    /// Joint lower limits (rad).
+    pub lower: Vec<f64>,
+    /// Joint upper limits (rad).
+    pub upper: Vec<f64>,
+    /// Joint speed limits (rad/s).
+    pub velocity_limits: Vec<f64>,
+    /// Start times of the scripted rig moves (s).
+    pub rig_move_times_s: Vec<f64>,
+    /// The controller's tracking standoff (m).
+    pub tracking_standoff_m: f64,
+    /// The controller's orientation offset (desired flange = target · offset).
+    pub orientation_offset: UnitQuaternion<f64>,
+}
+
+/// Tracking accuracy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrackingSummary {
+    /// RMS position error (mm); `None` if never tracking with the target seen.
+    pub rms_mm: Option<f64>,
+    /// 95th percentile of the position error (mm).
+    pub p95_mm: Option<f64>,
+    /// RMS orientation error (deg).
+    pub orientation_rms_deg: Option<f64>,
+}
+
+/// Calibration accuracy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CalibrationSummary {
+    /// Time of the first calibration (s); `None` if there was none.
+    pub time_to_first_s: Option<f64>,
+    /// Rotation error of the final estimate (deg).
+    pub rotation_error_deg: Option<f64>,
+    /// Translation error of the final estimate (mm).
+    pub translation_error_mm: Option<f64>,
+    /// RMS mapping error of the final estimate over the workspace grid (mm).
+    pub workspace_error_mm: Option<f64>,
+    /// Number of new estimates.
+    pub count: usize,
+}
+
+/// One scripted rig move and how the controller answered it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RigMoveSummary {
+    /// Start of the move (s).
+    pub t_s: f64,
+    /// Detection, from the start of the move (s); `None`: not detected.
+    pub detected_after_s: Option<f64>,
+    /// Recalibration, from the start of the move (s); `None`: not recalibrated.
+    pub recalibrated_after_s: Option<f64>,
+    /// Rotation error at the recalibration (deg).
+    pub rotation_error_deg: Option<f64>,
+    /// Workspace error at the recalibration (mm).
+    pub workspace_error_mm: Option<f64>,
+}
+
+/// Safety margins, from the truth.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SafetySummary {
+    /// Smallest arm–person distance (m); `None` without a person.
+    pub min_human_distance_m: Option<f64>,
+    /// Smallest table clearance (m).
+    pub min_table_clearance_m: Option<f64>,
+    /// Smallest link–link distance (m).
+    pub min_self_distance_m: Option<f64>,
+    /// Smallest |q3| (rad): distance from the stretched-elbow singularity.
+    pub min_abs_q3_rad: Option<f64>,
+    /// Smallest |q5| (rad): distance from the wrist singularity.
+    pub min_abs_q5_rad: Option<f64>,
+    /// Ticks × joints outside the joint limits (by more than 1 µrad).
+    pub joint_limit_violations: usize,
+    /// Largest |q̇ᵢ| / q̇ᵢ,max.
+    pub max_joint_speed_ratio: f64,
+    /// Contacts of the arm with a person, the table or itself.
+    pub contacts: usize,
+}
+
+/// Where the wall time went.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TimingSummary {
+    /// Median controller tick (µs).
+    pub controller_tick_p50_us: f64,
+    /// 99th percentile controller tick (µs).
+    pub controller_tick_p99_us: f64,
+    /// Simulated seconds per wall second.
+    pub realtime_factor: f64,
+}
+
+/// The summary of an episode (`summary.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Seed.
+    pub seed: u64,
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// Control ticks.
+    pub ticks: usize,
+    /// Tracking accuracy.
+    pub tracking: TrackingSummary,
+    /// Calibration accuracy.
+    pub calibration: CalibrationSummary,
+    /// Rig moves.
+    pub rig_moves: Vec<RigMoveSummary>,
+    /// Safety margins.
+    pub safety: SafetySummary,
+    /// Timing.
+    pub timing: TimingSummary,
+    /// Seconds spent in each mode (every mode listed).
+    pub modes: BTreeMap<String, f64>,
+}
+
+/// Rotation (deg) and translation (mm) error of `estimate` against `truth`.
+pub fn pose_error(estimate: &Isometry3<f64>, truth: &Isometry3<f64>) -> (f64, f64) {
+    (
+        estimate.rotation.angle_to(&truth.rotation).to_degrees(),
+        (estimate.translation.vector - truth.translation.vector).norm() * 1e3,
+    )
+}
+
+/// RMS distance (mm) between where `estimate` and `truth` put the points of
+/// [`WORKSPACE_GRID`] seen from the true camera: `‖estimate · truth⁻¹ · p − p‖`.
+pub fn workspace_error_mm(estimate: &Isometry3<f64>, truth: &Isometry3<f64>) -> f64 {
+    let (lo, hi, step) = WORKSPACE_GRID;
+    let map = estimate * truth.inverse();
+    let count = |i: usize| ((hi[i] - lo[i]) / step).round() as usize + 1;
+    let (mut sum, mut n) = (0.0, 0usize);
+    for i in 0..count(0) {
+        for j in 0..count(1) {
+            for k in 0..count(2) {
+                let p = Point3::new(
+                    lo[0] + i as f64 * step,
+                    lo[1] + j as f64 * step,
+                    lo[2] + k as f64 * step,
+                );
+                sum += (map * p - p).norm_squared();
+                n += 1;
+            }
+        }
+    }
+    (sum / n as f64).sqrt() * 1e3
+}
+
+#[derive(Debug, Clone)]
+struct RigMove {
+    t_s: f64,
+    detected_s: Option<f64>,
+    recalibrated: Option<(f64, f64, f64)>,
+}
+
+/// The running metrics of an episode.
+#[derive(Debug, Clone)]
+pub struct Metrics {
+    config: MetricsConfig,
+    ticks: usize,
+    last_t_s: f64,
+    last_wall_s: f64,
+    previous_calibration: Option<CalibrationState>,
+    first_calibration_s: Option<f64>,
+    calibrations: usize,
+    last_rig: Option<(Isometry3<f64>, Isometry3<f64>)>,
+    moves: Vec<RigMove>,
+    tracking_mm: Vec<f64>,
+    orientation_sq_deg: f64,
+    min_human: f64,
+    min_table: f64,
+    min_self: f64,
+    min_q3: f64,
+    min_q5: f64,
+    limit_violations: usize,
+    max_speed_ratio: f64,
+    contacts: usize,
+    tick_us: Vec<f64>,
+    mode_s: [f64; 7],
+}
+
+fn finite_min(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
+    if sorted.is_empty() {
+        return None;
+    }
+    let i = ((sorted.len() - 1) as f64 * p).round() as usize;
+    sorted.get(i.min(sorted.len() - 1)).copied()
+}
+
+impl Metrics {
+    /// Metrics for a run with `config`; `expected_ticks` sizes the buffers.
+    pub fn new(config: MetricsConfig, expected_ticks: usize) -> Self {
+        let moves = config
+            .rig_move_times_s
+            .iter()
+            .map(|&t_s| RigMove {
+                t_s,
+                detected_s: None,
+                recalibrated: None,
+            })
+            .collect();
+        Self {
+            config,
+            ticks: 0,
+            last_t_s: 0.0,
+            last_wall_s: 0.0,
+            previous_calibration: None,
+            first_calibration_s: None,
+            calibrations: 0,
+            last_rig: None,
+            moves,
+            tracking_mm: Vec::with_capacity(expected_ticks),
+            orientation_sq_deg: 0.0,
+            min_human: f64::INFINITY,
+            min_table: f64::INFINITY,
+            min_self: f64::INFINITY,
+            min_q3: f64::INFINITY,
+            min_q5: f64::INFINITY,
+            limit_violations: 0,
+            max_speed_ratio: 0.0,
+            contacts: 0,
+            tick_us: Vec::with_capacity(expected_ticks),
+            mode_s: [0.0; 7],
+        }
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &MetricsConfig {
+        &self.config
+    }
+
+    /// Take one tick into account.
+    pub fn observe(&mut self, s: &Sample<'_>) {
+        let c = &self.config;
+        self.ticks += 1;
+        self.last_t_s = s.t_s;
+        self.last_wall_s = s.wall_s;
+        if let Some(i) = Mode::ALL.iter().position(|m| *m == s.mode) {
+            self.mode_s[i] += c.dt_s;
+        }
+
+        // Calibration and rig moves.
+        let entered = self.previous_calibration != Some(s.calibration);
+        if entered && s.calibration == CalibrationState::Calibrated {
+            if self.first_calibration_s.is_none() {
+                self.first_calibration_s = Some(s.t_s);
+            }
+            if matches!(
+                self.previous_calibration,
+                Some(CalibrationState::Collecting | CalibrationState::Recalibrating)
+            ) {
+                self.calibrations += 1;
+            }
+        }
+        for m in &mut self.moves {
+            if s.t_s < m.t_s {
+                continue;
+            }
+            match (m.detected_s, m.recalibrated) {
+                (None, _)
+                    if matches!(
+                        s.calibration,
+                        CalibrationState::Suspect | CalibrationState::Recalibrating
+                    ) =>
+                {
+                    m.detected_s = Some(s.t_s);
+                }
+                (Some(_), None) if entered && s.calibration == CalibrationState::Calibrated => {
+                    let errors = s.rig_estimate.map(|e| {
+                        (
+                            pose_error(&e, &s.rig_true).0,
+                            workspace_error_mm(&e, &s.rig_true),
+                        )
+                    });
+                    let (rot, ws) = errors.unwrap_or((f64::NAN, f64::NAN));
+                    m.recalibrated = Some((s.t_s, rot, ws));
+                }
+                _ => {}
+            }
+        }
+        self.previous_calibration = Some(s.calibration);
+        if let Some(e) = s.rig_estimate {
+            self.last_rig = Some((e, s.rig_true));
+        }
+
+        // Tracking.
+        if s.mode == Mode::Tracking
+            && let Some(target) = s.target_seen
+        {
+            let normal = target.rotation * Vector3::z();
+            let goal = target.translation.vector + normal * c.tracking_standoff_m;
+            self.tracking_mm
+                .push((s.flange.translation.vector - goal).norm() * 1e3);
+            let wanted = target.rotation * c.orientation_offset;
+            self.orientation_sq_deg += s.flange.rotation.angle_to(&wanted).to_degrees().powi(2);
+        }
+
+        // Safety.
+        self.min_human = self.min_human.min(s.min_human_m);
+        self.min_table = self.min_table.min(s.min_table_m);
+        self.min_self = self.min_self.min(s.min_self_m);
+        if let Some(q3) = s.q.get(2) {
+            self.min_q3 = self.min_q3.min(q3.abs());
+        }
+        if let Some(q5) = s.q.get(4) {
+            self.min_q5 = self.min_q5.min(q5.abs());
+        }
+        for (j, &q) in s.q.iter().enumerate() {
+            let (lo, hi) = (
+                c.lower.get(j).copied().unwrap_or(f64::NEG_INFINITY),
+                c.upper.get(j).copied().unwrap_or(f64::INFINITY),
+            );
+            if !(q >= lo - 1e-6 && q <= hi + 1e-6) {
+                self.limit_violations += 1;
+            }
+        }
+        for (qd, vmax) in s.qd.iter().zip(&c.velocity_limits) {
+            if *vmax > 0.0 {
+                self.max_speed_ratio = self.max_speed_ratio.max(qd.abs() / vmax);
+            }
+        }
+        self.contacts += s.contacts_started;
+        self.tick_us.push(s.controller_tick_us);
+    }
+
+    /// The summary so far.
+    pub fn summary(&self) -> Summary {
+        let c = &self.config;
+        let n_track = self.tracking_mm.len();
+        let mut sorted = self.tracking_mm.clone();
+        sorted.sort_by(f64::total_cmp);
+        let rms = |sum_sq: f64| (n_track > 0).then(|| (sum_sq / n_track as f64).sqrt());
+        let tracking = TrackingSummary {
+            rms_mm: rms(self.tracking_mm.iter().map(|e| e * e).sum()),
+            p95_mm: percentile(&sorted, 0.95),
+            orientation_rms_deg: rms(self.orientation_sq_deg),
+        };
+        let final_errors = self.last_rig.map(|(e, t)| {
+            let (rot, tr) = pose_error(&e, &t);
+            (rot, tr, workspace_error_mm(&e, &t))
+        });
+        let calibration = CalibrationSummary {
+            time_to_first_s: self.first_calibration_s,
+            rotation_error_deg: final_errors.map(|e| e.0),
+            translation_error_mm: final_errors.map(|e| e.1),
+            workspace_error_mm: final_errors.map(|e| e.2),
+            count: self.calibrations,
+        };
+        let rig_moves = self
+            .moves
+            .iter()
+            .map(|m| RigMoveSummary {
+                t_s: m.t_s,
+                detected_after_s: m.detected_s.map(|t| t - m.t_s),
+                recalibrated_after_s: m.recalibrated.map(|r| r.0 - m.t_s),
+                rotation_error_deg: m.recalibrated.and_then(|r| finite_min(r.1)),
+                workspace_error_mm: m.recalibrated.and_then(|r| finite_min(r.2)),
+            })
+            .collect();
+        let mut ticks = self.tick_us.clone();
+        ticks.sort_by(f64::total_cmp);
+        let duration_s = self.ticks as f64 * c.dt_s;
+        Summary {
+            scenario: c.scenario.clone(),
+            seed: c.seed,
+            duration_s,
+            ticks: self.ticks,
+            tracking,
+            calibration,
+            rig_moves,
+            safety: SafetySummary {
+                min_human_distance_m: finite_min(self.min_human),
+                min_table_clearance_m: finite_min(self.min_table),
+                min_self_distance_m: finite_min(self.min_self),
+                min_abs_q3_rad: finite_min(self.min_q3),
+                min_abs_q5_rad: finite_min(self.min_q5),
+                joint_limit_violations: self.limit_violations,
+                max_joint_speed_ratio: self.max_speed_ratio,
+                contacts: self.contacts,
+            },
+            timing: TimingSummary {
+                controller_tick_p50_us: percentile(&ticks, 0.5).unwrap_or(0.0),
+                controller_tick_p99_us: percentile(&ticks, 0.99).unwrap_or(0.0),
+                realtime_factor: if self.last_wall_s > 0.0 {
+                    duration_s / self.last_wall_s
+                } else {
+                    0.0
+                },
+            },
+            modes: Mode::ALL
+                .iter()
+                .zip(self.mode_s)
+                .map(|(m, s)| (m.name().to_owned(), s))
+                .collect(),
+        }
+    }
+}

@@ -1,0 +1,323 @@
+//! Episodes of the built-in scenarios against the controller, checked against the simulator's
+//! ground truth, plus the runner's contract: determinism, the summary's exact fields, the
+//! recorder seeing every tick.
+//!
+//! Each behaviour scenario asserts what it is there to show. The bounds are explained where
+//! they are set; the ones that describe today's controller rather than a requirement say so.
+
+use std::collections::BTreeSet;
+
+use uvs_core::controller::{ControllerConfig, Mode};
+use uvs_sim::episode::{Episode, EpisodeOptions, Event, Recorder, TickRecord};
+use uvs_sim::metrics::Summary;
+use uvs_sim::scenario::Scenario;
+
+fn run(name: &str, seed: Option<u64>, duration_s: Option<f64>) -> Summary {
+    let scenario = Scenario::builtin(name).expect("built-in scenario");
+    let mut episode = Episode::new(
+        &scenario,
+        EpisodeOptions {
+            seed,
+            duration_s,
+            ..EpisodeOptions::default()
+        },
+    )
+    .expect("episode");
+    let summary = match episode.run(&mut ()) {
+        Ok(s) => s,
+        Err(never) => match never {},
+    };
+    eprintln!(
+        "{name}: {}",
+        serde_json::to_string(&summary).expect("serialises")
+    );
+    eprintln!("{name}: {:?}", episode.profile());
+    summary
+}
+
+fn protective_m() -> f64 {
+    ControllerConfig::default().protective_distance_m
+}
+
+/// The safety bounds every scenario must keep: no contact, joints inside their limits and
+/// below their speed limits, no penetration of the table.
+fn assert_safe(s: &Summary) {
+    let f = &s.safety;
+    assert_eq!(f.contacts, 0, "{}: contacts", s.scenario);
+    assert_eq!(f.joint_limit_violations, 0, "{}: joint limits", s.scenario);
+    assert!(
+        f.max_joint_speed_ratio <= 1.0,
+        "{}: joint speed ratio {}",
+        s.scenario,
+        f.max_joint_speed_ratio
+    );
+    let table = f.min_table_clearance_m.expect("a table");
+    assert!(table >= 0.0, "{}: table clearance {table}", s.scenario);
+    let own = f.min_self_distance_m.expect("self pairs");
+    assert!(own >= 0.0, "{}: self distance {own}", s.scenario);
+}
+
+fn assert_calibrated(s: &Summary, by_s: f64, workspace_mm: f64) {
+    let c = &s.calibration;
+    let t = c.time_to_first_s.expect("calibrated");
+    assert!(t <= by_s, "{}: first calibration at {t} s", s.scenario);
+    let ws = c.workspace_error_mm.expect("an estimate");
+    assert!(
+        ws <= workspace_mm,
+        "{}: workspace error {ws} mm",
+        s.scenario
+    );
+}
+
+#[test]
+fn track_calibrates_then_follows_the_person_safely() {
+    let s = run("track", None, None);
+    assert_safe(&s);
+    // The exploration needs about 13 s to collect well-conditioned pairs; the online
+    // calibrator's 40-seed study (uvs-core) puts the workspace error at 0.5 mm median and
+    // 0.95 mm at the 90th percentile.
+    assert_calibrated(&s, 20.0, 1.0);
+    let human = s.safety.min_human_distance_m.expect("a person");
+    assert!(human >= protective_m(), "min human distance {human}");
+    assert!(s.modes["tracking"] >= 15.0, "{:?}", s.modes);
+    // Today's controller holds the flange 0.1–0.3 m short of the goal while the person's own
+    // arm is inside the human field's 0.30 m (repulsion against a 60 N attraction) and lags a
+    // walking target: RMS about 0.25 m. The bound is that measurement plus 20 %, not a
+    // requirement (issue 5 says why it stays open).
+    let rms = s.tracking.rms_mm.expect("tracked");
+    assert!(rms < 300.0, "tracking RMS {rms} mm");
+}
+
+#[test]
+fn table_dip_keeps_the_arm_above_the_table() {
+    let s = run("table", None, None);
+    assert_safe(&s);
+    assert_calibrated(&s, 20.0, 1.0);
+    // The target goes below the table top; the arm must not follow it there. The table field
+    // starts at 0.10 m and the QP keeps the links above the table's security distance.
+    let table = s.safety.min_table_clearance_m.expect("table");
+    assert!(
+        table >= ControllerConfig::default().safety.table.security_m - 1e-3,
+        "{table}"
+    );
+}
+
+#[test]
+fn self_collision_scenario_never_lets_links_touch() {
+    let s = run("self-collision", None, None);
+    assert_safe(&s);
+    // The filter keeps its 0.02 m on the commanded arm; the true arm lags the command (motor
+    // tracking, gravity sag) by about a centimetre at the wrist, so the truth is held to
+    // "never touching" (and `assert_safe`'s zero contacts).
+    let own = s.safety.min_self_distance_m.expect("self pairs");
+    assert!(own > 0.0, "{own}");
+}
+
+#[test]
+fn occlusion_is_ridden_out_and_tracking_resumes() {
+    let s = run("occlusion", None, None);
+    assert_safe(&s);
+    assert_calibrated(&s, 25.0, 1.5);
+    // Both cameras blinded for a while: the target is lost (Holding), then found again.
+    assert!(s.modes["holding"] > 0.5, "{:?}", s.modes);
+    assert!(s.modes["tracking"] > 5.0, "{:?}", s.modes);
+}
+
+#[test]
+fn rig_moves_are_detected_at_once() {
+    let s = run("rig-move", None, None);
+    assert_safe(&s);
+    assert_eq!(s.rig_moves.len(), 2);
+    for m in &s.rig_moves {
+        // A knocked rig shows in the first frames after it; a carried one as soon as the
+        // residuals leave the noise (a few frames of 33 ms).
+        let after = m.detected_after_s.expect("detected");
+        assert!(after <= 0.5, "move at {} s detected after {after} s", m.t_s);
+    }
+}
+
+#[test]
+fn same_seed_same_episode_other_seed_other_noise() {
+    #[derive(Default)]
+    struct Pixels(Vec<f64>, usize);
+    impl Recorder for Pixels {
+        type Error = std::convert::Infallible;
+        fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+            self.1 += 1;
+            if let Some(f) = tick.camera {
+                for p in f.marker_left.iter().chain(&f.target_left).flatten() {
+                    self.0.push(p.x);
+                }
+            }
+            self.0.extend_from_slice(tick.q_cmd);
+            Ok(())
+        }
+    }
+    let scenario = Scenario::builtin("track").expect("built-in");
+    let record = |seed| {
+        let mut episode = Episode::new(
+            &scenario,
+            EpisodeOptions {
+                seed: Some(seed),
+                duration_s: Some(2.0),
+                ..EpisodeOptions::default()
+            },
+        )
+        .expect("episode");
+        let mut rec = Pixels::default();
+        let mut summary = match episode.run(&mut rec) {
+            Ok(s) => s,
+            Err(never) => match never {},
+        };
+        summary.timing.controller_tick_p50_us = 0.0;
+        summary.timing.controller_tick_p99_us = 0.0;
+        summary.timing.realtime_factor = 0.0;
+        (rec, summary)
+    };
+    let (a, sa) = record(7);
+    let (b, sb) = record(7);
+    let (c, _) = record(8);
+    assert_eq!(a.1, 2000, "one record per 1 ms tick");
+    assert_eq!(a.0, b.0, "same seed, same pixels and commands");
+    assert_eq!(sa, sb);
+    assert_ne!(a.0, c.0, "another seed, other noise");
+}
+
+#[test]
+fn summary_has_exactly_the_documented_fields() {
+    let s = run("track", Some(1), Some(1.0));
+    assert_eq!(s.ticks, 1000);
+    let v = serde_json::to_value(&s).expect("json");
+    let keys = |v: &serde_json::Value| -> BTreeSet<String> {
+        v.as_object()
+            .expect("object")
+            .keys()
+            .cloned()
+            .collect::<BTreeSet<_>>()
+    };
+    let set = |k: &[&str]| k.iter().map(|s| s.to_string()).collect::<BTreeSet<_>>();
+    assert_eq!(
+        keys(&v),
+        set(&[
+            "scenario",
+            "seed",
+            "duration_s",
+            "ticks",
+            "tracking",
+            "calibration",
+            "rig_moves",
+            "safety",
+            "timing",
+            "modes"
+        ])
+    );
+    assert_eq!(
+        keys(&v["tracking"]),
+        set(&["rms_mm", "p95_mm", "orientation_rms_deg"])
+    );
+    assert_eq!(
+        keys(&v["calibration"]),
+        set(&[
+            "time_to_first_s",
+            "rotation_error_deg",
+            "translation_error_mm",
+            "workspace_error_mm",
+            "count"
+        ])
+    );
+    assert_eq!(
+        keys(&v["safety"]),
+        set(&[
+            "min_human_distance_m",
+            "min_table_clearance_m",
+            "min_self_distance_m",
+            "min_abs_q3_rad",
+            "min_abs_q5_rad",
+            "joint_limit_violations",
+            "max_joint_speed_ratio",
+            "contacts"
+        ])
+    );
+    assert_eq!(
+        keys(&v["timing"]),
+        set(&[
+            "controller_tick_p50_us",
+            "controller_tick_p99_us",
+            "realtime_factor"
+        ])
+    );
+    assert_eq!(
+        keys(&v["modes"]),
+        Mode::ALL.iter().map(|m| m.name().to_string()).collect()
+    );
+    let total: f64 = s.modes.values().sum();
+    assert!((total - 1.0).abs() < 1e-9, "mode seconds add up: {total}");
+    let back: Summary = serde_json::from_value(v).expect("round trip");
+    assert_eq!(back, s);
+}
+
+#[test]
+fn rig_move_events_reach_the_recorder() {
+    #[derive(Default)]
+    struct Events(Vec<(f64, Event)>);
+    impl Recorder for Events {
+        type Error = std::convert::Infallible;
+        fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+            self.0.extend(tick.events.iter().map(|e| (tick.t_s, *e)));
+            Ok(())
+        }
+    }
+    let scenario = Scenario::builtin("rig-move").expect("built-in");
+    let mut episode = Episode::new(
+        &scenario,
+        EpisodeOptions {
+            duration_s: Some(16.0),
+            ..EpisodeOptions::default()
+        },
+    )
+    .expect("episode");
+    let mut events = Events::default();
+    let _ = episode.run(&mut events);
+    let started: Vec<f64> = events
+        .0
+        .iter()
+        .filter(|(_, e)| matches!(e, Event::RigMoveStarted { index: 0 }))
+        .map(|(t, _)| *t)
+        .collect();
+    assert_eq!(started.len(), 1);
+    assert!((started[0] - scenario.rig_events[0].t_s).abs() < 1e-9);
+    assert!(
+        events.0.iter().any(|(_, e)| matches!(
+            e,
+            Event::Mode {
+                to: Mode::Calibrating,
+                ..
+            }
+        )),
+        "mode changes are events"
+    );
+}
+
+#[test]
+fn bad_options_are_refused_with_their_name() {
+    let scenario = Scenario::builtin("track").expect("built-in");
+    for (options, key) in [
+        (
+            EpisodeOptions {
+                duration_s: Some(-1.0),
+                ..EpisodeOptions::default()
+            },
+            "duration_s",
+        ),
+        (
+            EpisodeOptions {
+                marker_error_m: nalgebra::Vector3::new(f64::NAN, 0.0, 0.0),
+                ..EpisodeOptions::default()
+            },
+            "marker_error_m",
+        ),
+    ] {
+        let err = Episode::new(&scenario, options).expect_err("refused");
+        assert!(err.to_string().contains(key), "{err}");
+    }
+}
