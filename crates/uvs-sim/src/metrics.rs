@@ -475,3 +475,38 @@ impl Metrics {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Translation3;
+
+    #[test]
+    fn workspace_error_of_a_shift_is_the_shift() {
+        let truth = Isometry3::from_parts(
+            Translation3::new(0.3, -1.5, 1.1),
+            UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0),
+        );
+        assert!(workspace_error_mm(&truth, &truth) < 1e-9);
+        // An estimate off by a pure translation d moves every point by d.
+        let d = Vector3::new(0.002, -0.001, 0.0005);
+        let shifted = Isometry3::from_parts(
+            Translation3::from(truth.translation.vector + d),
+            truth.rotation,
+        );
+        let ws = workspace_error_mm(&shifted, &truth);
+        assert!((ws - d.norm() * 1e3).abs() < 1e-9, "{ws}");
+        let (rot, tr) = pose_error(&shifted, &truth);
+        assert!(rot < 1e-9 && (tr - d.norm() * 1e3).abs() < 1e-9);
+        // A rotation error about the camera centre grows with the distance from it.
+        let turned = Isometry3::from_parts(
+            truth.translation,
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 1e-3) * truth.rotation,
+        );
+        let (rot, tr) = pose_error(&turned, &truth);
+        assert!((rot - 1e-3f64.to_degrees()).abs() < 1e-9 && tr < 1e-9);
+        let ws = workspace_error_mm(&turned, &truth);
+        // Points 1–2.5 m from the camera, 1 mrad: between 1 and 2.5 mm.
+        assert!((0.8..2.6).contains(&ws), "{ws}");
+    }
+}

@@ -674,4 +674,154 @@ mod tests {
         );
         assert!(StereoSensor::new(*s.rig(), Isometry3::identity(), f64::NAN, 0).is_none());
     }
+
+    fn camera_sensor(rate_hz: f64, latency_s: f64) -> (CameraSensor, Isometry3<f64>) {
+        let s = sensor(0.0);
+        let pose = *s.base_T_cam();
+        let settings = CameraSettings {
+            rate_hz,
+            latency_s,
+            pixel_noise_px: 0.0,
+            ..CameraSettings::default()
+        };
+        (
+            CameraSensor::new(*s.rig(), settings, 3).expect("valid"),
+            pose,
+        )
+    }
+
+    /// A 6 cm square at `centre` facing `normal` (corners in the plane normal to it).
+    fn square(centre: Vector3<f64>, normal: Vector3<f64>) -> [Vector3<f64>; 4] {
+        let n = normal.normalize();
+        let u = n.cross(&Vector3::z()).normalize() * 0.03;
+        let v = n.cross(&u).normalize() * 0.03;
+        [
+            centre + u + v,
+            centre - u + v,
+            centre - u - v,
+            centre + u - v,
+        ]
+    }
+
+    #[test]
+    fn frames_come_at_the_rate_and_arrive_a_latency_later() {
+        let (mut cam, pose) = camera_sensor(30.0, 0.05);
+        let corners = square(Vector3::new(0.3, 0.0, 0.8), Vector3::x());
+        let view = MarkerInView {
+            corners,
+            normal: Some(Vector3::x()),
+            occluders: &[],
+        };
+        let (mut captures, mut delivered) = (Vec::new(), Vec::new());
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            if cam.capture_due(t) {
+                let r = cam.capture(t, &pose, Some(&view), &view, [false; 2]);
+                assert_eq!(r.target, [[CornerFate::Seen; 2]; 4]);
+                captures.push(t);
+            }
+            if let Some(f) = cam.deliver(t) {
+                assert!(f.target_left.iter().all(Option::is_some));
+                delivered.push((f.t_capture_s, t));
+            }
+        }
+        assert_eq!(captures.len(), 60, "30 Hz over 2 s");
+        for w in captures.windows(2) {
+            let dt = w[1] - w[0];
+            assert!(
+                (dt - 1.0 / 30.0).abs() <= 1e-3 + 1e-9,
+                "capture spacing {dt}"
+            );
+        }
+        for (capture, arrival) in &delivered {
+            let late = arrival - capture;
+            assert!((0.05 - 1e-9..0.05 + 1e-3).contains(&late), "latency {late}");
+        }
+        assert!(delivered.len() >= 58);
+    }
+
+    #[test]
+    fn corners_behind_a_capsule_facing_away_or_blinded_are_not_seen() {
+        let (mut cam, pose) = camera_sensor(30.0, 0.0);
+        let centre = Vector3::new(0.3, 0.0, 0.8);
+        let to_cam = (pose.translation.vector - centre).normalize();
+        let corners = square(centre, to_cam);
+        // A forearm-sized capsule across the line of sight, halfway to the camera.
+        let mid = (pose.translation.vector + centre) * 0.5;
+        let blocker = [Capsule {
+            a: mid - Vector3::y() * 0.3,
+            b: mid + Vector3::y() * 0.3,
+            radius: 0.12,
+        }];
+        let fates = |cam: &mut CameraSensor, normal, occluders: &[Capsule], blind| {
+            let view = MarkerInView {
+                corners,
+                normal: Some(normal),
+                occluders,
+            };
+            cam.capture(0.0, &pose, Some(&view), &view, blind).target
+        };
+        assert_eq!(
+            fates(&mut cam, to_cam, &[], [false; 2]),
+            [[CornerFate::Seen; 2]; 4]
+        );
+        assert_eq!(
+            fates(&mut cam, to_cam, &blocker, [false; 2]),
+            [[CornerFate::Occluded; 2]; 4]
+        );
+        assert_eq!(
+            fates(&mut cam, -to_cam, &[], [false; 2]),
+            [[CornerFate::FacingAway; 2]; 4]
+        );
+        assert_eq!(
+            fates(&mut cam, to_cam, &[], [false, true]),
+            [[CornerFate::Seen, CornerFate::Blinded]; 4]
+        );
+        // The capsule just off the ray does not hide it.
+        let beside = [Capsule {
+            a: blocker[0].a + Vector3::z() * 0.3,
+            b: blocker[0].b + Vector3::z() * 0.3,
+            radius: 0.12,
+        }];
+        assert_eq!(
+            fates(&mut cam, to_cam, &beside, [false; 2]),
+            [[CornerFate::Seen; 2]; 4]
+        );
+    }
+
+    #[test]
+    fn skeleton_noise_has_the_set_deviation_and_latency() {
+        let mut s = SkeletonSensor::new(SkeletonSettings::default(), 5).expect("valid");
+        let truth = [Vector3::new(1.0, 0.5, 0.2); KINECT_V2_JOINTS];
+        let (mut sum, mut sum_sq, mut n) = (0.0, 0.0, 0usize);
+        for k in 0..30_000 {
+            let t = k as f64 * 1e-3;
+            s.sample(t, &truth);
+            if let Some(r) = s.deliver(t) {
+                assert!((t - r.t_capture_s - 1.0 / 30.0).abs() <= 1e-3 + 1e-9);
+                for (j, tj) in r.joints.iter().zip(&truth) {
+                    for e in (j - tj).iter() {
+                        sum += e;
+                        sum_sq += e * e;
+                        n += 1;
+                    }
+                }
+            }
+        }
+        let mean = sum / n as f64;
+        let std = (sum_sq / n as f64 - mean * mean).sqrt();
+        assert!(n > 60_000, "{n} samples");
+        assert!((std - 0.03).abs() < 0.03 * 0.03, "σ {std}");
+        assert!(mean.abs() < 1e-3, "mean {mean}");
+        assert!(
+            SkeletonSensor::new(
+                SkeletonSettings {
+                    rate_hz: 0.0,
+                    ..SkeletonSettings::default()
+                },
+                0
+            )
+            .is_err()
+        );
+    }
 }
