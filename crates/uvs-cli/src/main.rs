@@ -1,11 +1,19 @@
 //! `uvs-cli`: the command line of uvs.
 //!
+//! `uvs-cli simulate` plays a scenario against the controller in the simulator and writes an
+//! MCAP log of every tick, the summary and plots; `report` re-derives the summary and plots from
+//! a log; `scenarios` lists the built-ins; `check` validates a scenario file.
+//!
 //! `uvs-cli demo` runs the core end to end on a synthetic cell: the TX90 moves its flange
 //! marker through a set of positions, a stereo rig whose pose nobody told it observes the marker,
 //! and the camera-to-base transform is recovered by triangulation and SVD registration, then
 //! refined by maximum likelihood in pixels; then the arm follows a target moving on a circle,
-//! seen by the same rig and filtered by the target EKF, through IK. (The full
-//! simulator with dynamics, people and rig moves replaces it as `simulate` in a later issue.)
+//! seen by the same rig and filtered by the target EKF, through IK.
+
+mod log;
+mod plots;
+mod report;
+mod simulate;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
@@ -35,6 +43,17 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run a scenario in the simulator: MCAP log, summary.json and plots in the output directory.
+    Simulate(simulate::SimulateArgs),
+    /// Re-derive summary.json and the plots from a run's MCAP log (no simulator).
+    Report(simulate::ReportArgs),
+    /// List the built-in scenarios.
+    Scenarios,
+    /// Validate a scenario TOML file (schema, ranges, its URDF, the controller overrides).
+    Check {
+        /// The scenario file.
+        file: std::path::PathBuf,
+    },
     /// Calibrate a synthetic stereo rig from the arm's own motion, then track a moving target.
     Demo(DemoArgs),
 }
@@ -58,15 +77,42 @@ struct DemoArgs {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Demo(args) => demo(&args),
+        Command::Simulate(args) => simulate::simulate(&args),
+        Command::Report(args) => simulate::report_cmd(&args).map(|()| simulate::Outcome::Done),
+        Command::Scenarios => {
+            simulate::scenarios();
+            Ok(simulate::Outcome::Done)
+        }
+        Command::Check { file } => simulate::check(&file).map(|()| simulate::Outcome::Done),
+        Command::Demo(args) => demo(&args).map(|()| simulate::Outcome::Done),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(simulate::Outcome::Done) => ExitCode::SUCCESS,
+        Ok(simulate::Outcome::Interrupted) => ExitCode::from(130),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", one_line(&format!("{e:#}")));
             ExitCode::from(2)
         }
     }
+}
+
+/// An error message on one line: TOML's source excerpt (`  |`, `3 | text`, `  ^^^`) dropped,
+/// the remaining lines joined.
+fn one_line(message: &str) -> String {
+    let excerpt = |l: &str| {
+        let t = l.trim_start();
+        t.starts_with('|')
+            || t.starts_with('^')
+            || t.split_once('|').is_some_and(|(n, _)| {
+                !n.trim().is_empty() && n.trim().chars().all(|c| c.is_ascii_digit())
+            })
+    };
+    message
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !excerpt(l))
+        .collect::<Vec<_>>()
+        .join(": ")
 }
 
 fn percentile(values: &mut [f64], p: f64) -> f64 {

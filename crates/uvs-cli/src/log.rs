@@ -1,0 +1,1009 @@
+//! The MCAP log of a run: what is written per tick, and the JSON schemas of the channels.
+//!
+//! Channels (all JSON messages with a JSON schema, log time = simulated time):
+//!
+//! | topic | schema | when |
+//! |---|---|---|
+//! | `/uvs/run` | `uvs.Run` | once, first: the facts `report` needs to rebuild the metrics |
+//! | `/uvs/tick` | `uvs.Tick` | every control tick |
+//! | `/uvs/camera` | `uvs.Camera` | every tick a frame is captured or delivered |
+//! | `/uvs/events` | `uvs.Event` | mode and calibration changes, rig moves, contacts |
+//! | `/uvs/summary` | `uvs.Summary` | once, last |
+//! | `/tf` | `foxglove.FrameTransforms` | 30 Hz |
+//! | `/scene` | `foxglove.SceneUpdate` | 30 Hz |
+//!
+//! Non-finite numbers have no JSON form: a distance that is infinite (nobody near) is logged as
+//! `null`, and every reader maps `null` back to +∞.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use uvs_core::calibration::CalibrationState;
+use uvs_core::controller::Diagnostics;
+use uvs_core::robot::Capsule;
+use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
+use uvs_sim::metrics::{MetricsConfig, Summary};
+use uvs_sim::world::ContactOther;
+
+/// Rate of `/tf` and `/scene` (Hz).
+pub const SCENE_HZ: f64 = 30.0;
+
+/// Why a recorder stopped the episode.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// Ctrl-C.
+    #[error("interrupted")]
+    Interrupted,
+    /// Writing the log failed.
+    #[error("writing the log: {0}")]
+    Mcap(#[from] mcap::McapError),
+    /// Encoding a message failed.
+    #[error("encoding a message: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// A pose as Foxglove writes it.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct Pose {
+    /// Position (m).
+    pub position: Xyz,
+    /// Orientation.
+    pub orientation: Quat,
+}
+
+/// A 3-vector.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct Xyz {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+}
+
+/// A quaternion (x, y, z, w).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct Quat {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+    /// w.
+    pub w: f64,
+}
+
+impl From<&Isometry3<f64>> for Pose {
+    fn from(p: &Isometry3<f64>) -> Self {
+        Self {
+            position: Xyz::from(&p.translation.vector),
+            orientation: Quat::from(&p.rotation),
+        }
+    }
+}
+
+impl From<&Vector3<f64>> for Xyz {
+    fn from(v: &Vector3<f64>) -> Self {
+        Self {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
+    }
+}
+
+impl From<&UnitQuaternion<f64>> for Quat {
+    fn from(q: &UnitQuaternion<f64>) -> Self {
+        Self {
+            x: q.i,
+            y: q.j,
+            z: q.k,
+            w: q.w,
+        }
+    }
+}
+
+impl Quat {
+    /// The unit quaternion, bit for bit (no renormalisation).
+    pub fn unit(&self) -> UnitQuaternion<f64> {
+        UnitQuaternion::new_unchecked(Quaternion::new(self.w, self.x, self.y, self.z))
+    }
+}
+
+impl Pose {
+    /// The isometry, bit for bit.
+    pub fn iso(&self) -> Isometry3<f64> {
+        Isometry3::from_parts(
+            Translation3::new(self.position.x, self.position.y, self.position.z),
+            self.orientation.unit(),
+        )
+    }
+}
+
+/// `None` for a non-finite value (JSON has none).
+pub fn fin(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+fn v3(v: &Vector3<f64>) -> [Option<f64>; 3] {
+    [fin(v.x), fin(v.y), fin(v.z)]
+}
+
+fn m3(m: &nalgebra::Matrix3<f64>) -> [Option<f64>; 9] {
+    // Row-major.
+    std::array::from_fn(|i| fin(m[(i / 3, i % 3)]))
+}
+
+/// The once-per-run facts (`/uvs/run`): the metrics configuration and what the plots need.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct RunInfo {
+    /// Scenario name.
+    pub scenario: String,
+    /// Its description.
+    pub description: String,
+    /// Seed.
+    pub seed: u64,
+    /// Control period (s).
+    pub dt_s: f64,
+    /// Episode length (s).
+    pub duration_s: f64,
+    /// Ticks planned.
+    pub ticks_total: usize,
+    /// Joint names.
+    pub joint_names: Vec<String>,
+    /// Link names (the `/tf` frames of the links).
+    pub link_names: Vec<String>,
+    /// Joint lower limits (rad).
+    pub lower: Vec<f64>,
+    /// Joint upper limits (rad).
+    pub upper: Vec<f64>,
+    /// Joint speed limits (rad/s); `null`: unlimited.
+    pub velocity_limits: Vec<Option<f64>>,
+    /// Start times of the rig moves inside the episode (s).
+    pub rig_move_times_s: Vec<f64>,
+    /// Their lengths (s).
+    pub rig_move_durations_s: Vec<f64>,
+    /// Controller tracking standoff (m).
+    pub tracking_standoff_m: f64,
+    /// Controller orientation offset.
+    pub orientation_offset: Quat,
+    /// Controller protective distance to people (m).
+    pub protective_distance_m: f64,
+    /// Table top height (m).
+    pub table_height_m: f64,
+    /// Potential-field thresholds (m): human, table, self-collision.
+    pub field_thresholds_m: FieldThresholds,
+}
+
+/// Potential-field thresholds (m).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct FieldThresholds {
+    /// People.
+    pub human: f64,
+    /// Table.
+    pub table: f64,
+    /// Link–link.
+    pub self_collision: f64,
+}
+
+impl RunInfo {
+    /// The facts of `episode` before its first tick.
+    pub fn of(episode: &Episode) -> Self {
+        let s = episode.scenario();
+        let model = episode.model();
+        let config = episode.controller().config();
+        let duration_s = episode.duration_s();
+        let moves: Vec<_> = s.rig_events.iter().filter(|e| e.t_s < duration_s).collect();
+        Self {
+            scenario: s.name.clone(),
+            description: s.description.clone(),
+            seed: episode.seed(),
+            dt_s: config.dt_s,
+            duration_s,
+            ticks_total: episode.ticks_total(),
+            joint_names: model.joints().iter().map(|j| j.name.clone()).collect(),
+            link_names: model.links().iter().map(|l| l.name.clone()).collect(),
+            lower: model.lower_limits().to_vec(),
+            upper: model.upper_limits().to_vec(),
+            velocity_limits: model.velocity_limits().iter().map(|v| fin(*v)).collect(),
+            rig_move_times_s: moves.iter().map(|e| e.t_s).collect(),
+            rig_move_durations_s: moves.iter().map(|e| e.duration_s).collect(),
+            tracking_standoff_m: config.tracking_standoff_m,
+            orientation_offset: Quat::from(&config.impedance.orientation_offset),
+            protective_distance_m: config.protective_distance_m,
+            table_height_m: s.table_height_m,
+            field_thresholds_m: FieldThresholds {
+                human: config.impedance.human.threshold,
+                table: config.impedance.table.threshold,
+                self_collision: config.impedance.self_collision.threshold,
+            },
+        }
+    }
+
+    /// The metrics configuration it stands for.
+    pub fn metrics_config(&self) -> MetricsConfig {
+        MetricsConfig {
+            scenario: self.scenario.clone(),
+            seed: self.seed,
+            dt_s: self.dt_s,
+            lower: self.lower.clone(),
+            upper: self.upper.clone(),
+            velocity_limits: self
+                .velocity_limits
+                .iter()
+                .map(|v| v.unwrap_or(f64::INFINITY))
+                .collect(),
+            rig_move_times_s: self.rig_move_times_s.clone(),
+            tracking_standoff_m: self.tracking_standoff_m,
+            orientation_offset: self.orientation_offset.unit(),
+        }
+    }
+}
+
+/// One `/uvs/tick` message as written (borrowed; see [`TickIn`] for reading).
+#[derive(Serialize)]
+struct TickOut<'a> {
+    index: usize,
+    t_s: f64,
+    wall_s: f64,
+    controller_tick_us: f64,
+    mode: &'static str,
+    /// The calibrator state the metrics use (calibrated when the scenario fixes it).
+    calibration: String,
+    q: &'a [f64],
+    qd: &'a [f64],
+    q_measured: &'a [f64],
+    q_cmd: &'a [f64],
+    qdot_cmd: &'a [f64],
+    flange: Pose,
+    target: Pose,
+    target_seen: bool,
+    rig_true: Pose,
+    rig_estimate: Option<Pose>,
+    /// True distances (m; null: nobody/nothing).
+    min_human_m: Option<f64>,
+    min_table_m: Option<f64>,
+    min_self_m: Option<f64>,
+    contacts_started: usize,
+    person_head: [Option<f64>; 3],
+    person_hand_left: [Option<f64>; 3],
+    person_hand_right: [Option<f64>; 3],
+    controller: ControllerOut,
+}
+
+#[derive(Serialize)]
+struct ControllerOut {
+    calibration: String,
+    base_T_cam: Option<Pose>,
+    mass_goal: [Option<f64>; 3],
+    mass_x: [Option<f64>; 3],
+    mass_v: [Option<f64>; 3],
+    mass_orientation: Quat,
+    forces: BTreeMap<&'static str, [Option<f64>; 3]>,
+    elbow_margin_rad: Option<f64>,
+    wrist_margin_rad: Option<f64>,
+    base_column_distance_m: Option<f64>,
+    min_human_distance_m: Option<f64>,
+    min_table_distance_m: Option<f64>,
+    min_self_distance_m: Option<f64>,
+    tracking_error_rad: Option<f64>,
+    pairs: usize,
+    fault: Option<String>,
+    target_cam: Option<Value>,
+    target_base: Option<Value>,
+    target_update: Option<String>,
+    calibration_update: Option<String>,
+    ik: Value,
+    filter: Value,
+}
+
+fn controller_out(d: &Diagnostics) -> ControllerOut {
+    let f = &d.forces;
+    let forces = BTreeMap::from([
+        ("attraction", v3(&f.attraction)),
+        ("elbow", v3(&f.elbow)),
+        ("wrist", v3(&f.wrist)),
+        ("table", v3(&f.table)),
+        ("base_column", v3(&f.base_column)),
+        ("self_collision", v3(&f.self_collision)),
+        ("human", v3(&f.human)),
+        ("obstacle", v3(&f.obstacle)),
+        ("fields", v3(&f.fields)),
+        ("total", v3(&f.total)),
+    ]);
+    ControllerOut {
+        calibration: d.calibration.to_string(),
+        base_T_cam: d.base_T_cam.as_ref().map(Pose::from),
+        mass_goal: v3(&d.mass_goal),
+        mass_x: v3(&d.mass.x),
+        mass_v: v3(&d.mass.v),
+        mass_orientation: Quat::from(&d.mass.orientation),
+        forces,
+        elbow_margin_rad: fin(f.elbow_margin_rad),
+        wrist_margin_rad: fin(f.wrist_margin_rad),
+        base_column_distance_m: fin(f.base_column_distance_m),
+        min_human_distance_m: fin(d.min_human_distance_m),
+        min_table_distance_m: fin(d.min_table_distance_m),
+        min_self_distance_m: fin(d.min_self_distance_m),
+        tracking_error_rad: fin(d.tracking_error_rad),
+        pairs: d.pairs,
+        fault: d.fault.map(|f| format!("{f:?}")),
+        target_cam: d.target_cam.map(|t| {
+            json!({
+                "t_s": fin(t.t_s),
+                "p_cam": v3(&t.p_cam),
+                "v_cam": v3(&t.v_cam),
+                "cov_p_cam": m3(&t.cov_p_cam),
+                "cov_v_cam": m3(&t.cov_v_cam),
+                "cov_pv_cam": m3(&t.cov_pv_cam),
+                "status": format!("{:?}", t.status),
+                "since_update_s": fin(t.since_update_s),
+                "since_stereo_update_s": fin(t.since_stereo_update_s),
+            })
+        }),
+        target_base: d
+            .target_base
+            .map(|(p, v)| json!({"p": v3(&p), "v": v3(&v)})),
+        target_update: d.target_update.map(|u| format!("{u:?}")),
+        calibration_update: d.calibration_update.map(|u| format!("{u:?}")),
+        ik: json!({
+            "sigma_min": fin(d.ik.sigma_min),
+            "damping": fin(d.ik.damping),
+            "velocity_scale": fin(d.ik.velocity_scale),
+            "position_limited": d.ik.position_limited,
+        }),
+        filter: json!({
+            "status": format!("{:?}", d.filter.status),
+            "active_dampers": d.filter.active_dampers,
+            "dropped_dampers": d.filter.dropped_dampers,
+            "uncontrollable_pairs": d.filter.uncontrollable_pairs,
+            "min_distance_m": fin(d.filter.min_distance_m),
+            "correction_norm": fin(d.filter.correction_norm),
+            "iterations": d.filter.iterations,
+            "relaxed_acceleration": d.filter.relaxed_acceleration,
+            "margin_rows": d.filter.margin_rows,
+        }),
+    }
+}
+
+/// The names of the forces in `/uvs/tick`'s `controller.forces`, in plot order.
+pub const FORCE_NAMES: [&str; 10] = [
+    "attraction",
+    "elbow",
+    "wrist",
+    "table",
+    "base_column",
+    "self_collision",
+    "human",
+    "obstacle",
+    "fields",
+    "total",
+];
+
+/// What `report` reads back from a `/uvs/tick` message (unknown fields ignored).
+#[derive(Debug, Clone, Deserialize)]
+pub struct TickIn {
+    /// Simulated time (s).
+    pub t_s: f64,
+    /// Wall time (s).
+    pub wall_s: f64,
+    /// Controller step (µs).
+    pub controller_tick_us: f64,
+    /// Mode name.
+    pub mode: String,
+    /// Calibration state name.
+    pub calibration: String,
+    /// True joints (rad).
+    pub q: Vec<f64>,
+    /// True joint speeds (rad/s).
+    pub qd: Vec<f64>,
+    /// Flange.
+    pub flange: Pose,
+    /// Target.
+    pub target: Pose,
+    /// Target seen in both images.
+    pub target_seen: bool,
+    /// True rig.
+    pub rig_true: Pose,
+    /// Estimated rig.
+    pub rig_estimate: Option<Pose>,
+    /// True distances (null = +∞).
+    pub min_human_m: Option<f64>,
+    /// Table.
+    pub min_table_m: Option<f64>,
+    /// Self.
+    pub min_self_m: Option<f64>,
+    /// Contacts started.
+    pub contacts_started: usize,
+    /// Person's head (m).
+    #[serde(default)]
+    pub person_head: Option<[Option<f64>; 3]>,
+    /// Left hand.
+    #[serde(default)]
+    pub person_hand_left: Option<[Option<f64>; 3]>,
+    /// Right hand.
+    #[serde(default)]
+    pub person_hand_right: Option<[Option<f64>; 3]>,
+    /// Controller side (for the plots).
+    #[serde(default)]
+    pub controller: Option<ControllerIn>,
+}
+
+/// The part of the controller's diagnostics the plots use.
+#[derive(Debug, Clone, Deserialize)]
+pub struct ControllerIn {
+    /// Forces by name (N).
+    #[serde(default)]
+    pub forces: BTreeMap<String, [Option<f64>; 3]>,
+}
+
+/// Parse a mode name.
+pub fn parse_calibration(name: &str) -> Option<CalibrationState> {
+    [
+        CalibrationState::Uncalibrated,
+        CalibrationState::Collecting,
+        CalibrationState::Calibrated,
+        CalibrationState::Suspect,
+        CalibrationState::Recalibrating,
+    ]
+    .into_iter()
+    .find(|c| c.to_string() == name)
+}
+
+fn vec_out(v: &Vector3<f64>) -> Value {
+    json!({"x": v.x, "y": v.y, "z": v.z})
+}
+
+fn pose_value(p: &Isometry3<f64>) -> Value {
+    serde_json::to_value(Pose::from(p)).unwrap_or(Value::Null)
+}
+
+fn stamp(t_s: f64) -> Value {
+    let ns = (t_s.max(0.0) * 1e9).round() as u64;
+    json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000})
+}
+
+fn color(r: f64, g: f64, b: f64, a: f64) -> Value {
+    json!({"r": r, "g": g, "b": b, "a": a})
+}
+
+/// Cylinder + two spheres for a capsule (Foxglove has no capsule primitive).
+fn capsule_shapes(c: &Capsule, col: &Value, cylinders: &mut Vec<Value>, spheres: &mut Vec<Value>) {
+    let axis = c.b - c.a;
+    let len = axis.norm();
+    let mid = (c.a + c.b) * 0.5;
+    let rot = if len > 1e-9 {
+        UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap_or_else(|| {
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+        })
+    } else {
+        UnitQuaternion::identity()
+    };
+    let d = 2.0 * c.radius;
+    if len > 1e-9 {
+        cylinders.push(json!({
+            "pose": pose_value(&Isometry3::from_parts(Translation3::from(mid), rot)),
+            "size": {"x": d, "y": d, "z": len},
+            "bottom_scale": 1.0, "top_scale": 1.0, "color": col,
+        }));
+    }
+    for p in [c.a, c.b] {
+        spheres.push(json!({
+            "pose": pose_value(&Isometry3::from_parts(Translation3::from(p), UnitQuaternion::identity())),
+            "size": {"x": d, "y": d, "z": d}, "color": col,
+        }));
+    }
+}
+
+/// The static parts of the scene (table, boxes) as SceneEntity JSON.
+struct Cell {
+    table_height_m: f64,
+    boxes: Vec<(Isometry3<f64>, Vector3<f64>)>,
+    right_T_left: Isometry3<f64>,
+}
+
+/// Channel ids.
+struct Channels {
+    tick: u16,
+    camera: u16,
+    events: u16,
+    summary: u16,
+    tf: u16,
+    scene: u16,
+}
+
+/// The MCAP recorder: one message per tick on `/uvs/tick`, the rest as described in the module.
+pub struct McapRecorder {
+    writer: Option<mcap::Writer<BufWriter<File>>>,
+    channels: Channels,
+    sequence: u32,
+    buffer: Vec<u8>,
+    calibration: CalibrationState,
+    next_scene_s: f64,
+    link_names: Vec<String>,
+    cell: Cell,
+    interrupt: Arc<AtomicBool>,
+}
+
+fn schema_of(name: &str) -> Value {
+    match name {
+        "foxglove.FrameTransforms" => frame_transforms_schema(),
+        "foxglove.SceneUpdate" => scene_update_schema(),
+        other => json!({"title": other, "type": "object"}),
+    }
+}
+
+impl McapRecorder {
+    /// Open `path` (which must be creatable) and write `/uvs/run`.
+    ///
+    /// # Errors
+    /// The file cannot be created or written.
+    pub fn create(
+        path: &std::path::Path,
+        episode: &Episode,
+        info: &RunInfo,
+        interrupt: Arc<AtomicBool>,
+    ) -> Result<Self, RecordError> {
+        let file = File::create(path).map_err(mcap::McapError::Io)?;
+        let mut writer = mcap::WriteOptions::new()
+            .compression(Some(mcap::Compression::Zstd))
+            .create(BufWriter::new(file))?;
+        let mut add = |topic: &str, schema: &str| -> Result<u16, RecordError> {
+            let text = serde_json::to_vec(&schema_of(schema))?;
+            let sid = writer.add_schema(schema, "jsonschema", &text)?;
+            Ok(writer.add_channel(sid, topic, "json", &BTreeMap::new())?)
+        };
+        let run = add("/uvs/run", "uvs.Run")?;
+        let channels = Channels {
+            tick: add("/uvs/tick", "uvs.Tick")?,
+            camera: add("/uvs/camera", "uvs.Camera")?,
+            events: add("/uvs/events", "uvs.Event")?,
+            summary: add("/uvs/summary", "uvs.Summary")?,
+            tf: add("/tf", "foxglove.FrameTransforms")?,
+            scene: add("/scene", "foxglove.SceneUpdate")?,
+        };
+        let s = episode.scenario();
+        let mut me = Self {
+            writer: Some(writer),
+            channels,
+            sequence: 0,
+            buffer: Vec::with_capacity(8192),
+            calibration: CalibrationState::Uncalibrated,
+            next_scene_s: 0.0,
+            link_names: info.link_names.clone(),
+            cell: Cell {
+                table_height_m: s.table_height_m,
+                boxes: s
+                    .boxes
+                    .iter()
+                    .map(|b| (b.base_T_box, b.half_extents_m))
+                    .collect(),
+                right_T_left: *s.rig.rig.right_T_left(),
+            },
+            interrupt,
+        };
+        me.buffer.clear();
+        serde_json::to_writer(&mut me.buffer, info)?;
+        me.write(run, 0.0)?;
+        if episode.controller().config().fixed_base_T_cam.is_some() {
+            me.calibration = CalibrationState::Calibrated;
+        }
+        Ok(me)
+    }
+
+    fn write(&mut self, channel: u16, t_s: f64) -> Result<(), RecordError> {
+        let ns = (t_s.max(0.0) * 1e9).round() as u64;
+        self.sequence = self.sequence.wrapping_add(1);
+        if let Some(w) = self.writer.as_mut() {
+            w.write_to_known_channel(
+                &mcap::records::MessageHeader {
+                    channel_id: channel,
+                    sequence: self.sequence,
+                    log_time: ns,
+                    publish_time: ns,
+                },
+                &self.buffer,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn write_value(&mut self, channel: u16, t_s: f64, value: &Value) -> Result<(), RecordError> {
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, value)?;
+        self.write(channel, t_s)
+    }
+
+    /// Write `/uvs/summary` and finish the file (summary section, index). Idempotent.
+    ///
+    /// # Errors
+    /// Writing failed.
+    pub fn finish(&mut self, summary: Option<&Summary>, t_s: f64) -> Result<(), RecordError> {
+        if self.writer.is_none() {
+            return Ok(());
+        }
+        let summary_result = match summary {
+            Some(s) => {
+                self.buffer.clear();
+                serde_json::to_writer(&mut self.buffer, s)
+                    .map_err(RecordError::from)
+                    .and_then(|()| self.write(self.channels.summary, t_s))
+            }
+            None => Ok(()),
+        };
+        let finish = match self.writer.take() {
+            Some(mut w) => w.finish().map_err(RecordError::from).and_then(|_| {
+                w.into_inner()
+                    .flush()
+                    .map_err(|e| mcap::McapError::Io(e).into())
+            }),
+            None => Ok(()),
+        };
+        summary_result.and(finish)
+    }
+
+    fn events(&mut self, tick: &TickRecord<'_>) -> Result<usize, RecordError> {
+        let mut contacts = 0;
+        for e in tick.events {
+            let v = match e {
+                Event::Mode { from, to } => {
+                    json!({"t_s": tick.t_s, "kind": "mode", "from": from.name(), "to": to.name()})
+                }
+                Event::Calibration { from, to } => {
+                    self.calibration = *to;
+                    json!({"t_s": tick.t_s, "kind": "calibration", "from": from.to_string(), "to": to.to_string()})
+                }
+                Event::RigMoveStarted { index } => {
+                    json!({"t_s": tick.t_s, "kind": "rig_move_started", "index": index})
+                }
+                Event::RigMoveEnded { index } => {
+                    json!({"t_s": tick.t_s, "kind": "rig_move_ended", "index": index})
+                }
+                Event::Contact(c) => {
+                    if c.started {
+                        contacts += 1;
+                    }
+                    let other = match c.other {
+                        ContactOther::Table => "table".to_string(),
+                        ContactOther::Human(i) => format!("human capsule {i}"),
+                        ContactOther::Link(i) => format!("link {i}"),
+                    };
+                    json!({"t_s": tick.t_s, "kind": "contact", "link": c.link, "other": other,
+                           "depth_m": fin(c.depth_m), "started": c.started})
+                }
+            };
+            self.write_value(self.channels.events, tick.t_s, &v)?;
+        }
+        Ok(contacts)
+    }
+
+    fn camera(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
+        if tick.capture.is_none() && tick.camera.is_none() {
+            return Ok(());
+        }
+        let px = |c: &[Option<nalgebra::Vector2<f64>>; 4]| -> Vec<Option<[f64; 2]>> {
+            c.iter().map(|p| p.map(|p| [p.x, p.y])).collect()
+        };
+        let delivered = tick.camera.map(|f| {
+            json!({
+                "t_capture_s": f.t_capture_s,
+                "target_left": px(&f.target_left),
+                "target_right": px(&f.target_right),
+                "marker_left": px(&f.marker_left),
+                "marker_right": px(&f.marker_right),
+            })
+        });
+        let captured = tick.capture.map(|c| {
+            let fates = |x: &[[uvs_sim::sensor::CornerFate; 2]; 4]| -> Vec<[String; 2]> {
+                x.iter()
+                    .map(|p| [format!("{:?}", p[0]), format!("{:?}", p[1])])
+                    .collect()
+            };
+            json!({"t_capture_s": c.t_capture_s, "target": fates(&c.target), "marker": fates(&c.marker)})
+        });
+        let v = json!({"t_s": tick.t_s, "delivered": delivered, "captured": captured});
+        self.write_value(self.channels.camera, tick.t_s, &v)
+    }
+
+    fn tf(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
+        let ts = stamp(tick.t_s);
+        let mut transforms = Vec::with_capacity(self.link_names.len() + 8);
+        let mut push = |child: &str, p: &Isometry3<f64>| {
+            transforms.push(json!({
+                "timestamp": ts, "parent_frame_id": "base", "child_frame_id": child,
+                "translation": vec_out(&p.translation.vector),
+                "rotation": Quat::from(&p.rotation),
+            }));
+        };
+        for (name, pose) in self.link_names.iter().zip(tick.link_poses) {
+            push(name, pose);
+        }
+        push("flange", &tick.flange);
+        push("camera_left", &tick.rig);
+        let right = tick.rig * self.cell.right_T_left.inverse();
+        push("camera_right", &right);
+        if let Some(e) = &tick.rig_estimate {
+            push("camera_left_estimate", e);
+            push(
+                "camera_right_estimate",
+                &(e * self.cell.right_T_left.inverse()),
+            );
+        }
+        push("target", &tick.target);
+        let d = tick.diagnostics;
+        push(
+            "virtual_mass",
+            &Isometry3::from_parts(Translation3::from(d.mass.x), d.mass.orientation),
+        );
+        let v = json!({"transforms": transforms});
+        self.write_value(self.channels.tf, tick.t_s, &v)
+    }
+
+    fn scene(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
+        let ts = stamp(tick.t_s);
+        let entity = |id: &str,
+                      cylinders: Vec<Value>,
+                      spheres: Vec<Value>,
+                      cubes: Vec<Value>,
+                      arrows: Vec<Value>| {
+            json!({
+                "timestamp": ts, "frame_id": "base", "id": id,
+                "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": false, "metadata": [],
+                "arrows": arrows, "cubes": cubes, "spheres": spheres, "cylinders": cylinders,
+                "lines": [], "triangles": [], "texts": [], "models": [],
+            })
+        };
+        let (mut cyl, mut sph) = (Vec::new(), Vec::new());
+        let robot_col = color(0.95, 0.55, 0.1, 0.6);
+        for (_, c) in tick.robot_capsules {
+            capsule_shapes(c, &robot_col, &mut cyl, &mut sph);
+        }
+        let robot = entity("robot", cyl, sph, vec![], vec![]);
+        let (mut cyl, mut sph) = (Vec::new(), Vec::new());
+        let human_col = color(0.2, 0.5, 0.9, 0.7);
+        for c in tick.person_capsules {
+            capsule_shapes(c, &human_col, &mut cyl, &mut sph);
+        }
+        let human = entity("human", cyl, sph, vec![], vec![]);
+        let h = self.cell.table_height_m;
+        let mut cubes = vec![json!({
+            "pose": pose_value(&Isometry3::translation(0.6, 0.0, h - 0.02)),
+            "size": {"x": 1.6, "y": 2.0, "z": 0.04},
+            "color": color(0.55, 0.45, 0.35, 0.5),
+        })];
+        for (pose, half) in &self.cell.boxes {
+            cubes.push(json!({
+                "pose": pose_value(pose),
+                "size": {"x": 2.0 * half.x, "y": 2.0 * half.y, "z": 2.0 * half.z},
+                "color": color(0.5, 0.5, 0.5, 0.6),
+            }));
+        }
+        let cell = entity("cell", vec![], vec![], cubes, vec![]);
+        let d = tick.diagnostics;
+        let dot = |p: &Vector3<f64>, c: Value, size: f64| {
+            json!({"pose": pose_value(&Isometry3::from_parts(Translation3::from(*p), UnitQuaternion::identity())),
+                   "size": {"x": size, "y": size, "z": size}, "color": c})
+        };
+        let mut spheres = vec![
+            dot(
+                &tick.target.translation.vector,
+                color(0.1, 0.8, 0.1, 1.0),
+                0.04,
+            ),
+            dot(&d.mass_goal, color(0.9, 0.9, 0.1, 1.0), 0.03),
+            dot(&d.mass.x, color(0.9, 0.1, 0.9, 1.0), 0.03),
+        ];
+        if let Some((p, _)) = d.target_base {
+            spheres.push(dot(&p, color(0.1, 0.9, 0.9, 0.8), 0.035));
+        }
+        let markers = entity("markers", vec![], spheres, vec![], vec![]);
+        // Force arrows from the virtual mass, 1 m per 100 N.
+        let mut arrows = Vec::new();
+        let f = &d.forces;
+        for (force, c) in [
+            (f.attraction, color(0.1, 0.8, 0.1, 1.0)),
+            (f.human, color(0.2, 0.4, 1.0, 1.0)),
+            (f.table, color(0.6, 0.4, 0.2, 1.0)),
+            (f.elbow, color(0.9, 0.2, 0.2, 1.0)),
+            (f.wrist, color(0.9, 0.5, 0.5, 1.0)),
+            (f.base_column, color(0.5, 0.5, 0.5, 1.0)),
+            (f.self_collision, color(0.9, 0.6, 0.1, 1.0)),
+            (f.obstacle, color(0.4, 0.4, 0.4, 1.0)),
+        ] {
+            let n = force.norm();
+            if !(n.is_finite() && n > 1e-6) {
+                continue;
+            }
+            let len = (n / 100.0).min(1.0);
+            let rot =
+                UnitQuaternion::rotation_between(&Vector3::x(), &force).unwrap_or_else(|| {
+                    UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI)
+                });
+            arrows.push(json!({
+                "pose": pose_value(&Isometry3::from_parts(Translation3::from(d.mass.x), rot)),
+                "shaft_length": len * 0.8, "shaft_diameter": 0.01,
+                "head_length": len * 0.2, "head_diameter": 0.025, "color": c,
+            }));
+        }
+        let forces = entity("forces", vec![], vec![], vec![], arrows);
+        let v = json!({"deletions": [], "entities": [robot, human, cell, markers, forces]});
+        self.write_value(self.channels.scene, tick.t_s, &v)
+    }
+}
+
+impl Recorder for McapRecorder {
+    type Error = RecordError;
+
+    fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
+        if self.interrupt.load(Ordering::Relaxed) {
+            return Err(RecordError::Interrupted);
+        }
+        let contacts_started = self.events(tick)?;
+        self.camera(tick)?;
+        let point = |i: usize| v3(&tick.person[i]);
+        let msg = TickOut {
+            index: tick.index,
+            t_s: tick.t_s,
+            wall_s: tick.wall_s,
+            controller_tick_us: tick.controller_tick_us,
+            mode: tick.diagnostics.mode.name(),
+            calibration: self.calibration.to_string(),
+            q: tick.q,
+            qd: tick.qd,
+            q_measured: tick.q_measured,
+            q_cmd: tick.q_cmd,
+            qdot_cmd: tick.qdot_cmd,
+            flange: Pose::from(&tick.flange),
+            target: Pose::from(&tick.target),
+            target_seen: tick.target_seen,
+            rig_true: Pose::from(&tick.rig),
+            rig_estimate: tick.rig_estimate.as_ref().map(Pose::from),
+            min_human_m: fin(tick.truth.human_m),
+            min_table_m: fin(tick.truth.table_m),
+            min_self_m: fin(tick.truth.self_m),
+            contacts_started,
+            person_head: point(3),
+            person_hand_left: point(7),
+            person_hand_right: point(11),
+            controller: controller_out(tick.diagnostics),
+        };
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, &msg)?;
+        self.write(self.channels.tick, tick.t_s)?;
+        if tick.t_s + 1e-9 >= self.next_scene_s {
+            self.next_scene_s += 1.0 / SCENE_HZ;
+            self.tf(tick)?;
+            self.scene(tick)?;
+        }
+        Ok(())
+    }
+}
+
+/// No log: only the Ctrl-C check.
+pub struct NoLog {
+    /// Set by the Ctrl-C handler.
+    pub interrupt: Arc<AtomicBool>,
+}
+
+impl Recorder for NoLog {
+    type Error = RecordError;
+    fn record(&mut self, _: &TickRecord<'_>) -> Result<(), RecordError> {
+        if self.interrupt.load(Ordering::Relaxed) {
+            return Err(RecordError::Interrupted);
+        }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Foxglove JSON schemas, written from the documented message fields.
+// ---------------------------------------------------------------------------------------------
+
+fn num() -> Value {
+    json!({"type": "number"})
+}
+
+fn vector3() -> Value {
+    json!({"title": "foxglove.Vector3", "type": "object",
+           "properties": {"x": num(), "y": num(), "z": num()}, "required": ["x", "y", "z"]})
+}
+
+fn quaternion() -> Value {
+    json!({"title": "foxglove.Quaternion", "type": "object",
+           "properties": {"x": num(), "y": num(), "z": num(), "w": num()},
+           "required": ["x", "y", "z", "w"]})
+}
+
+fn time() -> Value {
+    json!({"type": "object", "title": "time",
+           "properties": {"sec": {"type": "integer", "minimum": 0},
+                          "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}})
+}
+
+fn pose_schema() -> Value {
+    json!({"title": "foxglove.Pose", "type": "object",
+           "properties": {"position": vector3(), "orientation": quaternion()},
+           "required": ["position", "orientation"]})
+}
+
+fn color_schema() -> Value {
+    json!({"title": "foxglove.Color", "type": "object",
+           "properties": {"r": num(), "g": num(), "b": num(), "a": num()},
+           "required": ["r", "g", "b", "a"]})
+}
+
+/// `foxglove.FrameTransforms`.
+pub fn frame_transforms_schema() -> Value {
+    json!({
+        "title": "foxglove.FrameTransforms",
+        "description": "An array of FrameTransform messages",
+        "type": "object",
+        "properties": {"transforms": {"type": "array", "items": {
+            "title": "foxglove.FrameTransform",
+            "description": "A transform between two reference frames in 3D space",
+            "type": "object",
+            "properties": {
+                "timestamp": time(),
+                "parent_frame_id": {"type": "string"},
+                "child_frame_id": {"type": "string"},
+                "translation": vector3(),
+                "rotation": quaternion(),
+            },
+            "required": ["timestamp", "parent_frame_id", "child_frame_id", "translation", "rotation"],
+        }}},
+        "required": ["transforms"],
+    })
+}
+
+/// `foxglove.SceneUpdate` (the primitives uvs uses are fully described; the others as arrays).
+pub fn scene_update_schema() -> Value {
+    let prim = |title: &str, extra: Value| {
+        let mut props = json!({"pose": pose_schema(), "color": color_schema()});
+        if let (Some(p), Some(e)) = (props.as_object_mut(), extra.as_object()) {
+            for (k, v) in e {
+                p.insert(k.clone(), v.clone());
+            }
+        }
+        json!({"type": "array", "items": {"title": title, "type": "object", "properties": props}})
+    };
+    let entity = json!({
+        "title": "foxglove.SceneEntity",
+        "type": "object",
+        "properties": {
+            "timestamp": time(),
+            "frame_id": {"type": "string"},
+            "id": {"type": "string"},
+            "lifetime": {"type": "object", "title": "duration",
+                         "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}},
+            "frame_locked": {"type": "boolean"},
+            "metadata": {"type": "array", "items": {"title": "foxglove.KeyValuePair", "type": "object",
+                "properties": {"key": {"type": "string"}, "value": {"type": "string"}}}},
+            "arrows": prim("foxglove.ArrowPrimitive", json!({"shaft_length": num(), "shaft_diameter": num(), "head_length": num(), "head_diameter": num()})),
+            "cubes": prim("foxglove.CubePrimitive", json!({"size": vector3()})),
+            "spheres": prim("foxglove.SpherePrimitive", json!({"size": vector3()})),
+            "cylinders": prim("foxglove.CylinderPrimitive", json!({"size": vector3(), "bottom_scale": num(), "top_scale": num()})),
+            "lines": {"type": "array", "items": {"title": "foxglove.LinePrimitive", "type": "object"}},
+            "triangles": {"type": "array", "items": {"title": "foxglove.TriangleListPrimitive", "type": "object"}},
+            "texts": {"type": "array", "items": {"title": "foxglove.TextPrimitive", "type": "object"}},
+            "models": {"type": "array", "items": {"title": "foxglove.ModelPrimitive", "type": "object"}},
+        },
+    });
+    json!({
+        "title": "foxglove.SceneUpdate",
+        "description": "An update to the entities displayed in a 3D scene",
+        "type": "object",
+        "properties": {
+            "deletions": {"type": "array", "items": {"title": "foxglove.SceneEntityDeletion", "type": "object",
+                "properties": {"timestamp": time(), "type": {"type": "integer"}, "id": {"type": "string"}}}},
+            "entities": {"type": "array", "items": entity},
+        },
+    })
+}

@@ -1,0 +1,441 @@
+//! The PNG plots of a run (plotters, bitmap backend), drawn from the logged series.
+//!
+//! Text is rendered with ab_glyph from a TrueType font read at run time (no fontconfig or
+//! freetype): `$UVS_PLOT_FONT`, else DejaVu Sans (Debian `fonts-dejavu-core`) or Liberation Sans.
+
+use std::error::Error;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+use crate::log::FORCE_NAMES;
+use crate::report::{RunLog, Series};
+
+type Res = Result<(), Box<dyn Error>>;
+
+const FONT_PATHS: [&str; 4] = [
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+];
+
+/// Register the font once; `Err` says why there is none.
+fn font() -> Result<(), String> {
+    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+    FONT.get_or_init(|| {
+        let env = std::env::var("UVS_PLOT_FONT").ok();
+        let candidates: Vec<String> = env
+            .into_iter()
+            .chain(FONT_PATHS.iter().map(|s| (*s).to_string()))
+            .collect();
+        for path in &candidates {
+            if let Ok(bytes) = std::fs::read(path) {
+                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
+                    return Ok(());
+                }
+            }
+        }
+        Err(format!(
+            "no TrueType font found for the plot labels (tried {}; set UVS_PLOT_FONT or install fonts-dejavu-core)",
+            candidates.join(", ")
+        ))
+    })
+    .clone()
+}
+
+const COLORS: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// A line of a panel.
+struct Line<'a> {
+    label: String,
+    color: RGBColor,
+    x: &'a [f64],
+    y: Vec<f64>,
+    dashed: bool,
+}
+
+/// A panel: lines, horizontal reference lines, vertical markers.
+struct Panel<'a> {
+    title: String,
+    x_desc: &'a str,
+    y_desc: String,
+    lines: Vec<Line<'a>>,
+    hlines: Vec<(String, f64, RGBColor)>,
+    vlines: Vec<f64>,
+    y_clip: Option<(f64, f64)>,
+    equal_aspect: bool,
+}
+
+/// Split at non-finite points: each run of finite points is drawn as its own polyline.
+fn runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
+    let mut out = vec![Vec::new()];
+    for (a, b) in x.iter().zip(y) {
+        if a.is_finite() && b.is_finite() {
+            if let Some(last) = out.last_mut() {
+                last.push((*a, *b));
+            }
+        } else if out.last().is_some_and(|l| !l.is_empty()) {
+            out.push(Vec::new());
+        }
+    }
+    out.retain(|r| !r.is_empty());
+    out
+}
+
+fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+    (lo <= hi).then(|| {
+        let pad = ((hi - lo) * 0.05).max(1e-3);
+        (lo - pad, hi + pad)
+    })
+}
+
+fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Res {
+    let xs = p.lines.iter().flat_map(|l| l.x.iter().copied());
+    let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
+    let ys = p
+        .lines
+        .iter()
+        .flat_map(|l| l.y.iter().copied())
+        .chain(p.hlines.iter().map(|h| h.1));
+    let (mut y0, mut y1) = range(ys).unwrap_or((0.0, 1.0));
+    if let Some((lo, hi)) = p.y_clip {
+        y0 = y0.max(lo);
+        y1 = y1.min(hi);
+        if y0 >= y1 {
+            (y0, y1) = (lo, hi);
+        }
+    }
+    let (mut x0, mut x1) = (x0, x1);
+    if p.equal_aspect {
+        // Same metres per pixel on both axes.
+        let (w, h) = area.dim_in_pixel();
+        let scale = ((x1 - x0) / f64::from(w.max(1))).max((y1 - y0) / f64::from(h.max(1)));
+        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let (hw, hh) = (
+            scale * f64::from(w) / 2.0 * 0.95,
+            scale * f64::from(h) / 2.0 * 0.8,
+        );
+        (x0, x1, y0, y1) = (cx - hw, cx + hw, cy - hh, cy + hh);
+    }
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(65)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(p.x_desc)
+        .y_desc(p.y_desc.as_str())
+        .label_style(("sans-serif", 14))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
+    for &t in &p.vlines {
+        chart.draw_series(LineSeries::new(
+            vec![(t, y0), (t, y1)],
+            ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(1),
+        ))?;
+    }
+    for (label, y, c) in &p.hlines {
+        let color = *c;
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(x0, *y), (x1, *y)],
+                6,
+                4,
+                ShapeStyle::from(&color).stroke_width(2),
+            ))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    for l in &p.lines {
+        let color = l.color;
+        let style = ShapeStyle::from(&color).stroke_width(2);
+        let mut first = true;
+        for run in runs(l.x, &l.y) {
+            let series = if run.len() == 1 {
+                chart.draw_series(run.into_iter().map(|pt| Circle::new(pt, 2, style.filled())))?
+            } else if l.dashed {
+                chart.draw_series(DashedLineSeries::new(run, 4, 3, style))?
+            } else {
+                chart.draw_series(LineSeries::new(run, style))?
+            };
+            if first {
+                series
+                    .label(l.label.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+                first = false;
+            }
+        }
+    }
+    if !p.lines.is_empty() || !p.hlines.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    Ok(())
+}
+
+fn figure(path: &Path, size: (u32, u32), grid: (usize, usize), panels: &[Panel<'_>]) -> Res {
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let areas = root.split_evenly(grid);
+    for (area, panel) in areas.iter().zip(panels) {
+        draw_panel(area, panel)?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+fn line<'a>(label: &str, color: RGBColor, x: &'a [f64], y: Vec<f64>) -> Line<'a> {
+    Line {
+        label: label.to_string(),
+        color,
+        x,
+        y,
+        dashed: false,
+    }
+}
+
+/// Draw every plot into `dir`; the files written, or why there are none.
+pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, String> {
+    font()?;
+    let info = &log.info;
+    let t = &s.t[..];
+    let moves = info.rig_move_times_s.clone();
+    let time = "time (s)";
+    let mut written = Vec::new();
+    let mut go = |name: &str, size, grid, panels: Vec<Panel<'_>>| -> Result<(), String> {
+        let path = dir.join(name);
+        figure(&path, size, grid, &panels).map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+        Ok(())
+    };
+    let panel = |title: &str, y_desc: &str, lines, hlines, vlines: Vec<f64>| Panel {
+        title: title.to_string(),
+        x_desc: time,
+        y_desc: y_desc.to_string(),
+        lines,
+        hlines,
+        vlines,
+        y_clip: None,
+        equal_aspect: false,
+    };
+
+    // Fig. 7: calibration error over time, rig moves marked.
+    go(
+        "calibration.png",
+        (1200, 800),
+        (2, 1),
+        vec![
+            panel(
+                "Calibration error: rotation (vertical lines: rig moves)",
+                "rotation error (deg)",
+                vec![line(
+                    "rotation error",
+                    COLORS[0],
+                    t,
+                    s.calib_rot_deg.clone(),
+                )],
+                vec![],
+                moves.clone(),
+            ),
+            panel(
+                "Calibration error over the workspace grid",
+                "workspace RMS error (mm)",
+                vec![line("workspace error", COLORS[1], t, s.calib_ws_mm.clone())],
+                vec![],
+                moves.clone(),
+            ),
+        ],
+    )?;
+
+    // Fig. 9: top and side views.
+    let xy = |v: &[nalgebra::Vector3<f64>], i: usize| v.iter().map(|p| p[i]).collect::<Vec<_>>();
+    let fx = xy(&s.flange, 0);
+    let tx = xy(&s.target, 0);
+    let hx: Vec<Vec<f64>> = s.person.iter().map(|p| xy(p, 0)).collect();
+    let names = ["person head", "person left hand", "person right hand"];
+    let view = |title: &str, y_desc: &str, axis: usize| {
+        let mut lines = vec![
+            line("flange", COLORS[0], &fx, xy(&s.flange, axis)),
+            Line {
+                dashed: true,
+                ..line("target", COLORS[2], &tx, xy(&s.target, axis))
+            },
+        ];
+        for (k, p) in s.person.iter().enumerate() {
+            lines.push(line(names[k], COLORS[4 + k], &hx[k], xy(p, axis)));
+        }
+        Panel {
+            title: title.to_string(),
+            x_desc: "x (m)",
+            y_desc: y_desc.to_string(),
+            lines,
+            hlines: if axis == 2 {
+                vec![(
+                    "table top".to_string(),
+                    info.table_height_m,
+                    RGBColor(140, 86, 75),
+                )]
+            } else {
+                vec![]
+            },
+            vlines: vec![],
+            y_clip: None,
+            equal_aspect: true,
+        }
+    };
+    go(
+        "trajectories.png",
+        (1400, 700),
+        (1, 2),
+        vec![
+            view("Top view (base frame)", "y (m)", 1),
+            view("Side view (base frame)", "z (m)", 2),
+        ],
+    )?;
+
+    // Distances with thresholds.
+    let mut human = panel(
+        "True arm-person distance",
+        "distance (m)",
+        vec![line("arm to person", COLORS[0], t, s.human_m.clone())],
+        vec![
+            (
+                "protective distance".to_string(),
+                info.protective_distance_m,
+                COLORS[3],
+            ),
+            (
+                "field threshold".to_string(),
+                info.field_thresholds_m.human,
+                COLORS[7],
+            ),
+        ],
+        moves.clone(),
+    );
+    human.y_clip = Some((-0.05, 2.0));
+    let mut table = panel(
+        "True table clearance",
+        "clearance (m)",
+        vec![line("arm to table", COLORS[1], t, s.table_m.clone())],
+        vec![
+            ("contact (0)".to_string(), 0.0, COLORS[3]),
+            (
+                "field threshold".to_string(),
+                info.field_thresholds_m.table,
+                COLORS[7],
+            ),
+        ],
+        vec![],
+    );
+    table.y_clip = Some((-0.05, 2.0));
+    let mut selfd = panel(
+        "True link-link distance",
+        "distance (m)",
+        vec![line("link to link", COLORS[2], t, s.self_m.clone())],
+        vec![
+            ("contact (0)".to_string(), 0.0, COLORS[3]),
+            (
+                "field threshold".to_string(),
+                info.field_thresholds_m.self_collision,
+                COLORS[7],
+            ),
+        ],
+        vec![],
+    );
+    selfd.y_clip = Some((-0.05, 2.0));
+    go(
+        "distances.png",
+        (1200, 1100),
+        (3, 1),
+        vec![human, table, selfd],
+    )?;
+
+    // Tracking error.
+    go(
+        "tracking.png",
+        (1200, 500),
+        (1, 1),
+        vec![panel(
+            "Tracking error (tracking mode, target seen by both cameras)",
+            "flange to goal (mm)",
+            vec![line("position error", COLORS[0], t, s.tracking_mm.clone())],
+            vec![],
+            moves.clone(),
+        )],
+    )?;
+
+    // Joint angles against limits.
+    let joints: Vec<Panel<'_>> =
+        s.q.iter()
+            .enumerate()
+            .map(|(j, q)| {
+                let name = info
+                    .joint_names
+                    .get(j)
+                    .cloned()
+                    .unwrap_or_else(|| format!("joint {}", j + 1));
+                let mut hl = Vec::new();
+                if let Some(lo) = info.lower.get(j).filter(|v| v.is_finite()) {
+                    hl.push(("lower limit".to_string(), *lo, COLORS[3]));
+                }
+                if let Some(hi) = info.upper.get(j).filter(|v| v.is_finite()) {
+                    hl.push(("upper limit".to_string(), *hi, COLORS[3]));
+                }
+                panel(
+                    &name,
+                    "angle (rad)",
+                    vec![line("q", COLORS[0], t, q.clone())],
+                    hl,
+                    vec![],
+                )
+            })
+            .collect();
+    let rows = joints.len().div_ceil(2).max(1);
+    go("joints.png", (1400, 350 * rows as u32), (rows, 2), joints)?;
+
+    // Each force over time.
+    let forces: Vec<Panel<'_>> = FORCE_NAMES
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            panel(
+                &format!("|F| {}", name.replace('_', " ")),
+                "force (N)",
+                vec![line(name, COLORS[k % COLORS.len()], t, s.forces[k].clone())],
+                vec![],
+                vec![],
+            )
+        })
+        .collect();
+    let rows = forces.len().div_ceil(2);
+    go("forces.png", (1400, 300 * rows as u32), (rows, 2), forces)?;
+    Ok(written)
+}

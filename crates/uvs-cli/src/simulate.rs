@@ -1,0 +1,538 @@
+//! `uvs-cli simulate`, `report`, `scenarios` and `check`.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use anyhow::{Context, Result, anyhow, bail};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use uvs_sim::episode::{Episode, EpisodeOptions, Recorder};
+use uvs_sim::metrics::Summary;
+use uvs_sim::scenario::{Scenario, builtin_names};
+
+use crate::log::{McapRecorder, NoLog, RecordError, RunInfo};
+use crate::report;
+
+/// Arguments of `simulate`.
+#[derive(clap::Args, Debug)]
+pub struct SimulateArgs {
+    /// A built-in scenario name (see `uvs-cli scenarios`) or a scenario TOML file.
+    #[arg(long, default_value = "default")]
+    pub scenario: String,
+    /// Seed of every random stream (default: the scenario's).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Simulated time (s; default: the scenario's).
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Output directory (default: runs/<scenario>-<seed>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Overwrite an existing run in the output directory.
+    #[arg(long)]
+    pub force: bool,
+    /// No progress and no summary table.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Do not write the MCAP log (nor the plots, which are drawn from it); for benchmarks.
+    #[arg(long)]
+    pub no_log: bool,
+}
+
+/// Arguments of `report`.
+#[derive(clap::Args, Debug)]
+pub struct ReportArgs {
+    /// The run's MCAP log.
+    pub mcap: PathBuf,
+    /// Where to write summary.json and plots/ (default: the log's directory).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// No summary table.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// How a command ended, for the exit code.
+pub enum Outcome {
+    /// Done.
+    Done,
+    /// Stopped by Ctrl-C (files finished).
+    Interrupted,
+}
+
+/// A scenario by built-in name or path.
+pub fn resolve_scenario(arg: &str) -> Result<Scenario> {
+    let path = Path::new(arg);
+    let looks_like_path = arg.ends_with(".toml") || arg.contains(std::path::MAIN_SEPARATOR);
+    if looks_like_path || (path.is_file() && uvs_sim::scenario::builtin(arg).is_none()) {
+        return Scenario::load(path).map_err(|e| anyhow!("{e}"));
+    }
+    Scenario::builtin(arg).map_err(|_| {
+        anyhow!(
+            "--scenario `{arg}`: no built-in scenario of that name and no such .toml file (built-ins: {})",
+            builtin_names().map(|(n, _)| n).collect::<Vec<_>>().join(", ")
+        )
+    })
+}
+
+fn episode_for(scenario: &Scenario, seed: Option<u64>, duration: Option<f64>) -> Result<Episode> {
+    if let Some(d) = duration
+        && !(d.is_finite() && d > 0.0 && d <= 86_400.0)
+    {
+        bail!("--duration {d}: expected a simulated time in (0, 86400] s");
+    }
+    Episode::new(
+        scenario,
+        EpisodeOptions {
+            seed,
+            duration_s: duration,
+            ..EpisodeOptions::default()
+        },
+    )
+    .map_err(|e| anyhow!("scenario `{}`: {e}", scenario.name))
+}
+
+/// Directories created by [`prepare_out`], removed again if the run cannot start.
+struct Created(Option<PathBuf>);
+
+impl Created {
+    fn undo(&self, out: &Path) {
+        match &self.0 {
+            Some(top) => {
+                let _ = std::fs::remove_dir_all(top);
+            }
+            None => {
+                let _ = std::fs::remove_file(out.join("run.mcap"));
+                let _ = std::fs::remove_dir(out.join("plots"));
+            }
+        }
+    }
+}
+
+const RUN_FILES: [&str; 2] = ["run.mcap", "summary.json"];
+
+fn prepare_out(out: &Path, force: bool) -> Result<Created> {
+    if out.exists() {
+        if !out.is_dir() {
+            bail!("--out {}: exists and is not a directory", out.display());
+        }
+        let existing: Vec<&str> = RUN_FILES
+            .iter()
+            .copied()
+            .filter(|f| out.join(f).exists())
+            .collect();
+        if !existing.is_empty() && !force {
+            bail!(
+                "--out {}: a run is already there ({}); pass --force to overwrite it",
+                out.display(),
+                existing.join(", ")
+            );
+        }
+        for f in RUN_FILES {
+            let p = out.join(f);
+            if p.exists() {
+                std::fs::remove_file(&p)
+                    .with_context(|| format!("--out {}: cannot remove", p.display()))?;
+            }
+        }
+        if let Ok(entries) = std::fs::read_dir(out.join("plots")) {
+            for e in entries.flatten() {
+                if e.path().extension().is_some_and(|x| x == "png") {
+                    let _ = std::fs::remove_file(e.path());
+                }
+            }
+        }
+        return Ok(Created(None));
+    }
+    // The top-most directory that does not exist yet: removed again on failure.
+    let mut top = out.to_path_buf();
+    while let Some(parent) = top.parent() {
+        if parent.as_os_str().is_empty() || parent.exists() {
+            break;
+        }
+        top = parent.to_path_buf();
+    }
+    std::fs::create_dir_all(out)
+        .map_err(|e| anyhow!("--out {}: cannot create the directory: {e}", out.display()))?;
+    Ok(Created(Some(top)))
+}
+
+struct Progress {
+    bar: Option<ProgressBar>,
+    plain: bool,
+    next_plain: usize,
+    started: Instant,
+}
+
+impl Progress {
+    fn new(quiet: bool, total: usize) -> Self {
+        let tty = std::io::stderr().is_terminal();
+        let bar = (!quiet && tty).then(|| {
+            let bar = ProgressBar::with_draw_target(
+                Some(total as u64),
+                ProgressDrawTarget::stderr_with_hz(10),
+            );
+            if let Ok(style) =
+                ProgressStyle::with_template("{bar:36.cyan/blue} {percent:>3}% {msg}")
+            {
+                bar.set_style(style.progress_chars("=> "));
+            }
+            bar
+        });
+        Self {
+            bar,
+            plain: !quiet && !tty,
+            next_plain: 0,
+            started: Instant::now(),
+        }
+    }
+
+    fn update(&mut self, episode: &Episode) {
+        let done = episode.ticks_done();
+        let total = episode.ticks_total();
+        let line = || {
+            let t = episode.time_s();
+            let wall = self.started.elapsed().as_secs_f64();
+            let rtf = if wall > 0.0 { t / wall } else { 0.0 };
+            format!(
+                "t {t:6.1} / {:.1} s   real-time factor {rtf:5.2}   mode {}",
+                episode.duration_s(),
+                episode.controller().mode().name()
+            )
+        };
+        if let Some(bar) = &self.bar {
+            if done % 50 == 0 || done == total {
+                bar.set_position(done as u64);
+                bar.set_message(line());
+            }
+        } else if self.plain && (done >= self.next_plain || done == total) {
+            eprintln!(
+                "simulate: {:3.0}%  {}",
+                100.0 * done as f64 / total.max(1) as f64,
+                line()
+            );
+            self.next_plain = done + total.div_ceil(10).max(1);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+fn interrupt_flag() -> Arc<AtomicBool> {
+    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let f = flag.clone();
+        // Without a handler Ctrl-C still kills the process; with one the log is finished.
+        let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
+        flag
+    })
+    .clone()
+}
+
+fn run_loop<R: Recorder<Error = RecordError>>(
+    episode: &mut Episode,
+    recorder: &mut R,
+    progress: &mut Progress,
+) -> Result<(), RecordError> {
+    progress.update(episode);
+    while !episode.finished() {
+        episode.step(recorder)?;
+        progress.update(episode);
+    }
+    Ok(())
+}
+
+/// `uvs-cli simulate`.
+pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
+    let scenario = resolve_scenario(&args.scenario)?;
+    let mut episode = episode_for(&scenario, args.seed, args.duration)?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from("runs").join(format!("{}-{}", scenario.name, episode.seed()))
+    });
+    let info = RunInfo::of(&episode);
+    let created = prepare_out(&out, args.force)?;
+    let interrupt = interrupt_flag();
+    let mcap_path = out.join("run.mcap");
+    let mut progress = Progress::new(args.quiet, episode.ticks_total());
+    let wall = Instant::now();
+    let (result, mut recorder) = if args.no_log {
+        let mut r = NoLog {
+            interrupt: interrupt.clone(),
+        };
+        (run_loop(&mut episode, &mut r, &mut progress), None)
+    } else {
+        let mut r = match McapRecorder::create(&mcap_path, &episode, &info, interrupt.clone()) {
+            Ok(r) => r,
+            Err(e) => {
+                created.undo(&out);
+                bail!("--out {}: cannot write the log: {e}", out.display());
+            }
+        };
+        (run_loop(&mut episode, &mut r, &mut progress), Some(r))
+    };
+    progress.finish();
+    let wall_s = wall.elapsed().as_secs_f64();
+    let summary = episode.summary();
+    if let Some(r) = recorder.as_mut() {
+        r.finish(Some(&summary), episode.time_s())
+            .with_context(|| format!("{}: cannot finish the log", mcap_path.display()))?;
+    }
+    let outcome = match result {
+        Ok(()) => Outcome::Done,
+        Err(RecordError::Interrupted) => {
+            eprintln!(
+                "simulate: interrupted at t = {:.3} s; the log and the summary cover the ticks run",
+                episode.time_s()
+            );
+            Outcome::Interrupted
+        }
+        Err(e) => {
+            return Err(anyhow!(
+                "{}: {e} (the log was finished)",
+                mcap_path.display()
+            ));
+        }
+    };
+    let json = serde_json::to_string_pretty(&summary)? + "\n";
+    let summary_path = out.join("summary.json");
+    std::fs::write(&summary_path, json)
+        .with_context(|| format!("{}: cannot write", summary_path.display()))?;
+    let plots = if args.no_log {
+        Err("no plots without the log (--no-log)".to_string())
+    } else {
+        let log = report::read(&mcap_path)?;
+        let dir = out.join("plots");
+        std::fs::create_dir_all(&dir)
+            .with_context(|| format!("{}: cannot create", dir.display()))?;
+        crate::plots::draw_all(&log, &report::series(&log, 4000), &dir)
+    };
+    if !args.quiet {
+        print_table(&summary, &info);
+        println!(
+            "\n{:.1} s simulated in {:.1} s of wall time (real-time factor {:.2})",
+            summary.duration_s,
+            wall_s,
+            summary.duration_s / wall_s.max(1e-9)
+        );
+        print_outputs(&out, args.no_log, &plots);
+    }
+    if let Err(why) = &plots
+        && !args.no_log
+    {
+        eprintln!("warning: plots not drawn: {why}");
+    }
+    Ok(outcome)
+}
+
+fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
+    println!("results in {}/", out.display());
+    if !no_log {
+        println!(
+            "  run.mcap       the log (open it in Foxglove; `uvs-cli report` re-derives the rest)"
+        );
+    }
+    println!("  summary.json   the metrics");
+    if let Ok(files) = plots {
+        let names: Vec<String> = files
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .collect();
+        println!("  plots/         {}", names.join(", "));
+    }
+}
+
+/// `uvs-cli report`.
+pub fn report_cmd(args: &ReportArgs) -> Result<()> {
+    let log = report::read(&args.mcap)?;
+    let summary = report::summarise(&log)?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        args.mcap
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+    });
+    let plots = report::write_outputs(&log, &summary, &out)?;
+    if !args.quiet {
+        print_table(&summary, &log.info);
+        match &log.logged_summary {
+            Some(s) if *s == summary => {
+                println!("\nthe re-derived summary equals the one the run logged")
+            }
+            Some(_) => {
+                println!("\nnote: the re-derived summary differs from the one the run logged")
+            }
+            None => println!("\nthe log has no /uvs/summary (the run did not finish)"),
+        }
+        print_outputs(&out, false, &plots);
+    }
+    if let Err(why) = plots {
+        eprintln!("warning: plots not drawn: {why}");
+    }
+    Ok(())
+}
+
+/// `uvs-cli scenarios`.
+pub fn scenarios() {
+    let width = builtin_names().map(|(n, _)| n.len()).max().unwrap_or(0);
+    for (name, description) in builtin_names() {
+        println!("{name:width$}  {description}");
+    }
+}
+
+/// `uvs-cli check FILE`.
+pub fn check(file: &Path) -> Result<()> {
+    let scenario = Scenario::load(file).map_err(|e| anyhow!("{e}"))?;
+    // Building the episode checks the URDF, the controller overrides and the sensors too.
+    let episode = episode_for(&scenario, None, None)?;
+    println!(
+        "{}: ok: scenario `{}`, {:.1} s, seed {}, {} DOF, {} rig move(s): {}",
+        file.display(),
+        scenario.name,
+        scenario.duration_s,
+        scenario.seed_default,
+        episode.model().dof(),
+        scenario.rig_events.len(),
+        scenario.description
+    );
+    Ok(())
+}
+
+fn opt(v: Option<f64>, scale: f64, unit: &str, digits: usize) -> String {
+    v.map_or_else(
+        || "-".to_string(),
+        |x| format!("{:.digits$} {unit}", x * scale),
+    )
+}
+
+fn mark(ok: bool) -> &'static str {
+    if ok { "met" } else { "NOT MET" }
+}
+
+/// The summary as a readable table, each safety bound marked.
+pub fn print_table(s: &Summary, info: &RunInfo) {
+    println!(
+        "\nscenario {} (seed {}): {:.1} s, {} ticks",
+        s.scenario, s.seed, s.duration_s, s.ticks
+    );
+    let row = |k: &str, v: String| println!("  {k:<40} {v}");
+    println!("tracking");
+    row("position error RMS", opt(s.tracking.rms_mm, 1.0, "mm", 1));
+    row("position error p95", opt(s.tracking.p95_mm, 1.0, "mm", 1));
+    row(
+        "orientation error RMS",
+        opt(s.tracking.orientation_rms_deg, 1.0, "deg", 2),
+    );
+    println!("calibration");
+    row(
+        "first calibrated after",
+        opt(s.calibration.time_to_first_s, 1.0, "s", 2),
+    );
+    row(
+        "final rotation error",
+        opt(s.calibration.rotation_error_deg, 1.0, "deg", 3),
+    );
+    row(
+        "final translation error",
+        opt(s.calibration.translation_error_mm, 1.0, "mm", 2),
+    );
+    row(
+        "final workspace error",
+        opt(s.calibration.workspace_error_mm, 1.0, "mm", 2),
+    );
+    row("estimates", s.calibration.count.to_string());
+    for (i, m) in s.rig_moves.iter().enumerate() {
+        row(
+            &format!("rig move {} at {:.1} s", i + 1, m.t_s),
+            format!(
+                "detected after {}, recalibrated after {}, {} / {}",
+                opt(m.detected_after_s, 1.0, "s", 2),
+                opt(m.recalibrated_after_s, 1.0, "s", 2),
+                opt(m.rotation_error_deg, 1.0, "deg", 3),
+                opt(m.workspace_error_mm, 1.0, "mm", 2)
+            ),
+        );
+    }
+    println!("safety bounds");
+    let bound = |k: &str, v: String, ok: bool| println!("  {k:<40} {v:<14} {}", mark(ok));
+    let pd = info.protective_distance_m;
+    match s.safety.min_human_distance_m {
+        Some(d) => bound(
+            &format!("min human distance >= {pd:.3} m (protective)"),
+            format!("{d:.3} m"),
+            d >= pd,
+        ),
+        None => row("min human distance", "- (nobody)".to_string()),
+    }
+    let ge0 = |k: &str, v: Option<f64>| match v {
+        Some(d) => bound(k, format!("{d:.3} m"), d >= 0.0),
+        None => row(k, "-".to_string()),
+    };
+    ge0("min table clearance >= 0", s.safety.min_table_clearance_m);
+    ge0("min link-link distance >= 0", s.safety.min_self_distance_m);
+    bound(
+        "contacts = 0",
+        s.safety.contacts.to_string(),
+        s.safety.contacts == 0,
+    );
+    bound(
+        "joint limit violations = 0",
+        s.safety.joint_limit_violations.to_string(),
+        s.safety.joint_limit_violations == 0,
+    );
+    bound(
+        "max joint speed / limit <= 1",
+        format!("{:.3}", s.safety.max_joint_speed_ratio),
+        s.safety.max_joint_speed_ratio <= 1.0,
+    );
+    println!(
+        "  {:<40} {:<14} {}",
+        "all safety bounds",
+        "",
+        mark(bounds_met(s, info))
+    );
+    row(
+        "min |q3| (elbow)",
+        opt(s.safety.min_abs_q3_rad, 1.0, "rad", 3),
+    );
+    row(
+        "min |q5| (wrist)",
+        opt(s.safety.min_abs_q5_rad, 1.0, "rad", 3),
+    );
+    println!("timing");
+    row(
+        "controller tick p50 / p99",
+        format!(
+            "{:.1} / {:.1} us",
+            s.timing.controller_tick_p50_us, s.timing.controller_tick_p99_us
+        ),
+    );
+    row(
+        "real-time factor",
+        format!("{:.2}", s.timing.realtime_factor),
+    );
+    println!("time per mode");
+    for (mode, t) in &s.modes {
+        if *t > 0.0 {
+            row(mode, format!("{t:.2} s"));
+        }
+    }
+}
+
+/// Whether every safety bound of `s` is met.
+pub fn bounds_met(s: &Summary, info: &RunInfo) -> bool {
+    s.safety
+        .min_human_distance_m
+        .is_none_or(|d| d >= info.protective_distance_m)
+        && s.safety.min_table_clearance_m.is_none_or(|d| d >= 0.0)
+        && s.safety.min_self_distance_m.is_none_or(|d| d >= 0.0)
+        && s.safety.contacts == 0
+        && s.safety.joint_limit_violations == 0
+        && s.safety.max_joint_speed_ratio <= 1.0
+}
