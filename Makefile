@@ -6,14 +6,16 @@ PY := $(VENV)/bin/python
 PY_TARGET := target/py
 WHEELS := $(PY_TARGET)/wheels
 
-.PHONY: setup simulate demo test lint test-rust test-python python bench clean
+.PHONY: setup simulate demo test lint test-rust test-python test-e2e python bench clean
 
 setup:
 	@scripts/setup.sh
 
+# --force: `make simulate` run twice replaces the previous run of the default scenario.
 simulate: setup
 	cargo build --release -p uvs-cli
-	./target/release/uvs-cli demo
+	./target/release/uvs-cli simulate --scenario default --force
+	@echo "make simulate: results in runs/ (run.mcap, summary.json, plots/); see README, Command line"
 
 lint: setup
 	cargo fmt --all -- --check
@@ -30,7 +32,12 @@ python: setup
 test-python: python
 	$(PY) -m pytest -q tests/python
 
-test: lint test-rust test-python
+# End to end: the uvs-cli binary (debug build), its MCAP read back by the Python mcap package.
+test-e2e: setup
+	cargo build -p uvs-cli
+	$(PY) -m pytest -q tests/e2e
+
+test: lint test-rust test-python test-e2e
 
 bench: setup
 	cargo bench -p uvs-core --bench core

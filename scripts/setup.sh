@@ -6,7 +6,8 @@ set -euo pipefail
 
 VENV="${VENV:-.venv}"
 # Debian packages uvs builds against. (OpenCV is optional and stays out of the default build.)
-APT_PACKAGES=(pkg-config python3-venv)
+# fonts-dejavu-core: the TrueType font uvs-cli draws its plot labels with (no fontconfig needed).
+APT_PACKAGES=(pkg-config python3-venv fonts-dejavu-core)
 PY_REQUIREMENTS=tests/python/requirements.txt
 
 missing=()

@@ -843,9 +843,6 @@ impl Recorder for McapRecorder {
     type Error = RecordError;
 
     fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
-        if self.interrupt.load(Ordering::Relaxed) {
-            return Err(RecordError::Interrupted);
-        }
         let contacts_started = self.events(tick)?;
         self.camera(tick)?;
         let point = |i: usize| v3(&tick.person[i]);
@@ -882,6 +879,11 @@ impl Recorder for McapRecorder {
             self.next_scene_s += 1.0 / SCENE_HZ;
             self.tf(tick)?;
             self.scene(tick)?;
+        }
+        // After the tick is logged: the episode has counted it in its metrics too, so the log
+        // and the summary of an interrupted run cover the same ticks.
+        if self.interrupt.load(Ordering::Relaxed) {
+            return Err(RecordError::Interrupted);
         }
         Ok(())
     }

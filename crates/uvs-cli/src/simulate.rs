@@ -22,10 +22,10 @@ pub struct SimulateArgs {
     #[arg(long, default_value = "default")]
     pub scenario: String,
     /// Seed of every random stream (default: the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Simulated time (s; default: the scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Output directory (default: runs/<scenario>-<seed>).
     #[arg(long)]
@@ -91,7 +91,12 @@ fn episode_for(scenario: &Scenario, seed: Option<u64>, duration: Option<f64>) ->
             ..EpisodeOptions::default()
         },
     )
-    .map_err(|e| anyhow!("scenario `{}`: {e}", scenario.name))
+    .map_err(|e| match (&e, &scenario.urdf) {
+        (uvs_sim::episode::EpisodeError::Robot(_), Some(path)) => {
+            anyhow!("scenario `{}`: robot.urdf `{path}`: {e}", scenario.name)
+        }
+        _ => anyhow!("scenario `{}`: {e}", scenario.name),
+    })
 }
 
 /// Directories created by [`prepare_out`], removed again if the run cannot start.

@@ -1,0 +1,295 @@
+"""End-to-end tests of the uvs-cli binary (debug build: `cargo build -p uvs-cli`).
+
+The MCAP log is read back with the independent Python `mcap` reader; `report` must rebuild the
+same summary.json from it; every bad input gives exit code 2 and a one-line message naming the
+key or path, and leaves no output behind.
+"""
+
+import json
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+
+ROOT = Path(__file__).resolve().parents[2]
+BIN = Path(os.environ.get("UVS_CLI", ROOT / "target" / "debug" / "uvs-cli"))
+TRACK = (ROOT / "data" / "scenarios" / "track.toml").read_text()
+DURATION_S = 2.0
+TICKS = 2000
+
+if not BIN.exists():
+    pytest.exit(f"{BIN} not found: run `cargo build -p uvs-cli` first", returncode=2)
+
+
+def cli(*args, cwd=None, timeout=120):
+    return subprocess.run(
+        [str(BIN), *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
+    )
+
+
+def read_mcap(path):
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        messages = [(s, c, m) for s, c, m in reader.iter_messages()]
+    return summary, messages
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "human-avoid"
+    started = time.monotonic()
+    p = cli("simulate", "--scenario", "human-avoid", "--seed", 3, "--duration", DURATION_S,
+            "--out", out)
+    assert p.returncode == 0, p.stderr
+    summary, messages = read_mcap(out / "run.mcap")
+    return {
+        "out": out,
+        "stdout": p.stdout,
+        "stderr": p.stderr,
+        "wall_s": time.monotonic() - started,
+        "summary": summary,
+        "messages": messages,
+        "json": json.loads((out / "summary.json").read_text()),
+    }
+
+
+def by_topic(messages, topic):
+    return [(s, c, m) for s, c, m in messages if c.topic == topic]
+
+
+def test_outputs_are_written(run):
+    out = run["out"]
+    assert (out / "run.mcap").stat().st_size > 0
+    s = run["json"]
+    assert s["scenario"] == "human-avoid" and s["seed"] == 3
+    assert s["ticks"] == TICKS and s["duration_s"] == pytest.approx(DURATION_S)
+    for key in ("tracking", "calibration", "rig_moves", "safety", "timing", "modes"):
+        assert key in s
+    plots = sorted(p.name for p in (out / "plots").glob("*.png"))
+    assert plots == sorted(["calibration.png", "trajectories.png", "distances.png",
+                            "tracking.png", "joints.png", "forces.png"])
+    for p in (out / "plots").glob("*.png"):
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_summary_table_marks_every_bound(run):
+    table = run["stdout"]
+    for bound in ("min human distance", "min table clearance", "contacts = 0",
+                  "joint limit violations = 0", "max joint speed / limit <= 1"):
+        line = next(l for l in table.splitlines() if bound in l)
+        assert line.rstrip().endswith(("met", "NOT MET")), line
+    assert "results in" in table
+
+
+def test_channels_schemas_and_counts(run):
+    summary, messages = run["summary"], run["messages"]
+    expected = {
+        "/uvs/run": "uvs.Run",
+        "/uvs/tick": "uvs.Tick",
+        "/uvs/camera": "uvs.Camera",
+        "/uvs/events": "uvs.Event",
+        "/uvs/summary": "uvs.Summary",
+        "/tf": "foxglove.FrameTransforms",
+        "/scene": "foxglove.SceneUpdate",
+    }
+    channels = {c.topic: c for c in summary.channels.values()}
+    assert set(channels) == set(expected)
+    for topic, name in expected.items():
+        c = channels[topic]
+        schema = summary.schemas[c.schema_id]
+        assert schema.name == name
+        assert schema.encoding == "jsonschema" and c.message_encoding == "json"
+        assert json.loads(schema.data)["title"] == name
+    counts = summary.statistics.channel_message_counts
+    by_name = {c.topic: counts.get(cid, 0) for cid, c in summary.channels.items()}
+    assert by_name["/uvs/tick"] == TICKS
+    assert by_name["/uvs/run"] == 1 and by_name["/uvs/summary"] == 1
+    assert abs(by_name["/tf"] - 30 * DURATION_S) <= 1
+    assert by_name["/scene"] == by_name["/tf"]
+    assert by_name["/uvs/camera"] > 0
+    # The stream agrees with the statistics, and every tick is there once, in order.
+    ticks = by_topic(messages, "/uvs/tick")
+    assert len(ticks) == TICKS
+    indices = [json.loads(m.data)["index"] for _, _, m in ticks]
+    assert indices == list(range(TICKS))
+    assert [m.log_time for _, _, m in ticks[:3]] == [0, 1_000_000, 2_000_000]
+    # Chunked, zstd, indexed.
+    assert summary.chunk_indexes and all(ci.compression == "zstd" for ci in summary.chunk_indexes)
+    assert all(ci.message_index_offsets for ci in summary.chunk_indexes)
+
+
+def test_tick_holds_what_the_controller_did(run):
+    _, _, m = by_topic(run["messages"], "/uvs/tick")[500]
+    t = json.loads(m.data)
+    for key in ("q", "qd", "q_measured", "q_cmd", "qdot_cmd"):
+        assert len(t[key]) == 6
+    c = t["controller"]
+    assert set(c["forces"]) >= {"attraction", "elbow", "wrist", "table", "base_column",
+                                "self_collision", "human", "obstacle", "total"}
+    for key in ("mass_x", "mass_v", "mass_goal", "min_human_distance_m", "filter", "ik",
+                "calibration", "target_cam"):
+        assert key in c
+    assert t["mode"] in ("uncalibrated", "calibrating", "tracking", "suspect", "recalibrating",
+                         "holding", "stopped")
+
+
+def test_tf_parses_as_frame_transforms(run):
+    info = json.loads(by_topic(run["messages"], "/uvs/run")[0][2].data)
+    tf = by_topic(run["messages"], "/tf")
+    want = set(info["link_names"]) | {"flange", "camera_left", "camera_right", "target",
+                                      "virtual_mass"}
+    for _, _, m in tf:
+        msg = json.loads(m.data)
+        frames = set()
+        for t in msg["transforms"]:
+            assert t["parent_frame_id"] == "base"
+            assert isinstance(t["timestamp"]["sec"], int) and 0 <= t["timestamp"]["nsec"] < 10**9
+            assert all(isinstance(t["translation"][k], float) for k in "xyz")
+            q = t["rotation"]
+            assert abs(sum(q[k] ** 2 for k in "xyzw") - 1) < 1e-9
+            frames.add(t["child_frame_id"])
+        assert want <= frames, want - frames
+
+
+def test_scene_parses_as_scene_update(run):
+    _, _, m = by_topic(run["messages"], "/scene")[10]
+    msg = json.loads(m.data)
+    ids = {e["id"] for e in msg["entities"]}
+    assert ids == {"robot", "human", "cell", "markers", "forces"}
+    robot = next(e for e in msg["entities"] if e["id"] == "robot")
+    assert robot["frame_id"] == "base" and robot["cylinders"] and robot["spheres"]
+    for c in robot["cylinders"]:
+        assert set(c) >= {"pose", "size", "color", "bottom_scale", "top_scale"}
+    human = next(e for e in msg["entities"] if e["id"] == "human")
+    assert human["cylinders"]
+
+
+def test_report_reproduces_the_summary(run, tmp_path):
+    p = cli("report", run["out"] / "run.mcap", "--out", tmp_path / "rep")
+    assert p.returncode == 0, p.stderr
+    assert json.loads((tmp_path / "rep" / "summary.json").read_text()) == run["json"]
+    assert "equals the one the run logged" in p.stdout
+    assert len(list((tmp_path / "rep" / "plots").glob("*.png"))) == 6
+    logged = json.loads(by_topic(run["messages"], "/uvs/summary")[0][2].data)
+    assert logged == run["json"]
+
+
+def test_refuses_to_overwrite_without_force(run):
+    mcap = run["out"] / "run.mcap"
+    before = mcap.stat().st_mtime_ns
+    p = cli("simulate", "--scenario", "human-avoid", "--duration", 0.1, "--out", run["out"])
+    assert p.returncode == 2
+    assert "--force" in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert mcap.stat().st_mtime_ns == before
+
+
+def test_force_overwrites(tmp_path):
+    out = tmp_path / "again"
+    for extra in ([], ["--force"]):
+        p = cli("simulate", "--scenario", "track", "--duration", 0.1, "--out", out, "--quiet",
+                *extra)
+        assert p.returncode == 0, p.stderr
+        assert p.stdout == "" and p.stderr == ""
+    assert json.loads((out / "summary.json").read_text())["ticks"] == 100
+
+
+def test_ctrl_c_finishes_the_log(tmp_path):
+    out = tmp_path / "interrupted"
+    proc = subprocess.Popen([str(BIN), "simulate", "--scenario", "track", "--duration", "60",
+                             "--out", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    deadline = time.monotonic() + 30
+    while not (out / "run.mcap").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err
+    summary, messages = read_mcap(out / "run.mcap")  # finished: summary section present
+    assert summary is not None and summary.statistics is not None
+    s = json.loads((out / "summary.json").read_text())
+    assert 0 < s["ticks"] < 60_000
+    assert len(by_topic(messages, "/uvs/tick")) == s["ticks"]
+    assert json.loads(by_topic(messages, "/uvs/summary")[0][2].data) == s
+
+
+def write(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def with_urdf(urdf):
+    head, rest = TRACK.split("\n[rig]", 1)
+    return f'{head}\n[robot]\nurdf = "{urdf}"\n\n[rig]{rest}'
+
+
+BAD = {
+    "unknown scenario": (lambda d: ["--scenario", "no-such-scenario"], "no-such-scenario"),
+    "unknown key": (lambda d: ["--scenario", write(d, "k.toml", TRACK.replace(
+        "seed_default = 2", "seed_default = 2\nbogus_key = 1"))], "bogus_key"),
+    "wrong type": (lambda d: ["--scenario", write(d, "t.toml", TRACK.replace(
+        "duration_s = 30.0", 'duration_s = "long"'))], "duration_s"),
+    "out of range": (lambda d: ["--scenario", write(d, "r.toml", TRACK.replace(
+        "duration_s = 30.0", "duration_s = -5.0"))], "duration_s"),
+    "nested out of range": (lambda d: ["--scenario", write(d, "n.toml", TRACK.replace(
+        'mode = "in_hand"', 'mode = "sideways"'))], "target"),
+    "missing urdf": (lambda d: ["--scenario", write(d, "u.toml", with_urdf("missing.urdf"))],
+                     "robot.urdf"),
+    "broken urdf": (lambda d: [
+        "--scenario", write(d, "b.toml", with_urdf(str(write(d, "x.urdf", "<robot name=")))),
+    ], "robot.urdf"),
+    "bad duration": (lambda d: ["--scenario", "track", "--duration", -1], "--duration"),
+    "unwritable out": (lambda d: ["--scenario", "track", "--out", "/proc/uvs-e2e/run"],
+                       "--out /proc/uvs-e2e/run"),
+    "out under a file": (lambda d: ["--scenario", "track", "--out",
+                                    write(d, "file", "x") / "run"], "--out"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input(case, tmp_path):
+    args, key = BAD[case]
+    argv = args(tmp_path)
+    if "--out" not in argv:
+        argv += ["--out", tmp_path / "out"]
+    p = cli("simulate", *argv, "--duration", 0.1) if "--duration" not in argv else cli(
+        "simulate", *argv)
+    assert p.returncode == 2, (p.stdout, p.stderr)
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert lines[0].startswith("error: ") and key in lines[0], lines[0]
+    assert "panicked" not in p.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_scenarios_lists_the_builtins():
+    p = cli("scenarios")
+    assert p.returncode == 0
+    names = [l.split()[0] for l in p.stdout.splitlines()]
+    assert names[0] == "default" and {"track", "rig-move", "human-avoid", "stress"} <= set(names)
+    assert all(len(l.split(maxsplit=1)) == 2 for l in p.stdout.splitlines())
+
+
+def test_check(tmp_path):
+    ok = cli("check", ROOT / "data" / "scenarios" / "default.toml")
+    assert ok.returncode == 0 and ": ok:" in ok.stdout
+    bad = cli("check", write(tmp_path, "k.toml", TRACK.replace("[rig]", "[rig]\nfocal = 3")))
+    assert bad.returncode == 2 and "focal" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_demo_still_runs():
+    p = cli("demo", "--duration", 1, "--pairs", 20)
+    assert p.returncode == 0, p.stderr
+    assert "rotation error" in p.stdout
