@@ -22,6 +22,7 @@ use uvs_core::{registration, triangulation};
 mod controller;
 mod distance;
 mod online;
+mod simulate;
 
 type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 /// `(R, t)` as numpy arrays.
@@ -865,6 +866,8 @@ mod _uvs {
     use super::distance::capsule_distance;
     #[pymodule_export]
     use super::online::OnlineCalibrator;
+    #[pymodule_export]
+    use super::simulate::{SimulationResult, simulate};
     #[pymodule_export]
     use super::{
         IkResult, RobotModel, StereoRig, TargetEkf, calibrate_extrinsics, rigid_transform,

@@ -10,11 +10,13 @@ from ._uvs import (
     IkResult,
     OnlineCalibrator,
     RobotModel,
+    SimulationResult,
     StereoRig,
     TargetEkf,
     calibrate_extrinsics,
     capsule_distance,
     rigid_transform,
+    simulate,
     triangulate,
 )
 
@@ -23,10 +25,12 @@ __all__ = [
     "IkResult",
     "OnlineCalibrator",
     "RobotModel",
+    "SimulationResult",
     "StereoRig",
     "TargetEkf",
     "calibrate_extrinsics",
     "capsule_distance",
     "rigid_transform",
+    "simulate",
     "triangulate",
 ]

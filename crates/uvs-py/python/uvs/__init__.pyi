@@ -247,3 +247,47 @@ def capsule_distance(
 ) -> tuple[float, F64, F64, F64]:
     """Signed distance of capsule A (axis ``a0``-``a1``, radius ``ra``) to capsule B:
     ``(distance, p_a (3,), p_b (3,), normal (3,) from B towards A)``; negative = penetration."""
+
+class SimulationResult:
+    """Outcome of ``simulate``: the episode's summary and the ground truth of every 1 ms tick
+    (N ticks, one row each)."""
+
+    summary: dict[str, object]
+    """uvs-sim's ``Summary``, exactly as ``summary.json`` holds it: ``scenario``, ``seed``,
+    ``duration_s``, ``ticks``, ``tracking``, ``calibration``, ``rig_moves``, ``safety``,
+    ``timing``, ``modes`` (seconds in each mode, every mode listed). Missing values are None."""
+    t: F64
+    """Simulated time of each tick (s), (N,): 0, 0.001, ..."""
+    q: F64
+    """True joint angles at the start of each tick (rad), (N, dof)."""
+    q_cmd: F64
+    """The controller's joint command of each tick (rad), (N, dof)."""
+    flange: F64
+    """True flange position in base (m), (N, 3)."""
+    target: F64
+    """True target position in base (m), (N, 3)."""
+    mode: npt.NDArray[np.str_]
+    """The controller's mode at each tick (a ``Mode`` name), numpy array of str, (N,)."""
+    min_human_distance: F64
+    """True smallest arm-person distance (m), (N,); inf when there is no person."""
+
+def simulate(
+    scenario: str = "default",
+    seed: int | None = None,
+    duration: float | None = None,
+    out: str | PathLike[str] | None = None,
+) -> SimulationResult:
+    """Run uvs-sim's episode runner: ``scenario`` played against the controller at 1 kHz.
+
+    ``scenario``: a built-in name (``"default"``, ``"track"``, ``"human-avoid"``, ``"table"``,
+    ``"self-collision"``, ``"singularity"``, ``"rig-move"``, ``"occlusion"``, ``"stress"``) or
+    the path of a scenario ``.toml``. ``seed`` and ``duration`` (s) override the scenario's
+    ``seed_default`` and ``duration_s``. Runs with the GIL released.
+
+    ``out``: a directory (created if needed) where only ``summary.json`` is written; MCAP logs
+    are the CLI's job.
+
+    Raises ``ValueError`` for an unknown scenario name, a scenario file that cannot be read or
+    is invalid, or an option out of range (with the library's message); ``OSError`` when
+    ``out`` cannot be created or written.
+    """
