@@ -133,15 +133,6 @@ pub fn fin(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
-fn v3(v: &Vector3<f64>) -> [Option<f64>; 3] {
-    [fin(v.x), fin(v.y), fin(v.z)]
-}
-
-fn m3(m: &nalgebra::Matrix3<f64>) -> [Option<f64>; 9] {
-    // Row-major.
-    std::array::from_fn(|i| fin(m[(i / 3, i % 3)]))
-}
-
 /// The once-per-run facts (`/uvs/run`): the metrics configuration and what the plots need.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct RunInfo {
@@ -273,104 +264,172 @@ struct TickOut<'a> {
     min_table_m: Option<f64>,
     min_self_m: Option<f64>,
     contacts_started: usize,
-    person_head: [Option<f64>; 3],
-    person_hand_left: [Option<f64>; 3],
-    person_hand_right: [Option<f64>; 3],
+    person_head: [Option<f32>; 3],
+    person_hand_left: [Option<f32>; 3],
+    person_hand_right: [Option<f32>; 3],
     controller: ControllerOut,
+}
+
+/// Diagnostics are logged at f32 precision (9 significant digits; smaller and faster to write);
+/// the fields the metrics read are full f64.
+fn f(x: f64) -> Option<f32> {
+    x.is_finite().then_some(x as f32)
+}
+
+fn v3f(v: &Vector3<f64>) -> [Option<f32>; 3] {
+    [f(v.x), f(v.y), f(v.z)]
+}
+
+fn m3f(m: &nalgebra::Matrix3<f64>) -> [Option<f32>; 9] {
+    // Row-major.
+    std::array::from_fn(|i| f(m[(i / 3, i % 3)]))
+}
+
+#[derive(Serialize)]
+struct ForcesOut {
+    attraction: [Option<f32>; 3],
+    elbow: [Option<f32>; 3],
+    wrist: [Option<f32>; 3],
+    table: [Option<f32>; 3],
+    base_column: [Option<f32>; 3],
+    self_collision: [Option<f32>; 3],
+    human: [Option<f32>; 3],
+    obstacle: [Option<f32>; 3],
+    fields: [Option<f32>; 3],
+    total: [Option<f32>; 3],
+}
+
+#[derive(Serialize)]
+struct TargetCamOut {
+    t_s: Option<f64>,
+    p_cam: [Option<f32>; 3],
+    v_cam: [Option<f32>; 3],
+    cov_p_cam: [Option<f32>; 9],
+    cov_v_cam: [Option<f32>; 9],
+    cov_pv_cam: [Option<f32>; 9],
+    status: String,
+    since_update_s: Option<f32>,
+    since_stereo_update_s: Option<f32>,
+}
+
+#[derive(Serialize)]
+struct TargetBaseOut {
+    p: [Option<f32>; 3],
+    v: [Option<f32>; 3],
+}
+
+#[derive(Serialize)]
+struct IkOut {
+    sigma_min: Option<f32>,
+    damping: Option<f32>,
+    velocity_scale: Option<f32>,
+    position_limited: bool,
+}
+
+#[derive(Serialize)]
+struct FilterOut {
+    status: String,
+    active_dampers: usize,
+    dropped_dampers: usize,
+    uncontrollable_pairs: usize,
+    min_distance_m: Option<f32>,
+    correction_norm: Option<f32>,
+    iterations: u32,
+    relaxed_acceleration: bool,
+    margin_rows: usize,
 }
 
 #[derive(Serialize)]
 struct ControllerOut {
     calibration: String,
     base_T_cam: Option<Pose>,
-    mass_goal: [Option<f64>; 3],
-    mass_x: [Option<f64>; 3],
-    mass_v: [Option<f64>; 3],
-    mass_orientation: Quat,
-    forces: BTreeMap<&'static str, [Option<f64>; 3]>,
-    elbow_margin_rad: Option<f64>,
-    wrist_margin_rad: Option<f64>,
-    base_column_distance_m: Option<f64>,
-    min_human_distance_m: Option<f64>,
-    min_table_distance_m: Option<f64>,
-    min_self_distance_m: Option<f64>,
-    tracking_error_rad: Option<f64>,
+    mass_goal: [Option<f32>; 3],
+    mass_x: [Option<f32>; 3],
+    mass_v: [Option<f32>; 3],
+    mass_orientation: [Option<f32>; 4],
+    forces: ForcesOut,
+    elbow_margin_rad: Option<f32>,
+    wrist_margin_rad: Option<f32>,
+    base_column_distance_m: Option<f32>,
+    min_human_distance_m: Option<f32>,
+    min_table_distance_m: Option<f32>,
+    min_self_distance_m: Option<f32>,
+    tracking_error_rad: Option<f32>,
     pairs: usize,
     fault: Option<String>,
-    target_cam: Option<Value>,
-    target_base: Option<Value>,
+    target_cam: Option<TargetCamOut>,
+    target_base: Option<TargetBaseOut>,
     target_update: Option<String>,
     calibration_update: Option<String>,
-    ik: Value,
-    filter: Value,
+    ik: IkOut,
+    filter: FilterOut,
 }
 
 fn controller_out(d: &Diagnostics) -> ControllerOut {
-    let f = &d.forces;
-    let forces = BTreeMap::from([
-        ("attraction", v3(&f.attraction)),
-        ("elbow", v3(&f.elbow)),
-        ("wrist", v3(&f.wrist)),
-        ("table", v3(&f.table)),
-        ("base_column", v3(&f.base_column)),
-        ("self_collision", v3(&f.self_collision)),
-        ("human", v3(&f.human)),
-        ("obstacle", v3(&f.obstacle)),
-        ("fields", v3(&f.fields)),
-        ("total", v3(&f.total)),
-    ]);
+    let fo = &d.forces;
+    let o = &d.mass.orientation;
     ControllerOut {
         calibration: d.calibration.to_string(),
         base_T_cam: d.base_T_cam.as_ref().map(Pose::from),
-        mass_goal: v3(&d.mass_goal),
-        mass_x: v3(&d.mass.x),
-        mass_v: v3(&d.mass.v),
-        mass_orientation: Quat::from(&d.mass.orientation),
-        forces,
-        elbow_margin_rad: fin(f.elbow_margin_rad),
-        wrist_margin_rad: fin(f.wrist_margin_rad),
-        base_column_distance_m: fin(f.base_column_distance_m),
-        min_human_distance_m: fin(d.min_human_distance_m),
-        min_table_distance_m: fin(d.min_table_distance_m),
-        min_self_distance_m: fin(d.min_self_distance_m),
-        tracking_error_rad: fin(d.tracking_error_rad),
+        mass_goal: v3f(&d.mass_goal),
+        mass_x: v3f(&d.mass.x),
+        mass_v: v3f(&d.mass.v),
+        mass_orientation: [f(o.i), f(o.j), f(o.k), f(o.w)],
+        forces: ForcesOut {
+            attraction: v3f(&fo.attraction),
+            elbow: v3f(&fo.elbow),
+            wrist: v3f(&fo.wrist),
+            table: v3f(&fo.table),
+            base_column: v3f(&fo.base_column),
+            self_collision: v3f(&fo.self_collision),
+            human: v3f(&fo.human),
+            obstacle: v3f(&fo.obstacle),
+            fields: v3f(&fo.fields),
+            total: v3f(&fo.total),
+        },
+        elbow_margin_rad: f(fo.elbow_margin_rad),
+        wrist_margin_rad: f(fo.wrist_margin_rad),
+        base_column_distance_m: f(fo.base_column_distance_m),
+        min_human_distance_m: f(d.min_human_distance_m),
+        min_table_distance_m: f(d.min_table_distance_m),
+        min_self_distance_m: f(d.min_self_distance_m),
+        tracking_error_rad: f(d.tracking_error_rad),
         pairs: d.pairs,
-        fault: d.fault.map(|f| format!("{f:?}")),
-        target_cam: d.target_cam.map(|t| {
-            json!({
-                "t_s": fin(t.t_s),
-                "p_cam": v3(&t.p_cam),
-                "v_cam": v3(&t.v_cam),
-                "cov_p_cam": m3(&t.cov_p_cam),
-                "cov_v_cam": m3(&t.cov_v_cam),
-                "cov_pv_cam": m3(&t.cov_pv_cam),
-                "status": format!("{:?}", t.status),
-                "since_update_s": fin(t.since_update_s),
-                "since_stereo_update_s": fin(t.since_stereo_update_s),
-            })
+        fault: d.fault.map(|x| format!("{x:?}")),
+        target_cam: d.target_cam.map(|t| TargetCamOut {
+            t_s: fin(t.t_s),
+            p_cam: v3f(&t.p_cam),
+            v_cam: v3f(&t.v_cam),
+            cov_p_cam: m3f(&t.cov_p_cam),
+            cov_v_cam: m3f(&t.cov_v_cam),
+            cov_pv_cam: m3f(&t.cov_pv_cam),
+            status: format!("{:?}", t.status),
+            since_update_s: f(t.since_update_s),
+            since_stereo_update_s: f(t.since_stereo_update_s),
         }),
-        target_base: d
-            .target_base
-            .map(|(p, v)| json!({"p": v3(&p), "v": v3(&v)})),
+        target_base: d.target_base.map(|(p, v)| TargetBaseOut {
+            p: v3f(&p),
+            v: v3f(&v),
+        }),
         target_update: d.target_update.map(|u| format!("{u:?}")),
         calibration_update: d.calibration_update.map(|u| format!("{u:?}")),
-        ik: json!({
-            "sigma_min": fin(d.ik.sigma_min),
-            "damping": fin(d.ik.damping),
-            "velocity_scale": fin(d.ik.velocity_scale),
-            "position_limited": d.ik.position_limited,
-        }),
-        filter: json!({
-            "status": format!("{:?}", d.filter.status),
-            "active_dampers": d.filter.active_dampers,
-            "dropped_dampers": d.filter.dropped_dampers,
-            "uncontrollable_pairs": d.filter.uncontrollable_pairs,
-            "min_distance_m": fin(d.filter.min_distance_m),
-            "correction_norm": fin(d.filter.correction_norm),
-            "iterations": d.filter.iterations,
-            "relaxed_acceleration": d.filter.relaxed_acceleration,
-            "margin_rows": d.filter.margin_rows,
-        }),
+        ik: IkOut {
+            sigma_min: f(d.ik.sigma_min),
+            damping: f(d.ik.damping),
+            velocity_scale: f(d.ik.velocity_scale),
+            position_limited: d.ik.position_limited,
+        },
+        filter: FilterOut {
+            status: format!("{:?}", d.filter.status),
+            active_dampers: d.filter.active_dampers,
+            dropped_dampers: d.filter.dropped_dampers,
+            uncontrollable_pairs: d.filter.uncontrollable_pairs,
+            min_distance_m: f(d.filter.min_distance_m),
+            correction_norm: f(d.filter.correction_norm),
+            iterations: d.filter.iterations,
+            relaxed_acceleration: d.filter.relaxed_acceleration,
+            margin_rows: d.filter.margin_rows,
+        },
     }
 }
 
@@ -458,48 +517,161 @@ pub fn parse_calibration(name: &str) -> Option<CalibrationState> {
     .find(|c| c.to_string() == name)
 }
 
-fn vec_out(v: &Vector3<f64>) -> Value {
-    json!({"x": v.x, "y": v.y, "z": v.z})
+/// Foxglove time.
+#[derive(Serialize, Clone, Copy)]
+struct Stamp {
+    sec: u64,
+    nsec: u64,
 }
 
-fn pose_value(p: &Isometry3<f64>) -> Value {
-    serde_json::to_value(Pose::from(p)).unwrap_or(Value::Null)
-}
-
-fn stamp(t_s: f64) -> Value {
+fn stamp(t_s: f64) -> Stamp {
     let ns = (t_s.max(0.0) * 1e9).round() as u64;
-    json!({"sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000})
+    Stamp {
+        sec: ns / 1_000_000_000,
+        nsec: ns % 1_000_000_000,
+    }
 }
 
-fn color(r: f64, g: f64, b: f64, a: f64) -> Value {
-    json!({"r": r, "g": g, "b": b, "a": a})
+/// Foxglove colour.
+#[derive(Serialize, Clone, Copy)]
+struct Color {
+    r: f32,
+    g: f32,
+    b: f32,
+    a: f32,
+}
+
+const fn color(r: f32, g: f32, b: f32, a: f32) -> Color {
+    Color { r, g, b, a }
+}
+
+#[derive(Serialize)]
+struct FrameTransform<'a> {
+    timestamp: Stamp,
+    parent_frame_id: &'static str,
+    child_frame_id: &'a str,
+    translation: Xyz,
+    rotation: Quat,
+}
+
+fn frame<'a>(timestamp: Stamp, child: &'a str, p: &Isometry3<f64>) -> FrameTransform<'a> {
+    FrameTransform {
+        timestamp,
+        parent_frame_id: "base",
+        child_frame_id: child,
+        translation: Xyz::from(&p.translation.vector),
+        rotation: Quat::from(&p.rotation),
+    }
+}
+
+#[derive(Serialize)]
+struct FrameTransforms<'a> {
+    transforms: Vec<FrameTransform<'a>>,
+}
+
+/// Sphere and cube primitives (same fields).
+#[derive(Serialize)]
+struct Solid {
+    pose: Pose,
+    size: Xyz,
+    color: Color,
+}
+
+#[derive(Serialize)]
+struct Cylinder {
+    pose: Pose,
+    size: Xyz,
+    bottom_scale: f64,
+    top_scale: f64,
+    color: Color,
+}
+
+#[derive(Serialize)]
+struct Arrow {
+    pose: Pose,
+    shaft_length: f64,
+    shaft_diameter: f64,
+    head_length: f64,
+    head_diameter: f64,
+    color: Color,
+}
+
+#[derive(Serialize)]
+struct Entity {
+    timestamp: Stamp,
+    frame_id: &'static str,
+    id: &'static str,
+    lifetime: Stamp,
+    frame_locked: bool,
+    metadata: [u8; 0],
+    arrows: Vec<Arrow>,
+    cubes: Vec<Solid>,
+    spheres: Vec<Solid>,
+    cylinders: Vec<Cylinder>,
+    lines: [u8; 0],
+    triangles: [u8; 0],
+    texts: [u8; 0],
+    models: [u8; 0],
+}
+
+impl Entity {
+    fn new(t_s: f64, id: &'static str) -> Self {
+        Self {
+            timestamp: stamp(t_s),
+            frame_id: "base",
+            id,
+            lifetime: Stamp { sec: 0, nsec: 0 },
+            frame_locked: false,
+            metadata: [],
+            arrows: Vec::new(),
+            cubes: Vec::new(),
+            spheres: Vec::new(),
+            cylinders: Vec::new(),
+            lines: [],
+            triangles: [],
+            texts: [],
+            models: [],
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct SceneUpdate {
+    deletions: [u8; 0],
+    entities: [Entity; 5],
+}
+
+fn at(p: &Vector3<f64>, rotation: UnitQuaternion<f64>) -> Pose {
+    Pose::from(&Isometry3::from_parts(Translation3::from(*p), rotation))
+}
+
+fn cube(d: f64) -> Xyz {
+    Xyz { x: d, y: d, z: d }
 }
 
 /// Cylinder + two spheres for a capsule (Foxglove has no capsule primitive).
-fn capsule_shapes(c: &Capsule, col: &Value, cylinders: &mut Vec<Value>, spheres: &mut Vec<Value>) {
+fn capsule_shapes(c: &Capsule, col: Color, e: &mut Entity) {
     let axis = c.b - c.a;
     let len = axis.norm();
-    let mid = (c.a + c.b) * 0.5;
-    let rot = if len > 1e-9 {
-        UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap_or_else(|| {
-            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
-        })
-    } else {
-        UnitQuaternion::identity()
-    };
     let d = 2.0 * c.radius;
     if len > 1e-9 {
-        cylinders.push(json!({
-            "pose": pose_value(&Isometry3::from_parts(Translation3::from(mid), rot)),
-            "size": {"x": d, "y": d, "z": len},
-            "bottom_scale": 1.0, "top_scale": 1.0, "color": col,
-        }));
+        let rot = UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap_or_else(|| {
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+        });
+        e.cylinders.push(Cylinder {
+            pose: at(&((c.a + c.b) * 0.5), rot),
+            size: Xyz { x: d, y: d, z: len },
+            bottom_scale: 1.0,
+            top_scale: 1.0,
+            color: col,
+        });
     }
     for p in [c.a, c.b] {
-        spheres.push(json!({
-            "pose": pose_value(&Isometry3::from_parts(Translation3::from(p), UnitQuaternion::identity())),
-            "size": {"x": d, "y": d, "z": d}, "color": col,
-        }));
+        e.spheres.push(Solid {
+            pose: at(&p, UnitQuaternion::identity()),
+            size: cube(d),
+            color: col,
+        });
     }
 }
 
@@ -555,6 +727,9 @@ impl McapRecorder {
         let file = File::create(path).map_err(mcap::McapError::Io)?;
         let mut writer = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
+            // Level 1 (zstd's fast strategy): the log costs the simulation less on a loaded
+            // machine, for a few percent of size.
+            .compression_level(1)
             .create(BufWriter::new(file))?;
         let mut add = |topic: &str, schema: &str| -> Result<u16, RecordError> {
             let text = serde_json::to_vec(&schema_of(schema))?;
@@ -714,109 +889,102 @@ impl McapRecorder {
     }
 
     fn tf(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
-        let ts = stamp(tick.t_s);
-        let mut transforms = Vec::with_capacity(self.link_names.len() + 8);
-        let mut push = |child: &str, p: &Isometry3<f64>| {
-            transforms.push(json!({
-                "timestamp": ts, "parent_frame_id": "base", "child_frame_id": child,
-                "translation": vec_out(&p.translation.vector),
-                "rotation": Quat::from(&p.rotation),
-            }));
-        };
-        for (name, pose) in self.link_names.iter().zip(tick.link_poses) {
-            push(name, pose);
-        }
-        push("flange", &tick.flange);
-        push("camera_left", &tick.rig);
-        let right = tick.rig * self.cell.right_T_left.inverse();
-        push("camera_right", &right);
-        if let Some(e) = &tick.rig_estimate {
-            push("camera_left_estimate", e);
-            push(
-                "camera_right_estimate",
-                &(e * self.cell.right_T_left.inverse()),
-            );
-        }
-        push("target", &tick.target);
-        let d = tick.diagnostics;
-        push(
-            "virtual_mass",
-            &Isometry3::from_parts(Translation3::from(d.mass.x), d.mass.orientation),
+        let timestamp = stamp(tick.t_s);
+        let left_T_right = self.cell.right_T_left.inverse();
+        let mass = Isometry3::from_parts(
+            Translation3::from(tick.diagnostics.mass.x),
+            tick.diagnostics.mass.orientation,
         );
-        let v = json!({"transforms": transforms});
-        self.write_value(self.channels.tf, tick.t_s, &v)
+        let estimates = tick.rig_estimate.map(|e| {
+            [
+                ("camera_left_estimate", e),
+                ("camera_right_estimate", e * left_T_right),
+            ]
+        });
+        let fixed = [
+            ("flange", tick.flange),
+            ("camera_left", tick.rig),
+            ("camera_right", tick.rig * left_T_right),
+            ("target", tick.target),
+            ("virtual_mass", mass),
+        ];
+        let mut transforms: Vec<FrameTransform<'_>> = self
+            .link_names
+            .iter()
+            .zip(tick.link_poses)
+            .map(|(name, pose)| frame(timestamp, name, pose))
+            .collect();
+        for (name, pose) in fixed.iter().chain(estimates.iter().flatten()) {
+            transforms.push(frame(timestamp, name, pose));
+        }
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, &FrameTransforms { transforms })?;
+        self.write(self.channels.tf, tick.t_s)
     }
 
     fn scene(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
-        let ts = stamp(tick.t_s);
-        let entity = |id: &str,
-                      cylinders: Vec<Value>,
-                      spheres: Vec<Value>,
-                      cubes: Vec<Value>,
-                      arrows: Vec<Value>| {
-            json!({
-                "timestamp": ts, "frame_id": "base", "id": id,
-                "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": false, "metadata": [],
-                "arrows": arrows, "cubes": cubes, "spheres": spheres, "cylinders": cylinders,
-                "lines": [], "triangles": [], "texts": [], "models": [],
-            })
-        };
-        let (mut cyl, mut sph) = (Vec::new(), Vec::new());
-        let robot_col = color(0.95, 0.55, 0.1, 0.6);
+        let t = tick.t_s;
+        let mut robot = Entity::new(t, "robot");
         for (_, c) in tick.robot_capsules {
-            capsule_shapes(c, &robot_col, &mut cyl, &mut sph);
+            capsule_shapes(c, color(0.95, 0.55, 0.1, 0.6), &mut robot);
         }
-        let robot = entity("robot", cyl, sph, vec![], vec![]);
-        let (mut cyl, mut sph) = (Vec::new(), Vec::new());
-        let human_col = color(0.2, 0.5, 0.9, 0.7);
+        let mut human = Entity::new(t, "human");
         for c in tick.person_capsules {
-            capsule_shapes(c, &human_col, &mut cyl, &mut sph);
+            capsule_shapes(c, color(0.2, 0.5, 0.9, 0.7), &mut human);
         }
-        let human = entity("human", cyl, sph, vec![], vec![]);
+        let mut cell = Entity::new(t, "cell");
         let h = self.cell.table_height_m;
-        let mut cubes = vec![json!({
-            "pose": pose_value(&Isometry3::translation(0.6, 0.0, h - 0.02)),
-            "size": {"x": 1.6, "y": 2.0, "z": 0.04},
-            "color": color(0.55, 0.45, 0.35, 0.5),
-        })];
+        cell.cubes.push(Solid {
+            pose: Pose::from(&Isometry3::translation(0.6, 0.0, h - 0.02)),
+            size: Xyz {
+                x: 1.6,
+                y: 2.0,
+                z: 0.04,
+            },
+            color: color(0.55, 0.45, 0.35, 0.5),
+        });
         for (pose, half) in &self.cell.boxes {
-            cubes.push(json!({
-                "pose": pose_value(pose),
-                "size": {"x": 2.0 * half.x, "y": 2.0 * half.y, "z": 2.0 * half.z},
-                "color": color(0.5, 0.5, 0.5, 0.6),
-            }));
+            cell.cubes.push(Solid {
+                pose: Pose::from(pose),
+                size: Xyz::from(&(half * 2.0)),
+                color: color(0.5, 0.5, 0.5, 0.6),
+            });
         }
-        let cell = entity("cell", vec![], vec![], cubes, vec![]);
         let d = tick.diagnostics;
-        let dot = |p: &Vector3<f64>, c: Value, size: f64| {
-            json!({"pose": pose_value(&Isometry3::from_parts(Translation3::from(*p), UnitQuaternion::identity())),
-                   "size": {"x": size, "y": size, "z": size}, "color": c})
+        let mut markers = Entity::new(t, "markers");
+        let dot = |p: &Vector3<f64>, c: Color, size: f64| Solid {
+            pose: at(p, UnitQuaternion::identity()),
+            size: cube(size),
+            color: c,
         };
-        let mut spheres = vec![
-            dot(
-                &tick.target.translation.vector,
-                color(0.1, 0.8, 0.1, 1.0),
-                0.04,
-            ),
-            dot(&d.mass_goal, color(0.9, 0.9, 0.1, 1.0), 0.03),
-            dot(&d.mass.x, color(0.9, 0.1, 0.9, 1.0), 0.03),
-        ];
+        markers.spheres.push(dot(
+            &tick.target.translation.vector,
+            color(0.1, 0.8, 0.1, 1.0),
+            0.04,
+        ));
+        markers
+            .spheres
+            .push(dot(&d.mass_goal, color(0.9, 0.9, 0.1, 1.0), 0.03));
+        markers
+            .spheres
+            .push(dot(&d.mass.x, color(0.9, 0.1, 0.9, 1.0), 0.03));
         if let Some((p, _)) = d.target_base {
-            spheres.push(dot(&p, color(0.1, 0.9, 0.9, 0.8), 0.035));
+            markers
+                .spheres
+                .push(dot(&p, color(0.1, 0.9, 0.9, 0.8), 0.035));
         }
-        let markers = entity("markers", vec![], spheres, vec![], vec![]);
-        // Force arrows from the virtual mass, 1 m per 100 N.
-        let mut arrows = Vec::new();
-        let f = &d.forces;
+        // Force arrows from the virtual mass, 1 m per 100 N (at most 1 m).
+        let mut forces = Entity::new(t, "forces");
+        let fo = &d.forces;
         for (force, c) in [
-            (f.attraction, color(0.1, 0.8, 0.1, 1.0)),
-            (f.human, color(0.2, 0.4, 1.0, 1.0)),
-            (f.table, color(0.6, 0.4, 0.2, 1.0)),
-            (f.elbow, color(0.9, 0.2, 0.2, 1.0)),
-            (f.wrist, color(0.9, 0.5, 0.5, 1.0)),
-            (f.base_column, color(0.5, 0.5, 0.5, 1.0)),
-            (f.self_collision, color(0.9, 0.6, 0.1, 1.0)),
-            (f.obstacle, color(0.4, 0.4, 0.4, 1.0)),
+            (fo.attraction, color(0.1, 0.8, 0.1, 1.0)),
+            (fo.human, color(0.2, 0.4, 1.0, 1.0)),
+            (fo.table, color(0.6, 0.4, 0.2, 1.0)),
+            (fo.elbow, color(0.9, 0.2, 0.2, 1.0)),
+            (fo.wrist, color(0.9, 0.5, 0.5, 1.0)),
+            (fo.base_column, color(0.5, 0.5, 0.5, 1.0)),
+            (fo.self_collision, color(0.9, 0.6, 0.1, 1.0)),
+            (fo.obstacle, color(0.4, 0.4, 0.4, 1.0)),
         ] {
             let n = force.norm();
             if !(n.is_finite() && n > 1e-6) {
@@ -827,15 +995,22 @@ impl McapRecorder {
                 UnitQuaternion::rotation_between(&Vector3::x(), &force).unwrap_or_else(|| {
                     UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI)
                 });
-            arrows.push(json!({
-                "pose": pose_value(&Isometry3::from_parts(Translation3::from(d.mass.x), rot)),
-                "shaft_length": len * 0.8, "shaft_diameter": 0.01,
-                "head_length": len * 0.2, "head_diameter": 0.025, "color": c,
-            }));
+            forces.arrows.push(Arrow {
+                pose: at(&d.mass.x, rot),
+                shaft_length: len * 0.8,
+                shaft_diameter: 0.01,
+                head_length: len * 0.2,
+                head_diameter: 0.025,
+                color: c,
+            });
         }
-        let forces = entity("forces", vec![], vec![], vec![], arrows);
-        let v = json!({"deletions": [], "entities": [robot, human, cell, markers, forces]});
-        self.write_value(self.channels.scene, tick.t_s, &v)
+        let update = SceneUpdate {
+            deletions: [],
+            entities: [robot, human, cell, markers, forces],
+        };
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, &update)?;
+        self.write(self.channels.scene, t)
     }
 }
 
@@ -845,7 +1020,7 @@ impl Recorder for McapRecorder {
     fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
         let contacts_started = self.events(tick)?;
         self.camera(tick)?;
-        let point = |i: usize| v3(&tick.person[i]);
+        let point = |i: usize| v3f(&tick.person[i]);
         let msg = TickOut {
             index: tick.index,
             t_s: tick.t_s,
@@ -1008,4 +1183,51 @@ pub fn scene_update_schema() -> Value {
             "entities": {"type": "array", "items": entity},
         },
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn poses_round_trip_bit_for_bit_through_json() {
+        let p = Isometry3::from_parts(
+            Translation3::new(0.1, -2.0 / 3.0, 1e-17),
+            UnitQuaternion::from_euler_angles(0.3, -1.1, 2.9),
+        );
+        let text = serde_json::to_string(&Pose::from(&p)).expect("serialises");
+        let back: Pose = serde_json::from_str(&text).expect("parses");
+        let q = back.iso();
+        assert_eq!(q.translation.vector, p.translation.vector);
+        assert_eq!(q.rotation.coords, p.rotation.coords);
+    }
+
+    #[test]
+    fn non_finite_values_are_null() {
+        assert_eq!(fin(f64::INFINITY), None);
+        assert_eq!(fin(f64::NAN), None);
+        assert_eq!(fin(1.5), Some(1.5));
+    }
+
+    #[test]
+    fn calibration_names_parse_back() {
+        for c in [
+            CalibrationState::Uncalibrated,
+            CalibrationState::Collecting,
+            CalibrationState::Calibrated,
+            CalibrationState::Suspect,
+            CalibrationState::Recalibrating,
+        ] {
+            assert_eq!(parse_calibration(&c.to_string()), Some(c));
+        }
+    }
+
+    #[test]
+    fn schemas_name_the_foxglove_types() {
+        assert_eq!(
+            frame_transforms_schema()["title"],
+            "foxglove.FrameTransforms"
+        );
+        assert_eq!(scene_update_schema()["title"], "foxglove.SceneUpdate");
+    }
 }

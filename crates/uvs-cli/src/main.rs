@@ -361,3 +361,18 @@ fn demo(args: &DemoArgs) -> Result<()> {
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::one_line;
+
+    #[test]
+    fn toml_errors_become_one_line() {
+        let message = "a.toml: key `x`: TOML parse error at line 3, column 1\n  |\n3 | x = 1\n  | ^\nunknown field `x`, expected one of `name`\n";
+        assert_eq!(
+            one_line(message),
+            "a.toml: key `x`: TOML parse error at line 3, column 1: unknown field `x`, expected one of `name`"
+        );
+        assert_eq!(one_line("plain"), "plain");
+    }
+}

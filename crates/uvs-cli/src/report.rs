@@ -230,3 +230,45 @@ pub fn write_outputs(
         .with_context(|| format!("{}: cannot create", plots.display()))?;
     Ok(crate::plots::draw_all(log, &series(log, 4000), &plots))
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+
+    use uvs_sim::episode::{Episode, EpisodeOptions};
+    use uvs_sim::scenario::Scenario;
+
+    use crate::log::{McapRecorder, RunInfo};
+
+    /// The summary `report` derives from the log equals the one the episode computed.
+    #[test]
+    fn summary_from_the_log_equals_the_episode_summary() {
+        let scenario = Scenario::builtin("rig-move").expect("built-in");
+        let mut episode = Episode::new(
+            &scenario,
+            EpisodeOptions {
+                duration_s: Some(0.5),
+                ..EpisodeOptions::default()
+            },
+        )
+        .expect("episode");
+        let dir = std::env::temp_dir().join(format!("uvs-cli-report-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("run.mcap");
+        let info = RunInfo::of(&episode);
+        let mut recorder =
+            McapRecorder::create(&path, &episode, &info, Arc::new(AtomicBool::new(false)))
+                .expect("recorder");
+        let summary = episode.run(&mut recorder).expect("run");
+        recorder
+            .finish(Some(&summary), episode.time_s())
+            .expect("finish");
+        let log = super::read(&path).expect("read back");
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(log.ticks.len(), 500);
+        assert_eq!(log.info, info);
+        assert_eq!(super::summarise(&log).expect("summary"), summary);
+        assert_eq!(log.logged_summary, Some(summary));
+    }
+}

@@ -284,6 +284,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     };
     progress.finish();
     let wall_s = wall.elapsed().as_secs_f64();
+    if std::env::var_os("UVS_PROFILE").is_some() {
+        eprintln!("simulate: wall time by part: {:?}", episode.profile());
+    }
     let summary = episode.summary();
     if let Some(r) = recorder.as_mut() {
         r.finish(Some(&summary), episode.time_s())
