@@ -429,7 +429,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         "\nscenario {} (seed {}): {:.1} s, {} ticks",
         s.scenario, s.seed, s.duration_s, s.ticks
     );
-    let row = |k: &str, v: String| println!("  {k:<40} {v}");
+    let row = |k: &str, v: String| println!("  {k:<46} {v}");
     println!("tracking");
     row("position error RMS", opt(s.tracking.rms_mm, 1.0, "mm", 1));
     row("position error p95", opt(s.tracking.p95_mm, 1.0, "mm", 1));
@@ -468,7 +468,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         );
     }
     println!("safety bounds");
-    let bound = |k: &str, v: String, ok: bool| println!("  {k:<40} {v:<14} {}", mark(ok));
+    let bound = |k: &str, v: String, ok: bool| println!("  {k:<46} {v:<14} {}", mark(ok));
     let pd = info.protective_distance_m;
     match s.safety.min_human_distance_m {
         Some(d) => bound(
@@ -500,7 +500,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         s.safety.max_joint_speed_ratio <= 1.0,
     );
     println!(
-        "  {:<40} {:<14} {}",
+        "  {:<46} {:<14} {}",
         "all safety bounds",
         "",
         mark(bounds_met(s, info))
