@@ -20,6 +20,8 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -46,6 +48,9 @@ pub enum RecordError {
     /// Encoding a message failed.
     #[error("encoding a message: {0}")]
     Json(#[from] serde_json::Error),
+    /// The writer thread stopped (its error is reported by `finish`).
+    #[error("the log writer stopped")]
+    WriterStopped,
 }
 
 /// A pose as Foxglove writes it.
@@ -239,9 +244,9 @@ impl RunInfo {
     }
 }
 
-/// One `/uvs/tick` message as written (borrowed; see [`TickIn`] for reading).
+/// One `/uvs/tick` message as written (see [`TickIn`] for reading).
 #[derive(Serialize)]
-struct TickOut<'a> {
+struct TickOut {
     index: usize,
     t_s: f64,
     wall_s: f64,
@@ -249,11 +254,11 @@ struct TickOut<'a> {
     mode: &'static str,
     /// The calibrator state the metrics use (calibrated when the scenario fixes it).
     calibration: String,
-    q: &'a [f64],
-    qd: &'a [f64],
-    q_measured: &'a [f64],
-    q_cmd: &'a [f64],
-    qdot_cmd: &'a [f64],
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    q_measured: Vec<f64>,
+    q_cmd: Vec<f64>,
+    qdot_cmd: Vec<f64>,
     flange: Pose,
     target: Pose,
     target_seen: bool,
@@ -546,27 +551,88 @@ const fn color(r: f32, g: f32, b: f32, a: f32) -> Color {
 }
 
 #[derive(Serialize)]
-struct FrameTransform<'a> {
+struct FrameTransform {
     timestamp: Stamp,
     parent_frame_id: &'static str,
-    child_frame_id: &'a str,
+    child_frame_id: String,
     translation: Xyz,
     rotation: Quat,
 }
 
-fn frame<'a>(timestamp: Stamp, child: &'a str, p: &Isometry3<f64>) -> FrameTransform<'a> {
+fn frame(timestamp: Stamp, child: &str, p: &Isometry3<f64>) -> FrameTransform {
     FrameTransform {
         timestamp,
         parent_frame_id: "base",
-        child_frame_id: child,
+        child_frame_id: child.to_string(),
         translation: Xyz::from(&p.translation.vector),
         rotation: Quat::from(&p.rotation),
     }
 }
 
 #[derive(Serialize)]
-struct FrameTransforms<'a> {
-    transforms: Vec<FrameTransform<'a>>,
+struct FrameTransforms {
+    transforms: Vec<FrameTransform>,
+}
+
+/// A message on its way to the writer thread.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Payload {
+    Tick(Box<TickOut>),
+    Tf(FrameTransforms),
+    Scene(Box<SceneUpdate>),
+    Value(Value),
+    Summary(Box<Summary>),
+}
+
+type Queued = (u16, f64, Payload);
+
+fn write_message(
+    w: &mut mcap::Writer<BufWriter<File>>,
+    sequence: &mut u32,
+    channel: u16,
+    t_s: f64,
+    data: &[u8],
+) -> Result<(), RecordError> {
+    let ns = (t_s.max(0.0) * 1e9).round() as u64;
+    *sequence = sequence.wrapping_add(1);
+    w.write_to_known_channel(
+        &mcap::records::MessageHeader {
+            channel_id: channel,
+            sequence: *sequence,
+            log_time: ns,
+            publish_time: ns,
+        },
+        data,
+    )?;
+    Ok(())
+}
+
+fn close(mut w: mcap::Writer<BufWriter<File>>) -> Result<(), RecordError> {
+    w.finish()?;
+    w.into_inner().flush().map_err(mcap::McapError::Io)?;
+    Ok(())
+}
+
+/// The writer thread: encodes and writes what the episode's thread queues, and finishes the
+/// file when the queue closes or a write fails (then the queue refuses further messages).
+fn writer_thread(
+    mut w: mcap::Writer<BufWriter<File>>,
+    queue: Receiver<Queued>,
+    mut sequence: u32,
+) -> Result<(), RecordError> {
+    let mut buffer = Vec::with_capacity(16 * 1024);
+    let mut result = Ok(());
+    for (channel, t_s, payload) in queue {
+        buffer.clear();
+        result = serde_json::to_writer(&mut buffer, &payload)
+            .map_err(RecordError::from)
+            .and_then(|()| write_message(&mut w, &mut sequence, channel, t_s, &buffer));
+        if result.is_err() {
+            break;
+        }
+    }
+    result.and(close(w))
 }
 
 /// Sphere and cube primitives (same fields).
@@ -694,10 +760,9 @@ struct Channels {
 
 /// The MCAP recorder: one message per tick on `/uvs/tick`, the rest as described in the module.
 pub struct McapRecorder {
-    writer: Option<mcap::Writer<BufWriter<File>>>,
+    queue: Option<SyncSender<Queued>>,
+    thread: Option<JoinHandle<Result<(), RecordError>>>,
     channels: Channels,
-    sequence: u32,
-    buffer: Vec<u8>,
     calibration: CalibrationState,
     next_scene_s: f64,
     link_names: Vec<String>,
@@ -745,12 +810,26 @@ impl McapRecorder {
             tf: add("/tf", "foxglove.FrameTransforms")?,
             scene: add("/scene", "foxglove.SceneUpdate")?,
         };
+        let mut sequence = 0;
+        write_message(
+            &mut writer,
+            &mut sequence,
+            run,
+            0.0,
+            &serde_json::to_vec(info)?,
+        )?;
+        // Encoding, writing and compressing run in their own thread, off the control loop; the
+        // bounded queue holds about a second of ticks and then makes the episode wait.
+        let (queue, receiver) = sync_channel::<Queued>(1024);
+        let thread = std::thread::Builder::new()
+            .name("mcap-writer".into())
+            .spawn(move || writer_thread(writer, receiver, sequence))
+            .map_err(mcap::McapError::Io)?;
         let s = episode.scenario();
         let mut me = Self {
-            writer: Some(writer),
+            queue: Some(queue),
+            thread: Some(thread),
             channels,
-            sequence: 0,
-            buffer: Vec::with_capacity(8192),
             calibration: CalibrationState::Uncalibrated,
             next_scene_s: 0.0,
             link_names: info.link_names.clone(),
@@ -765,64 +844,46 @@ impl McapRecorder {
             },
             interrupt,
         };
-        me.buffer.clear();
-        serde_json::to_writer(&mut me.buffer, info)?;
-        me.write(run, 0.0)?;
         if episode.controller().config().fixed_base_T_cam.is_some() {
             me.calibration = CalibrationState::Calibrated;
         }
         Ok(me)
     }
 
-    fn write(&mut self, channel: u16, t_s: f64) -> Result<(), RecordError> {
-        let ns = (t_s.max(0.0) * 1e9).round() as u64;
-        self.sequence = self.sequence.wrapping_add(1);
-        if let Some(w) = self.writer.as_mut() {
-            w.write_to_known_channel(
-                &mcap::records::MessageHeader {
-                    channel_id: channel,
-                    sequence: self.sequence,
-                    log_time: ns,
-                    publish_time: ns,
-                },
-                &self.buffer,
-            )?;
+    fn send(&mut self, channel: u16, t_s: f64, payload: Payload) -> Result<(), RecordError> {
+        match &self.queue {
+            Some(q) => q
+                .send((channel, t_s, payload))
+                .map_err(|_| RecordError::WriterStopped),
+            None => Err(RecordError::WriterStopped),
         }
-        Ok(())
     }
 
-    fn write_value(&mut self, channel: u16, t_s: f64, value: &Value) -> Result<(), RecordError> {
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, value)?;
-        self.write(channel, t_s)
+    fn write_value(&mut self, channel: u16, t_s: f64, value: Value) -> Result<(), RecordError> {
+        self.send(channel, t_s, Payload::Value(value))
     }
 
-    /// Write `/uvs/summary` and finish the file (summary section, index). Idempotent.
+    /// Write `/uvs/summary` and finish the file (summary section, index); the writer thread's
+    /// error if it stopped early. Idempotent.
     ///
     /// # Errors
     /// Writing failed.
     pub fn finish(&mut self, summary: Option<&Summary>, t_s: f64) -> Result<(), RecordError> {
-        if self.writer.is_none() {
-            return Ok(());
+        if let Some(s) = summary
+            && self.queue.is_some()
+        {
+            // A refusal means the thread stopped on an error, which the join reports.
+            let _ = self.send(
+                self.channels.summary,
+                t_s,
+                Payload::Summary(Box::new(s.clone())),
+            );
         }
-        let summary_result = match summary {
-            Some(s) => {
-                self.buffer.clear();
-                serde_json::to_writer(&mut self.buffer, s)
-                    .map_err(RecordError::from)
-                    .and_then(|()| self.write(self.channels.summary, t_s))
-            }
+        self.queue = None;
+        match self.thread.take() {
+            Some(t) => t.join().unwrap_or(Err(RecordError::WriterStopped)),
             None => Ok(()),
-        };
-        let finish = match self.writer.take() {
-            Some(mut w) => w.finish().map_err(RecordError::from).and_then(|_| {
-                w.into_inner()
-                    .flush()
-                    .map_err(|e| mcap::McapError::Io(e).into())
-            }),
-            None => Ok(()),
-        };
-        summary_result.and(finish)
+        }
     }
 
     fn events(&mut self, tick: &TickRecord<'_>) -> Result<usize, RecordError> {
@@ -855,7 +916,7 @@ impl McapRecorder {
                            "depth_m": fin(c.depth_m), "started": c.started})
                 }
             };
-            self.write_value(self.channels.events, tick.t_s, &v)?;
+            self.write_value(self.channels.events, tick.t_s, v)?;
         }
         Ok(contacts)
     }
@@ -885,7 +946,7 @@ impl McapRecorder {
             json!({"t_capture_s": c.t_capture_s, "target": fates(&c.target), "marker": fates(&c.marker)})
         });
         let v = json!({"t_s": tick.t_s, "delivered": delivered, "captured": captured});
-        self.write_value(self.channels.camera, tick.t_s, &v)
+        self.write_value(self.channels.camera, tick.t_s, v)
     }
 
     fn tf(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
@@ -908,7 +969,7 @@ impl McapRecorder {
             ("target", tick.target),
             ("virtual_mass", mass),
         ];
-        let mut transforms: Vec<FrameTransform<'_>> = self
+        let mut transforms: Vec<FrameTransform> = self
             .link_names
             .iter()
             .zip(tick.link_poses)
@@ -917,9 +978,11 @@ impl McapRecorder {
         for (name, pose) in fixed.iter().chain(estimates.iter().flatten()) {
             transforms.push(frame(timestamp, name, pose));
         }
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, &FrameTransforms { transforms })?;
-        self.write(self.channels.tf, tick.t_s)
+        self.send(
+            self.channels.tf,
+            tick.t_s,
+            Payload::Tf(FrameTransforms { transforms }),
+        )
     }
 
     fn scene(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
@@ -1008,9 +1071,14 @@ impl McapRecorder {
             deletions: [],
             entities: [robot, human, cell, markers, forces],
         };
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, &update)?;
-        self.write(self.channels.scene, t)
+        self.send(self.channels.scene, t, Payload::Scene(Box::new(update)))
+    }
+}
+
+impl Drop for McapRecorder {
+    fn drop(&mut self) {
+        // Also on a panic in the episode: close the queue and let the thread finish the file.
+        let _ = self.finish(None, 0.0);
     }
 }
 
@@ -1028,11 +1096,11 @@ impl Recorder for McapRecorder {
             controller_tick_us: tick.controller_tick_us,
             mode: tick.diagnostics.mode.name(),
             calibration: self.calibration.to_string(),
-            q: tick.q,
-            qd: tick.qd,
-            q_measured: tick.q_measured,
-            q_cmd: tick.q_cmd,
-            qdot_cmd: tick.qdot_cmd,
+            q: tick.q.to_vec(),
+            qd: tick.qd.to_vec(),
+            q_measured: tick.q_measured.to_vec(),
+            q_cmd: tick.q_cmd.to_vec(),
+            qdot_cmd: tick.qdot_cmd.to_vec(),
             flange: Pose::from(&tick.flange),
             target: Pose::from(&tick.target),
             target_seen: tick.target_seen,
@@ -1047,9 +1115,7 @@ impl Recorder for McapRecorder {
             person_hand_right: point(11),
             controller: controller_out(tick.diagnostics),
         };
-        self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, &msg)?;
-        self.write(self.channels.tick, tick.t_s)?;
+        self.send(self.channels.tick, tick.t_s, Payload::Tick(Box::new(msg)))?;
         if tick.t_s + 1e-9 >= self.next_scene_s {
             self.next_scene_s += 1.0 / SCENE_HZ;
             self.tf(tick)?;
