@@ -180,7 +180,7 @@ impl Progress {
                 ProgressDrawTarget::stderr_with_hz(10),
             );
             if let Ok(style) =
-                ProgressStyle::with_template("{bar:36.cyan/blue} {percent:>3}% {msg}")
+                ProgressStyle::with_template("{bar:30.cyan/blue} {percent:>3}% {msg}")
             {
                 bar.set_style(style.progress_chars("=> "));
             }
@@ -197,26 +197,21 @@ impl Progress {
     fn update(&mut self, episode: &Episode) {
         let done = episode.ticks_done();
         let total = episode.ticks_total();
-        let line = || {
-            let t = episode.time_s();
-            let wall = self.started.elapsed().as_secs_f64();
-            let rtf = if wall > 0.0 { t / wall } else { 0.0 };
-            format!(
-                "t {t:6.1} / {:.1} s   real-time factor {rtf:5.2}   mode {}",
-                episode.duration_s(),
-                episode.controller().mode().name()
-            )
-        };
+        let t = episode.time_s();
+        let wall = self.started.elapsed().as_secs_f64();
+        let rtf = if wall > 0.0 { t / wall } else { 0.0 };
+        let mode = episode.controller().mode().name();
+        let duration = episode.duration_s();
         if let Some(bar) = &self.bar {
             if done % 50 == 0 || done == total {
                 bar.set_position(done as u64);
-                bar.set_message(line());
+                // Short enough for an 80-column terminal next to the bar.
+                bar.set_message(format!("{t:5.1}/{duration:.0} s  RTF {rtf:4.1}  {mode}"));
             }
         } else if self.plain && (done >= self.next_plain || done == total) {
             eprintln!(
-                "simulate: {:3.0}%  {}",
-                100.0 * done as f64 / total.max(1) as f64,
-                line()
+                "simulate: {:3.0}%  t {t:6.1} / {duration:.1} s   real-time factor {rtf:5.2}   mode {mode}",
+                100.0 * done as f64 / total.max(1) as f64
             );
             self.next_plain = done + total.div_ceil(10).max(1);
         }
