@@ -21,7 +21,8 @@
 //! `q_cmd` on the first tick, and its distance to `q_cmd` is reported as the tracking error.
 //!
 //! **Modes.** `Uncalibrated`/`Calibrating`: the mass follows the exploration waypoints around
-//! the flange; `Tracking`: the target (mapped to base with the calibration); `Suspect`: hold
+//! the flange's first pose (recalibrations return there first); `Tracking`: the target (mapped to
+//! base with the calibration); `Suspect`: hold
 //! (never chase a target whose base position is in doubt); `Recalibrating`: a new exploration;
 //! `Holding`: the target is lost, decelerate and hold; `Stopped`: a person is inside the
 //! protective distance: the target is ignored and the mass only answers the repulsive fields,
@@ -45,7 +46,7 @@ use crate::ekf::{
     UpdateReport,
 };
 use crate::human::{HumanError, HumanModel, MAX_SEGMENTS};
-use crate::ik::{IkError, IkSettings, IkSolver, StepReport};
+use crate::ik::{IkError, IkSettings, IkSolver, IkStatus, StepReport};
 use crate::impedance::{Forces, ImpedanceConfig, ImpedanceError, RobotState, VirtualMass};
 use crate::kinematics::Kinematics;
 use crate::robot::{Capsule, RobotModel};
@@ -295,6 +296,12 @@ impl ControllerConfig {
     }
 }
 
+/// A recalibration's return to the home configuration ends within this joint distance (rad).
+const HOME_TOLERANCE_RAD: f64 = 0.02;
+/// Gain (1/s) and speed (fraction of each joint's limit) of that return.
+const HOME_GAIN_PER_S: f64 = 2.0;
+const HOME_SPEED_FRACTION: f64 = 0.3;
+
 /// The supervisor's mode (DESIGN.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
@@ -459,6 +466,15 @@ pub struct Controller {
     calibrator: OnlineCalibrator,
     history: JointHistory,
     exploration: Option<Exploration>,
+    /// Where the first exploration started; every later one starts there too.
+    exploration_home: Option<Isometry3<f64>>,
+    /// A recalibration is taking the arm back to `q_home` (joint space) before exploring.
+    homing: bool,
+    /// The joint configuration the first exploration started from.
+    q_home: Vec<f64>,
+    /// The exploration waypoint last checked for reachability, and the IK scratch for it.
+    probed_waypoint: Option<usize>,
+    q_probe: Vec<f64>,
     waypoint_index: usize,
     waypoint_since_s: f64,
     mass: Option<VirtualMass>,
@@ -600,6 +616,11 @@ impl Controller {
             calibrator: OnlineCalibrator::new(rig, config.ee_marker, &model, config.calibrator)?,
             history: JointHistory::new(n, config.joint_history_len)?,
             exploration: None,
+            exploration_home: None,
+            homing: false,
+            q_home: vec![0.0; n],
+            probed_waypoint: None,
+            q_probe: vec![0.0; n],
             waypoint_index: 0,
             waypoint_since_s: 0.0,
             mass: None,
@@ -845,8 +866,13 @@ impl Controller {
         let mut mass = self
             .mass
             .unwrap_or_else(|| VirtualMass::at_rest(flange.translation.vector, flange.rotation));
-        let (goal, goal_v, goal_r) = self.mass_goal(&mass, &flange, input.t_s);
+        let (goal, goal_v, flange_r) = self.mass_goal(&mass, &flange, input.t_s);
         self.diagnostics.mass_goal = goal;
+        // The mass turns towards `target · orientation_offset`; every goal here is already a
+        // flange orientation (the target's is offset in `mass_goal`), so undo the offset. Passing
+        // a flange orientation as the "target" turned a hold into an endless 90° rotation and
+        // put every exploration waypoint 90° off, where it was never reached.
+        let goal_r = flange_r * self.config.impedance.orientation_offset.inverse();
         let jac = self.kin.tip_jacobian(&self.model);
         let wrist = self.config.impedance.wrist_joint;
         let wrist_column = if wrist < jac.ncols() {
@@ -895,12 +921,32 @@ impl Controller {
             self.config.max_flange_rate_rad_s,
         );
         let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
-        match self
-            .ik
-            .velocity_step(&self.model, &self.q_cmd, &twist, dt, &mut self.qdot_ik)
-        {
-            Ok(report) => self.diagnostics.ik = report,
-            Err(_) => return self.fault(Fault::Motion, dt),
+        if self.homing {
+            // Back to the home configuration joint by joint (the safety filter still acts);
+            // the mass rides along with the flange.
+            let vmax = self.model.velocity_limits();
+            for (((out, home), q), vmax) in self
+                .qdot_ik
+                .iter_mut()
+                .zip(&self.q_home)
+                .zip(&self.q_cmd)
+                .zip(vmax)
+            {
+                let m = HOME_SPEED_FRACTION * vmax;
+                *out = (HOME_GAIN_PER_S * (home - q)).clamp(-m, m);
+            }
+            self.mass = Some(VirtualMass::at_rest(
+                flange.translation.vector,
+                flange.rotation,
+            ));
+        } else {
+            match self
+                .ik
+                .velocity_step(&self.model, &self.q_cmd, &twist, dt, &mut self.qdot_ik)
+            {
+                Ok(report) => self.diagnostics.ik = report,
+                Err(_) => return self.fault(Fault::Motion, dt),
+            }
         }
         let velocities = &self.people_velocity;
         let kinds = &self.kinds;
@@ -936,7 +982,7 @@ impl Controller {
         self.tick_output()
     }
 
-    /// Where the mass goes this tick: (position, velocity, orientation) in base.
+    /// Where the mass goes this tick: (position, velocity, desired flange orientation) in base.
     fn mass_goal(
         &mut self,
         mass: &VirtualMass,
@@ -955,7 +1001,8 @@ impl Controller {
                     }
                     _ => None,
                 };
-                let r = estimate.unwrap_or(mass.orientation);
+                let offset = self.config.impedance.orientation_offset;
+                let r = estimate.map_or(mass.orientation, |r| r * offset);
                 let away = match estimate {
                     Some(r) => r * Vector3::z(),
                     None => (flange.translation.vector - p)
@@ -971,8 +1018,28 @@ impl Controller {
                     Some(e) => e.status() == ExplorationStatus::Exhausted,
                 };
                 if restart {
-                    self.exploration = Exploration::new(&self.config.exploration, flange).ok();
+                    // Recalibrations explore where the first calibration did, and first take
+                    // the arm back to the joint configuration it started from: where tracking
+                    // left the flange is usually next to the person who holds the target, where
+                    // half the pattern is blocked, and the same pose reached with the wrist
+                    // turned over folded the TX90's elbow into its limit on the first corner.
+                    if self.exploration_home.is_none() {
+                        self.exploration_home = Some(*flange);
+                        self.q_home.copy_from_slice(&self.q_cmd);
+                    }
+                    let home = self.exploration_home.unwrap_or(*flange);
+                    self.exploration = Exploration::new(&self.config.exploration, &home).ok();
                     self.waypoint_index = 0;
+                    self.waypoint_since_s = t_s;
+                    self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD;
+                    self.probed_waypoint = None;
+                }
+                if self.homing {
+                    let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
+                    if self.home_distance_rad() > HOME_TOLERANCE_RAD && !late {
+                        return (flange.translation.vector, Vector3::zeros(), flange.rotation);
+                    }
+                    self.homing = false;
                     self.waypoint_since_s = t_s;
                 }
                 let conditioning = *self.calibrator.conditioning();
@@ -986,6 +1053,29 @@ impl Controller {
                     exploration.skip_waypoint();
                     self.waypoint_since_s = t_s;
                 }
+                // A waypoint the arm cannot take (a joint limit in the way) is skipped before
+                // the mass is pulled towards it: pulling at an unreachable pose drove the arm
+                // into the limit and held it there until the timeout.
+                while exploration.status() == ExplorationStatus::Exploring {
+                    let index = exploration.current_index();
+                    if self.probed_waypoint == Some(index) {
+                        break;
+                    }
+                    self.probed_waypoint = Some(index);
+                    let Some(w) = exploration.waypoints().get(index).copied() else {
+                        break;
+                    };
+                    let reachable = self
+                        .ik
+                        .solve(&self.model, &w, &self.q_cmd, &mut self.q_probe)
+                        .is_ok_and(|r| r.status == IkStatus::Converged);
+                    if reachable {
+                        break;
+                    }
+                    exploration.skip_waypoint();
+                    self.waypoint_index = exploration.current_index();
+                    self.waypoint_since_s = t_s;
+                }
                 match exploration.next(flange, &conditioning) {
                     Some(w) => (w.translation.vector, Vector3::zeros(), w.rotation),
                     None => hold,
@@ -993,6 +1083,15 @@ impl Controller {
             }
             Mode::Suspect | Mode::Holding | Mode::Stopped => hold,
         }
+    }
+
+    /// Largest joint distance (rad) from the home configuration.
+    fn home_distance_rad(&self) -> f64 {
+        self.q_home
+            .iter()
+            .zip(&self.q_cmd)
+            .map(|(h, q)| (h - q).abs())
+            .fold(0.0, f64::max)
     }
 
     /// Feed a camera frame to the calibrator and the target filter.

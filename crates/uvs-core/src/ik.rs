@@ -459,26 +459,97 @@ impl IkSolver {
             });
         };
         let vmax = model.velocity_limits();
-        let mut scale: f64 = 1.0;
-        for (v, m) in qdot_out.iter().zip(vmax) {
-            if v.abs() > *m {
-                scale = scale.min(m / v.abs());
-            }
-        }
-        let mut position_limited = false;
         let (lower, upper) = (model.lower_limits(), model.upper_limits());
-        for i in 0..qdot_out.len() {
-            let v = qdot_out[i] * scale;
+        let n = qdot_out.len();
+        // Bounds of each joint's speed this step: its velocity limit, and what keeps `q + q̇·dt`
+        // inside the position limits (heading back in, if it is outside already).
+        let bounds = |i: usize| {
             let lo = (-vmax[i]).max((lower[i] - q[i]) / dt);
             let hi = vmax[i].min((upper[i] - q[i]) / dt);
-            let limited = if lo <= hi {
-                v.clamp(lo, hi)
+            if lo <= hi {
+                (lo, hi)
             } else if q[i] < lower[i] {
-                // Outside the limits already: head back in, no faster than allowed.
-                vmax[i].min((lower[i] - q[i]) / dt)
+                let v = vmax[i].min((lower[i] - q[i]) / dt);
+                (v, v)
             } else {
-                (-vmax[i]).max((upper[i] - q[i]) / dt)
+                let v = (-vmax[i]).max((upper[i] - q[i]) / dt);
+                (v, v)
+            }
+        };
+        // Active set: a joint the step would drive past a position limit is held at its bound
+        // and the twist is solved again with the other joints (what the held joint still does
+        // is taken off the twist). Clamping it alone would leave the rest of the step solving
+        // for a motion that no longer happens: the flange drifted away from its goal while the
+        // elbow sat in its limit.
+        let held = &mut self.dq;
+        let value = &mut self.q_try;
+        held.fill(0.0);
+        let mut position_limited = false;
+        let mut step = step;
+        for _ in 0..n {
+            let mut newly = false;
+            for i in 0..n {
+                if held[i] != 0.0 {
+                    continue;
+                }
+                let (lo, hi) = bounds(i);
+                let (plo, phi) = ((lower[i] - q[i]) / dt, (upper[i] - q[i]) / dt);
+                let v = qdot_out[i];
+                if v < plo || v > phi {
+                    held[i] = 1.0;
+                    value[i] = v.clamp(lo, hi);
+                    newly = true;
+                }
+            }
+            if !newly {
+                break;
+            }
+            position_limited = true;
+            let mut rest = *twist_base;
+            for i in 0..n {
+                let col = jac.column(i);
+                if held[i] != 0.0 {
+                    for r in 0..6 {
+                        rest[r] -= col[r] * value[i];
+                        self.jw[(r, i)] = 0.0;
+                    }
+                } else {
+                    for r in 0..6 {
+                        self.jw[(r, i)] = col[r] * w[r];
+                    }
+                }
+            }
+            if let Some(again) = dls(
+                &self.jw,
+                &rest.component_mul(&w),
+                &s,
+                1.0,
+                &mut self.power,
+                qdot_out,
+            ) {
+                step = again;
+            }
+            for i in 0..n {
+                if held[i] != 0.0 {
+                    qdot_out[i] = value[i];
+                }
+            }
+        }
+        // Velocity limits: the free joints' step is scaled down as a whole.
+        let mut scale: f64 = 1.0;
+        for i in 0..n {
+            if held[i] == 0.0 && qdot_out[i].abs() > vmax[i] {
+                scale = scale.min(vmax[i] / qdot_out[i].abs());
+            }
+        }
+        for i in 0..n {
+            let v = if held[i] == 0.0 {
+                qdot_out[i] * scale
+            } else {
+                qdot_out[i]
             };
+            let (lo, hi) = bounds(i);
+            let limited = v.clamp(lo, hi);
             position_limited |= limited != v;
             qdot_out[i] = limited;
         }

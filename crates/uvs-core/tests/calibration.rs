@@ -772,8 +772,9 @@ fn exploration_spans_a_volume_respects_keep_out_and_stops_when_well_conditioned(
             v.clone().fold(f64::MIN, f64::max) - v.fold(f64::MAX, f64::min)
         })
         .collect();
-    assert!(span.iter().all(|s| (s - 0.3).abs() < 1e-12), "{span:?}");
-    // The table top at z = 0.7 m: the lower vertices (z = 0.63 m) and the paths to them go.
+    let side = 2.0 * ExplorationConfig::default().half_size_m;
+    assert!(span.iter().all(|s| (s - side).abs() < 1e-12), "{span:?}");
+    // The table top at z = 0.7 m: the lower vertices (z = 0.60 m) and the paths to them go.
     let table = KeepOutBox {
         min_base: Vector3::new(-1.0, -1.0, 0.0),
         max_base: Vector3::new(2.0, 1.0, 0.68),

@@ -482,3 +482,33 @@ fn to_the_base(t: f64) -> Option<Vector3<f64>> {
     let s = (t / 3.0).min(1.0);
     Some(Vector3::new(0.6 - 0.55 * s, 0.15 - 0.15 * s, 0.7 - 0.2 * s))
 }
+
+/// Holding (no target) keeps the flange where it is, orientation included. The mass turns
+/// towards `target · orientation_offset`; a hold that passed the flange's own orientation as
+/// the "target" kept turning it by the offset, 90°, at the orientation rate limit.
+#[test]
+fn holding_keeps_the_flange_orientation() {
+    let mut ctrl = Controller::new(RobotModel::tx90(), rig(), calibrated(SafetyFilterKind::Qp))
+        .expect("valid");
+    let model = RobotModel::tx90();
+    let mut kin = uvs_core::kinematics::Kinematics::new(&model);
+    let mut q = start_q();
+    kin.forward(&model, &q).expect("valid q");
+    let start = *kin.tip_pose();
+    for k in 0..3000 {
+        let tick = ctrl.step(&TickInput {
+            t_s: k as f64 * DT,
+            q: &q,
+            camera: None,
+            skeleton: None,
+        });
+        assert_eq!(tick.diagnostics.mode, Mode::Holding);
+        q = tick.q_cmd.to_vec();
+    }
+    kin.forward(&model, &q).expect("valid q");
+    let end = *kin.tip_pose();
+    let turned = end.rotation.angle_to(&start.rotation);
+    let moved = (end.translation.vector - start.translation.vector).norm();
+    assert!(turned < 1e-3, "turned by {turned} rad while holding");
+    assert!(moved < 1e-3, "moved by {moved} m while holding");
+}

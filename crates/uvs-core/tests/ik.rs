@@ -313,3 +313,84 @@ fn smallest_singular_value_estimate_matches_the_svd() {
     eprintln!("σ_min estimate: worst relative overestimate {worst:.2e}");
     assert!(worst < 0.05, "σ_min estimate off by {worst}");
 }
+
+/// At a joint limit the step holds that joint and solves the twist again with the others: the
+/// weighted twist error is far smaller than when the joint is only clamped in the unconstrained
+/// step (which leaves the other joints solving for a motion that no longer happens). Measured:
+/// 983 steps at a limit, mean error 0.129 against 2.199, 757 of them at least 10 % better; the
+/// re-solve is damped (five joints for a 6-D twist), so a step the clamp happened to leave
+/// nearly exact can come out worse.
+#[test]
+fn velocity_step_at_a_limit_resolves_with_the_other_joints() {
+    let model = RobotModel::tx90();
+    let mut ik = IkSolver::new(&model, IkSettings::default()).expect("default settings");
+    let mut kin = Kinematics::new(&model);
+    let mut rng = StdRng::seed_from_u64(31);
+    let w = IkSettings::default().row_scale();
+    let (lower, upper) = (model.lower_limits().to_vec(), model.upper_limits().to_vec());
+    let dt = 1e-3;
+    let (mut compared, mut better) = (0, 0);
+    let (mut sum_new, mut sum_clamped) = (0.0, 0.0);
+    let mut worst: f64 = 0.0;
+    let mut qdot = vec![0.0; 6];
+    for _ in 0..2000 {
+        let mut q = random_q(&model, &mut rng);
+        // Put one joint of 1–5 just inside a limit (q1 and q6 have wide ranges).
+        let j = rng.random_range(1..5);
+        q[j] = if rng.random_bool(0.5) {
+            upper[j] - 1e-5
+        } else {
+            lower[j] + 1e-5
+        };
+        let twist = Vector6::from_fn(|_, _| rng.random_range(-0.3..0.3));
+        kin.forward(&model, &q).expect("valid q");
+        let jac = kin.tip_jacobian(&model).clone();
+        // The unconstrained least-squares step, clamped joint by joint.
+        let jw = {
+            let mut m = jac.clone();
+            for mut c in m.column_iter_mut() {
+                c.component_mul_assign(&w);
+            }
+            m
+        };
+        let Some(free) = (jw.transpose() * &jw)
+            .try_inverse()
+            .map(|inv| inv * jw.transpose() * twist.component_mul(&w))
+        else {
+            continue;
+        };
+        let hits = (0..6).any(|i| {
+            let next = q[i] + free[i] * dt;
+            next > upper[i] || next < lower[i]
+        });
+        let report = ik
+            .velocity_step(&model, &q, &twist, dt, &mut qdot)
+            .expect("valid input");
+        if !hits || report.velocity_scale < 1.0 {
+            continue;
+        }
+        let clamped = DVector::from_fn(6, |i, _| {
+            free[i].clamp((lower[i] - q[i]) / dt, (upper[i] - q[i]) / dt)
+        });
+        let err = |v: &DVector<f64>| {
+            ((&jac * v) - DVector::from_column_slice(twist.as_slice()))
+                .component_mul(&DVector::from_column_slice(w.as_slice()))
+                .norm()
+        };
+        let (e_new, e_clamped) = (err(&DVector::from_column_slice(&qdot)), err(&clamped));
+        worst = worst.max(e_new / e_clamped.max(1e-12));
+        compared += 1;
+        better += usize::from(e_new < 0.9 * e_clamped);
+        sum_new += e_new;
+        sum_clamped += e_clamped;
+    }
+    eprintln!(
+        "{compared} steps at a limit: mean weighted twist error {:.4} held and re-solved, {:.4} clamped; {better} at least 10 % better",
+        sum_new / compared as f64,
+        sum_clamped / compared as f64
+    );
+    eprintln!("worst ratio held/clamped {worst:.3}");
+    assert!(compared > 100, "only {compared} steps at a limit");
+    assert!(sum_new < 0.2 * sum_clamped, "{sum_new} vs {sum_clamped}");
+    assert!(2 * better > compared, "{better} of {compared} better");
+}

@@ -196,7 +196,7 @@ impl Default for RobotFile {
 }
 
 fn default_q0_deg() -> Vec<f64> {
-    vec![0.0, 0.0, 90.0, 0.0, 90.0, 0.0]
+    vec![0.0, 15.0, 85.0, 0.0, 80.0, 0.0]
 }
 
 /// `[cell]`.

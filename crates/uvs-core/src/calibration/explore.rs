@@ -74,20 +74,21 @@ impl KeepOutBox {
 /// [`ExplorationConfig::validate`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExplorationConfig {
-    /// Half the side of the cube of waypoints (m). Default 0.15 m.
+    /// Half the side of the cube of waypoints (m). Default 0.18 m.
     pub half_size_m: f64,
-    /// Tilt of the flange about its x or y axis at the waypoints (rad). Default 0.4 rad
-    /// (≈ 23°); 0 (with `roll_rad` 0) keeps the orientation, and then the marker offset is not
-    /// observable. In simulation (tests), larger tilts estimate the offset, and so the
-    /// workspace mapping, better: 90th-percentile workspace error 1.04 mm at 0.3 rad / 0.5 rad
-    /// roll, 0.77 mm at 0.4 / 0.8.
+    /// Tilt of the flange about its x or y axis at the waypoints (rad). Default 0.3 rad
+    /// (≈ 17°); 0 (with `roll_rad` 0) keeps the orientation, and then the marker offset is not
+    /// observable. On a kinematic arm larger tilts estimate the offset, and so the workspace
+    /// mapping, better (90th-percentile workspace error 1.04 mm at 0.3 rad / 0.5 rad roll,
+    /// 0.77 mm at 0.4 / 0.8); on the simulated TX90 with its dynamics and safety filter, 0.4 /
+    /// 0.6 left waypoints unreached and a recalibration unfinished after 25 s.
     pub tilt_rad: f64,
     /// Roll of the flange about its z axis at the waypoints (rad), alternating in sign.
-    /// Default 0.6 rad (≈ 34°).
+    /// Default 0.4 rad (≈ 23°).
     pub roll_rad: f64,
-    /// A waypoint counts as reached within this distance (m)… Default 0.01 m.
+    /// A waypoint counts as reached within this distance (m)… Default 0.02 m.
     pub position_tolerance_m: f64,
-    /// …and this rotation (rad). Default 0.02 rad.
+    /// …and this rotation (rad). Default 0.05 rad.
     pub rotation_tolerance_rad: f64,
     /// Margin around the keep-out boxes (m). Default 0.05 m.
     pub clearance_m: f64,
@@ -98,11 +99,14 @@ pub struct ExplorationConfig {
 impl Default for ExplorationConfig {
     fn default() -> Self {
         Self {
-            half_size_m: 0.15,
-            tilt_rad: 0.4,
-            roll_rad: 0.6,
-            position_tolerance_m: 0.01,
-            rotation_tolerance_rad: 0.02,
+            // Measured on the rapier TX90 (uvs-sim's rig-move scenario): with a 0.15 m cube,
+            // 0.4 / 0.6 rad and 1 cm / 0.02 rad a recalibration had not reached the spread
+            // after 25 s; with these it recalibrates.
+            half_size_m: 0.18,
+            tilt_rad: 0.3,
+            roll_rad: 0.4,
+            position_tolerance_m: 0.02,
+            rotation_tolerance_rad: 0.05,
             clearance_m: 0.05,
             keep_out: Vec::new(),
         }

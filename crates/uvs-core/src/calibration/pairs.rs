@@ -82,7 +82,7 @@ pub struct PairSetConfig {
     pub min_pairs: usize,
     /// Smallest RMS spread (m) of the marker positions along their thinnest principal axis for
     /// the set to count as well conditioned. Default 0.08 m, which the default exploration
-    /// (a 0.3 m cube) reaches about two thirds of the way round; at 0.05 m the online estimate
+    /// (a 0.36 m cube) reaches on the simulated TX90 after about 9 s; at 0.05 m the online estimate
     /// rests on too few, too close pairs for a 1 mm workspace error.
     pub min_spread_m: f64,
     /// Smallest [`Conditioning::rotation_spread_rad`] of the flange orientations for the set to
