@@ -171,7 +171,8 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
     }
     for l in &p.lines {
         let color = l.color;
-        let style = ShapeStyle::from(&color).stroke_width(2);
+        // Width 1: plotters joins thick polylines with unbounded miters, which spike at sharp turns.
+        let style = ShapeStyle::from(&color).stroke_width(1);
         let mut first = true;
         for run in runs(l.x, &l.y) {
             let series = if run.len() == 1 {
