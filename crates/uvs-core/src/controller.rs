@@ -525,6 +525,7 @@ fn empty_filter_report() -> FilterReport {
         polished: false,
         relaxed_acceleration: false,
         margin_rows: 0,
+        damper_shortfall: 0.0,
     }
 }
 

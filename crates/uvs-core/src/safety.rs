@@ -55,11 +55,19 @@
 //! re-create a hash-map entry in every `solve` (one allocation per solve, two on a filter's first
 //! solve; measured in `tests/safety.rs`). The shortcut paths allocate nothing.
 //!
-//! Failure: when clarabel reports the problem infeasible (a person closing in faster than the
-//! arm can retreat within its acceleration limits), fails, or returns a point that violates the
-//! constraints by more than the tolerance, the output is the safe stop: every joint decelerated
-//! towards 0 at `a_max`, within the velocity limits and never past a position limit. The
-//! unfiltered command is never passed on. The output is never NaN.
+//! Infeasible ticks (a person closing in faster than the arm can retreat within its
+//! acceleration limits): solved once more with the acceleration bound widened by
+//! [`EMERGENCY_ACCELERATION_FACTOR`]; if the dampers still cannot all be met, the command is
+//! the solution of the least-violation problem `min ‖q̇ − q̇_des‖² + w·t²` over the same joint
+//! box with every damper row relaxed by one shortfall `t ≥ 0` (reported as
+//! [`FilterReport::damper_shortfall`]): the arm backs off as fast as its box allows. Braking to
+//! rest instead (the previous behaviour) let a person who kept coming walk into a frozen arm:
+//! 26 contacts in the simulated `default` scenario, none with the fallback.
+//!
+//! Failure: when clarabel fails, returns a point that violates the constraints by more than
+//! the tolerance, or cannot solve the fallback either, the output is the safe stop: every joint
+//! decelerated towards 0 at `a_max`, within the velocity limits and never past a position
+//! limit. The unfiltered command is never passed on. The output is never NaN.
 
 use crate::distance::{Obstacle, ObstacleKind, PairDistance, PairOther};
 use crate::kinematics::{Kinematics, KinematicsError};
@@ -78,7 +86,7 @@ pub const MIN_DAMPER_GRADIENT: f64 = 1e-6;
 
 /// When the dampers cannot be met within the acceleration limit, the filter tries once more
 /// with the limit multiplied by this (braking harder rather than into the obstacle) before it
-/// falls back to the safe stop; the tick reports `relaxed_acceleration`.
+/// falls back to the least-violation command; the tick reports `relaxed_acceleration`.
 pub const EMERGENCY_ACCELERATION_FACTOR: f64 = 5.0;
 
 /// Largest accepted `max_dampers` (keeps the QP small enough for a 1 kHz tick).
@@ -445,7 +453,8 @@ impl SafetyFilterConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SafeStopReason {
     /// clarabel proved the constraints infeasible (e.g. already inside `d_s` with a person
-    /// approaching faster than the arm can retreat within its acceleration limit).
+    /// approaching faster than the arm can retreat within its acceleration limit) and the
+    /// least-violation fallback did not solve either.
     Infeasible,
     /// clarabel stopped without a solution (iteration budget, numerical trouble); the clarabel
     /// status is in [`FilterReport::solver_status`].
@@ -502,6 +511,10 @@ pub struct FilterReport {
     /// Margin rows in this tick's QP (elbow margin, base column: those inside their influence);
     /// not counted in `active_dampers`.
     pub margin_rows: usize,
+    /// When the dampers could not all be met even with the widened acceleration bound: how far
+    /// (rad/s along the rows' unit gradients) the least-violation solution falls short of the
+    /// worst one, which the tick then commanded instead of the safe stop. 0 otherwise.
+    pub damper_shortfall: f64,
 }
 
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
@@ -547,6 +560,12 @@ pub struct SafetyFilter {
     selected: Vec<(f64, usize)>,
     /// Damper slots of the QP: `max_dampers` plus one per enabled margin.
     slots: usize,
+    /// The least-violation problem over `[q̇; t]`: the same rows with every damper row relaxed
+    /// by the shortfall `t ≥ 0`, whose square costs [`SHORTFALL_WEIGHT`].
+    fallback: Option<DefaultSolver<f64>>,
+    fallback_a: Vec<f64>,
+    fallback_b: Vec<f64>,
+    fallback_q: Vec<f64>,
 }
 
 impl std::fmt::Debug for SafetyFilter {
@@ -663,6 +682,48 @@ impl SafetyFilter {
                 Some(solver)
             }
         };
+        // The fallback: variables [q̇; t], rows as above plus `−t ≤ 0`; the damper rows get
+        // `−t` (so `a_k·q̇ + t ≥ b_k`).
+        let fm = m + 1;
+        let mut fallback_a = a_values.clone();
+        let mut fcolptr: Vec<usize> = (0..=n).map(|j| j * per_col).collect();
+        let mut frowval = Vec::with_capacity(n * per_col + md + 1);
+        for j in 0..n {
+            frowval.push(j);
+            frowval.push(n + j);
+            frowval.extend(2 * n..m);
+        }
+        frowval.extend(2 * n..fm);
+        fallback_a.extend(std::iter::repeat_n(-1.0, md + 1));
+        fcolptr.push(n * per_col + md + 1);
+        let fallback_b = {
+            let mut b = vec![1.0; fm];
+            b[m] = 0.0;
+            b
+        };
+        let fallback_q = vec![0.0; n + 1];
+        let fallback = match config.kind {
+            SafetyFilterKind::None => None,
+            SafetyFilterKind::Qp => {
+                let mut diag = vec![1.0; n];
+                diag.push(SHORTFALL_WEIGHT);
+                let p =
+                    CscMatrix::new(n + 1, n + 1, (0..=n + 1).collect(), (0..=n).collect(), diag);
+                let a = CscMatrix::new(fm, n + 1, fcolptr, frowval, fallback_a.clone());
+                let settings = DefaultSettingsBuilder::default()
+                    .verbose(false)
+                    .presolve_enable(false)
+                    .equilibrate_enable(false)
+                    .input_sparse_dropzeros(false)
+                    .max_iter(config.max_iterations)
+                    .build()
+                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+                let cones = [NonnegativeConeT(fm)];
+                let solver = DefaultSolver::new(&p, &fallback_q, &a, &fallback_b, &cones, settings)
+                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+                Some(solver)
+            }
+        };
         Ok(Self {
             config,
             dof: n,
@@ -679,6 +740,10 @@ impl SafetyFilter {
             damper_b: vec![0.0; md],
             selected: Vec::with_capacity(config.max_dampers),
             slots: md,
+            fallback,
+            fallback_a,
+            fallback_b,
+            fallback_q,
         })
     }
 
@@ -1066,6 +1131,7 @@ impl SafetyFilter {
             polished: false,
             relaxed_acceleration: false,
             margin_rows: 0,
+            damper_shortfall: 0.0,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
             report.correction_norm = out
@@ -1221,6 +1287,20 @@ impl SafetyFilter {
                     other => break other,
                 }
             };
+        let outcome = match outcome {
+            // Even the widened acceleration bound cannot meet every damper (typically a
+            // person closing in faster than the arm can back off). Braking to a stop would
+            // let them walk into a frozen arm: command the motion that falls short of the
+            // dampers the least instead, inside the same joint box.
+            Err(SafeStopReason::Infeasible) => match self.least_violation(des, rows, out) {
+                Some(shortfall) => {
+                    report.damper_shortfall = shortfall;
+                    Ok(())
+                }
+                None => Err(SafeStopReason::Infeasible),
+            },
+            other => other,
+        };
         if let Err(reason) = outcome {
             self.safe_stop(model, input, out);
             report.status = FilterStatus::SafeStop(reason);
@@ -1229,7 +1309,59 @@ impl SafetyFilter {
         report.status = FilterStatus::Filtered;
         finish(report, out)
     }
+
+    /// Solve the least-violation problem for this tick's rows (already in `damper_a/b`, box in
+    /// `lo/hi`): `min ‖q̇ − q̇_des‖² + w·t²` s.t. the box and `a_k·q̇ + t ≥ b_k`, `t ≥ 0`. Writes
+    /// `q̇` (clamped into the box) to `out` and returns `t`, or `None` if it did not solve.
+    fn least_violation(&mut self, des: &[f64], rows: usize, out: &mut [f64]) -> Option<f64> {
+        let n = self.dof;
+        let md = self.slots;
+        let per_col = 2 + md;
+        let solver = self.fallback.as_mut()?;
+        for (ql, d) in self.fallback_q.iter_mut().zip(des) {
+            *ql = -d;
+        }
+        for j in 0..n {
+            let col = &mut self.fallback_a[j * per_col + 2..(j + 1) * per_col];
+            for (k, v) in col.iter_mut().enumerate() {
+                *v = if k < rows {
+                    -self.damper_a[k * n + j]
+                } else {
+                    0.0
+                };
+            }
+            self.fallback_b[j] = self.hi[j];
+            self.fallback_b[n + j] = -self.lo[j];
+        }
+        for k in 0..md {
+            self.fallback_b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
+        }
+        let updated = solver.update_q(&self.fallback_q).is_ok()
+            && solver.update_A(&self.fallback_a).is_ok()
+            && solver.update_b(&self.fallback_b).is_ok();
+        if !updated {
+            return None;
+        }
+        solver.solve();
+        let sol = &solver.solution;
+        if !matches!(
+            sol.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) || sol.x.len() != n + 1
+            || !sol.x.iter().all(|v| v.is_finite())
+        {
+            return None;
+        }
+        for (j, o) in out.iter_mut().enumerate() {
+            *o = sol.x[j].clamp(self.lo[j], self.hi[j]);
+        }
+        Some(sol.x[n].max(0.0))
+    }
 }
+
+/// Cost weight of the damper shortfall `t` in the least-violation fallback: meeting the dampers
+/// matters far more than following `q̇_des`.
+const SHORTFALL_WEIGHT: f64 = 1e6;
 
 /// Active-set polish of an interior-point solution (as OSQP does): the constraints the solver
 /// found active (dual above slack) are solved as equalities, `x = q̇_des − A_actᵀ·μ` with

@@ -325,6 +325,8 @@ struct Replay {
     solver_ticks: usize,
     /// Counted ticks in which the filter had to relax the acceleration bound (up to two solves).
     relaxed_ticks: usize,
+    /// Ticks that also solved the least-violation fallback (a third clarabel solve).
+    fallback_ticks: usize,
     /// Counted ticks with a human pair reported (inside the influence distance).
     human_pair_ticks: usize,
     min_human_m: f64,
@@ -369,6 +371,13 @@ fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
             out.counted_ticks += 1;
             out.solver_ticks += usize::from(d.filter.iterations > 0);
             out.relaxed_ticks += usize::from(d.filter.relaxed_acceleration);
+            out.fallback_ticks += usize::from(
+                d.filter.damper_shortfall > 0.0
+                    || d.filter.status
+                        == uvs_core::safety::FilterStatus::SafeStop(
+                            uvs_core::safety::SafeStopReason::Infeasible,
+                        ),
+            );
             out.human_pair_ticks += usize::from(d.min_human_distance_m.is_finite());
             out.min_human_m = out.min_human_m.min(d.min_human_distance_m);
             out.stopped_ticks += usize::from(d.mode == Mode::Stopped);
@@ -437,8 +446,9 @@ fn controller_ticks() {
     };
     let rec = record(&qp, ticks, hold, sweeping_person);
     let r = replay(&qp, &rec, warmup);
-    // clarabel allocates once per solve; a tick that relaxes the acceleration bound solves twice.
-    let solves = r.solver_ticks + r.relaxed_ticks;
+    // clarabel allocates once per solve; a tick that relaxes the acceleration bound solves twice,
+    // and three times when it needs the least-violation fallback.
+    let solves = r.solver_ticks + r.relaxed_ticks + r.fallback_ticks;
     eprintln!(
         "controller, QP filter: {} allocations in {} ticks; clarabel ran in {} ticks \
          ({} of them solved twice, relaxing the acceleration bound) ({r:?})",

@@ -954,12 +954,16 @@ fn velocity_and_acceleration_limits_hold_for_wild_commands() {
 // ---------------------------------------------------------------------------------------------
 // Failures.
 
+/// A damper no command within the (widened) acceleration bound can meet gives the motion that
+/// falls short of it the least, not the safe stop: braking to rest would let a person who keeps
+/// coming walk into a frozen arm.
 #[test]
-fn an_infeasible_damper_gives_the_safe_stop() {
+fn an_infeasible_damper_gives_the_least_violating_motion() {
     let (model, mut kin) = tx90();
     kin.forward(&model, &Q_MID).expect("valid");
     let cfg = SafetyFilterConfig::default();
     let a_max = cfg.joint_acceleration_limit_radps2;
+    let emergency = a_max * uvs_core::safety::EMERGENCY_ACCELERATION_FACTOR;
     let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
     let obstacles = [human_obstacle()];
     let prev = [0.5, -0.3, 0.2, 0.1, 0.0, 0.4];
@@ -986,50 +990,36 @@ fn an_infeasible_damper_gives_the_safe_stop() {
             &mut out,
         )
         .expect("valid input");
-    assert_eq!(
-        report.status,
-        FilterStatus::SafeStop(SafeStopReason::Infeasible),
-        "{report:?}"
+    assert_eq!(report.status, FilterStatus::Filtered, "{report:?}");
+    assert!(report.relaxed_acceleration);
+    assert!(report.damper_shortfall > 0.0, "{report:?}");
+    assert_within_limits(&model, &Q_MID, &prev, &out, emergency);
+    // The best a command in the widened box can do for the row `g·q̇ ≥ b` (g = nᵀJ_p) is to
+    // put every joint at the end of its box that raises g·q̇: a linear program in closed form.
+    // The least-violation command gets (nearly) there, and far beyond the safe stop.
+    let g = gradient(&model, &kin, &pair);
+    let rate = |v: &[f64]| (0..6).map(|j| g[j] * v[j]).sum::<f64>();
+    let best: f64 = (0..6)
+        .map(|j| {
+            let (lo, hi) = (prev[j] - emergency * DT, prev[j] + emergency * DT);
+            let vmax = model.velocity_limits()[j];
+            let (lo, hi) = (lo.max(-vmax), hi.min(vmax));
+            (g[j] * lo).max(g[j] * hi)
+        })
+        .sum();
+    let stop: Vec<f64> = prev
+        .iter()
+        .map(|p| p.signum() * (p.abs() - a_max * DT).max(0.0))
+        .collect();
+    let (r_out, r_stop) = (rate(&out), rate(&stop));
+    eprintln!(
+        "separation rate: best {best:.4}, least violation {r_out:.4}, safe stop {r_stop:.4} m/s"
     );
-    assert_within_limits(&model, &Q_MID, &prev, &out, a_max);
-    for j in 0..6 {
-        // Decelerating: towards zero, never reversing, at most a_max·dt per tick.
-        assert!(out[j].abs() <= prev[j].abs(), "joint {j}");
-        assert!(out[j] * prev[j] >= 0.0, "joint {j}");
-        let expected = prev[j].signum() * (prev[j].abs() - a_max * DT).max(0.0);
-        assert!((out[j] - expected).abs() < 1e-12, "joint {j}");
-        assert_ne!(out[j], des[j]);
-    }
-    // Kept up, the safe stop brings the arm to rest within |q̇|/a_max.
-    let mut prev = prev.to_vec();
-    let mut q = Q_MID.to_vec();
-    for _ in 0..60 {
-        kin.forward(&model, &q).expect("valid");
-        let pair = synthetic_pair(&kin, 6, Vector3::zeros(), n, 0.05, 0);
-        let input = FilterInput {
-            q: &q,
-            qdot_prev: &prev,
-            qdot_desired: &des,
-            pairs: std::slice::from_ref(&pair),
-            obstacles: &obstacles,
-            dt: DT,
-        };
-        filter
-            .filter(
-                &model,
-                &kin,
-                &input,
-                |p: &PairDistance| p.normal * 2.0,
-                &mut out,
-            )
-            .expect("valid input");
-        assert_within_limits(&model, &q, &prev, &out, a_max);
-        for (qj, vj) in q.iter_mut().zip(&out) {
-            *qj += vj * DT;
-        }
-        prev.copy_from_slice(&out);
-    }
-    assert!(out.iter().all(|v| *v == 0.0), "{out:?}");
+    assert!(
+        r_out >= best - 1e-3 * best.abs().max(1.0),
+        "{r_out} vs best {best}"
+    );
+    assert!(r_out > r_stop + 1e-3, "{r_out} vs safe stop {r_stop}");
 }
 
 #[test]
