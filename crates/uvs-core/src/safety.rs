@@ -59,7 +59,8 @@
 //! acceleration limits): solved once more with the acceleration bound widened by
 //! [`EMERGENCY_ACCELERATION_FACTOR`]; if the dampers still cannot all be met, the command is
 //! the solution of the least-violation problem `min ‖q̇ − q̇_des‖² + w·t²` over the same joint
-//! box with every damper row relaxed by one shortfall `t ≥ 0` (reported as
+//! box and margins with every damper row relaxed by one shortfall `t ≥ 0` (the margins yield
+//! too when keeping them would leave `t` above [`MARGIN_YIELD_SHORTFALL`]) (reported as
 //! [`FilterReport::damper_shortfall`]): the arm backs off as fast as its box allows. Braking to
 //! rest instead (the previous behaviour) let a person who kept coming walk into a frozen arm:
 //! 26 contacts in the simulated `default` scenario, none with the fallback.
@@ -1292,13 +1293,22 @@ impl SafetyFilter {
             // person closing in faster than the arm can back off). Braking to a stop would
             // let them walk into a frozen arm: command the motion that falls short of the
             // dampers the least instead, inside the same joint box.
-            Err(SafeStopReason::Infeasible) => match self.least_violation(des, rows, out) {
-                Some(shortfall) => {
-                    report.damper_shortfall = shortfall;
-                    Ok(())
+            Err(SafeStopReason::Infeasible) => {
+                // The margins (elbow, base column) stay hard unless keeping them would leave
+                // the arm well short of backing off from an obstacle: then they yield too.
+                let hard = self.least_violation(des, margins, rows, out);
+                let shortfall = match hard {
+                    Some(t) if t <= MARGIN_YIELD_SHORTFALL || margins == 0 => Some(t),
+                    _ => self.least_violation(des, 0, rows, out),
+                };
+                match shortfall {
+                    Some(t) => {
+                        report.damper_shortfall = t;
+                        Ok(())
+                    }
+                    None => Err(SafeStopReason::Infeasible),
                 }
-                None => Err(SafeStopReason::Infeasible),
-            },
+            }
             other => other,
         };
         if let Err(reason) = outcome {
@@ -1311,9 +1321,16 @@ impl SafetyFilter {
     }
 
     /// Solve the least-violation problem for this tick's rows (already in `damper_a/b`, box in
-    /// `lo/hi`): `min ‖q̇ − q̇_des‖² + w·t²` s.t. the box and `a_k·q̇ + t ≥ b_k`, `t ≥ 0`. Writes
+    /// `lo/hi`): `min ‖q̇ − q̇_des‖² + w·t²` s.t. the box, the first `margins` rows (elbow,
+    /// base column) as they are, `a_k·q̇ + t ≥ b_k` for the damper rows, and `t ≥ 0`. Writes
     /// `q̇` (clamped into the box) to `out` and returns `t`, or `None` if it did not solve.
-    fn least_violation(&mut self, des: &[f64], rows: usize, out: &mut [f64]) -> Option<f64> {
+    fn least_violation(
+        &mut self,
+        des: &[f64],
+        margins: usize,
+        rows: usize,
+        out: &mut [f64],
+    ) -> Option<f64> {
         let n = self.dof;
         let md = self.slots;
         let per_col = 2 + md;
@@ -1335,6 +1352,8 @@ impl SafetyFilter {
         }
         for k in 0..md {
             self.fallback_b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
+            // The margins stay hard: only distances to obstacles may fall short.
+            self.fallback_a[n * per_col + k] = if k < margins { 0.0 } else { -1.0 };
         }
         let updated = solver.update_q(&self.fallback_q).is_ok()
             && solver.update_A(&self.fallback_a).is_ok()
@@ -1362,6 +1381,12 @@ impl SafetyFilter {
 /// Cost weight of the damper shortfall `t` in the least-violation fallback: meeting the dampers
 /// matters far more than following `q̇_des`.
 const SHORTFALL_WEIGHT: f64 = 1e6;
+
+/// Shortfall (along the dampers' unit rows) above which the least-violation fallback lets the
+/// margins yield as well: a person about to be hit matters more than the elbow margin. In the
+/// simulated `singularity` scenario hard margins let a person reach the stretched arm (3
+/// contacts); in `default` this keeps |q3| above the 0.2 rad margin and every contact away.
+const MARGIN_YIELD_SHORTFALL: f64 = 0.02;
 
 /// Active-set polish of an interior-point solution (as OSQP does): the constraints the solver
 /// found active (dual above slack) are solved as equalities, `x = q̇_des − A_actᵀ·μ` with
