@@ -196,13 +196,18 @@ impl RunInfo {
         let s = episode.scenario();
         let model = episode.model();
         let config = episode.controller().config();
+        let metrics = episode.metrics_config();
         let duration_s = episode.duration_s();
-        let moves: Vec<_> = s.rig_events.iter().filter(|e| e.t_s < duration_s).collect();
+        let moves: Vec<_> = s
+            .rig_events
+            .iter()
+            .filter(|e| metrics.rig_move_times_s.contains(&e.t_s))
+            .collect();
         Self {
             scenario: s.name.clone(),
             description: s.description.clone(),
             seed: episode.seed(),
-            dt_s: config.dt_s,
+            dt_s: metrics.dt_s,
             duration_s,
             ticks_total: episode.ticks_total(),
             joint_names: model.joints().iter().map(|j| j.name.clone()).collect(),
@@ -210,10 +215,10 @@ impl RunInfo {
             lower: model.lower_limits().to_vec(),
             upper: model.upper_limits().to_vec(),
             velocity_limits: model.velocity_limits().iter().map(|v| fin(*v)).collect(),
-            rig_move_times_s: moves.iter().map(|e| e.t_s).collect(),
+            rig_move_times_s: metrics.rig_move_times_s.clone(),
             rig_move_durations_s: moves.iter().map(|e| e.duration_s).collect(),
-            tracking_standoff_m: config.tracking_standoff_m,
-            orientation_offset: Quat::from(&config.impedance.orientation_offset),
+            tracking_standoff_m: metrics.tracking_standoff_m,
+            orientation_offset: Quat::from(&metrics.orientation_offset),
             protective_distance_m: config.protective_distance_m,
             table_height_m: s.table_height_m,
             field_thresholds_m: FieldThresholds {
@@ -887,14 +892,13 @@ impl McapRecorder {
     }
 
     fn events(&mut self, tick: &TickRecord<'_>) -> Result<usize, RecordError> {
-        let mut contacts = 0;
+        self.calibration = tick.calibration;
         for e in tick.events {
             let v = match e {
                 Event::Mode { from, to } => {
                     json!({"t_s": tick.t_s, "kind": "mode", "from": from.name(), "to": to.name()})
                 }
                 Event::Calibration { from, to } => {
-                    self.calibration = *to;
                     json!({"t_s": tick.t_s, "kind": "calibration", "from": from.to_string(), "to": to.to_string()})
                 }
                 Event::RigMoveStarted { index } => {
@@ -904,9 +908,6 @@ impl McapRecorder {
                     json!({"t_s": tick.t_s, "kind": "rig_move_ended", "index": index})
                 }
                 Event::Contact(c) => {
-                    if c.started {
-                        contacts += 1;
-                    }
                     let other = match c.other {
                         ContactOther::Table => "table".to_string(),
                         ContactOther::Human(i) => format!("human capsule {i}"),
@@ -918,7 +919,7 @@ impl McapRecorder {
             };
             self.write_value(self.channels.events, tick.t_s, v)?;
         }
-        Ok(contacts)
+        Ok(tick.contacts_started)
     }
 
     fn camera(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {

@@ -210,7 +210,12 @@ pub struct TickRecord<'a> {
     pub truth: TrueDistances,
     /// Wall time of the controller's step (µs).
     pub controller_tick_us: f64,
-    /// Events of this tick.
+    /// The calibrator's state after this tick (`Calibrated` when the scenario fixes the
+    /// calibration), as the metrics see it.
+    pub calibration: CalibrationState,
+    /// Contacts that started this tick (all of them, even when `events` is full).
+    pub contacts_started: usize,
+    /// Events of this tick (at most 16; contacts beyond that are only counted).
     pub events: &'a [Event],
 }
 
@@ -574,6 +579,11 @@ impl Episode {
         &self.marker_points
     }
 
+    /// What the metrics know of the run (what a log needs to derive the summary again).
+    pub fn metrics_config(&self) -> &MetricsConfig {
+        self.metrics.config()
+    }
+
     /// The summary of the ticks run so far.
     pub fn summary(&self) -> Summary {
         self.metrics.summary()
@@ -812,6 +822,8 @@ impl Episode {
             skeleton: skeleton.as_ref(),
             truth,
             controller_tick_us,
+            calibration,
+            contacts_started,
             events: &self.events,
         });
         self.profile.recorder_s += seconds(clock);
