@@ -41,6 +41,7 @@ test: lint test-rust test-python test-e2e
 
 bench: setup
 	cargo bench -p uvs-core --bench core
+	cargo bench -p uvs-sim --bench episode
 
 clean:
 	cargo clean
