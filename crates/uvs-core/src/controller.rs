@@ -145,7 +145,7 @@ pub struct ControllerConfig {
     /// normal (its z axis, which faces the robot when a person shows it). The target is usually
     /// in a person's hand: a goal *at* the marker would put the arm inside the hand's
     /// protective distance and stop it. Without an orientation estimate the offset points from
-    /// the target towards the flange. Default 0.35.
+    /// the target towards the flange. Default 0.45 (the arm then sits outside the human field of the hand that holds it).
     pub tracking_standoff_m: f64,
     /// Target filter.
     pub ekf: TargetEkfConfig,
@@ -215,7 +215,7 @@ impl Default for ControllerConfig {
             max_people: 2,
             protective_distance_m: 0.10,
             resume_hysteresis_m: 0.10,
-            tracking_standoff_m: 0.35,
+            tracking_standoff_m: 0.45,
             ekf: TargetEkfConfig::default(),
             target_corners: square_corners(0.08),
             calibrator: CalibratorConfig::default(),
@@ -295,6 +295,12 @@ impl ControllerConfig {
         Ok(())
     }
 }
+
+/// Gains of the α-β filter on the people's capsule centres (per skeleton frame): velocity noise
+/// about 0.18·σ/Δt (0.1 m/s for the Kinect's 3 cm at 30 Hz), velocity settling in about
+/// 1/β ≈ 7 frames (0.2 s).
+const PEOPLE_ALPHA: f64 = 0.5;
+const PEOPLE_BETA: f64 = 0.15;
 
 /// A recalibration's return to the home configuration ends within this joint distance (rad).
 const HOME_TOLERANCE_RAD: f64 = 0.02;
@@ -490,6 +496,8 @@ pub struct Controller {
     people_previous: Vec<Capsule>,
     people_velocity: Vec<Vector3<f64>>,
     people_t_s: f64,
+    /// Filtered centre of each person capsule (the α-β filter's position).
+    people_centre: Vec<Vector3<f64>>,
     capsule_scratch: [Capsule; MAX_SEGMENTS],
     q_cmd: Vec<f64>,
     qdot_cmd: Vec<f64>,
@@ -526,6 +534,7 @@ fn empty_filter_report() -> FilterReport {
         relaxed_acceleration: false,
         margin_rows: 0,
         damper_shortfall: 0.0,
+        solves: 0,
     }
 }
 
@@ -634,6 +643,7 @@ impl Controller {
             people: Vec::with_capacity(people_cap),
             people_previous: Vec::with_capacity(people_cap),
             people_velocity: vec![Vector3::zeros(); people_cap],
+            people_centre: vec![Vector3::zeros(); people_cap],
             people_t_s: f64::NEG_INFINITY,
             capsule_scratch: [placeholder; MAX_SEGMENTS],
             q_cmd: vec![0.0; n],
@@ -1151,8 +1161,8 @@ impl Controller {
         }
     }
 
-    /// Replace the people's capsules with a new skeleton frame (velocities by finite
-    /// difference against the previous frame, per segment).
+    /// Replace the people's capsules with a new skeleton frame (velocities of the capsule
+    /// centres by an α-β filter over the frames).
     fn skeleton(&mut self, frame: &SkeletonFrame<'_>) -> Result<(), HumanError> {
         std::mem::swap(&mut self.people, &mut self.people_previous);
         self.people.clear();
@@ -1167,15 +1177,32 @@ impl Controller {
                 Err(e) => result = Err(e),
             }
         }
+        // Velocities by an α-β filter on each capsule's centre: a plain difference of two
+        // frames turns 3 cm of skeleton noise into about 0.9 m/s at 30 Hz, which the filter's
+        // dampers read as a person lunging at the arm and held it 0.3 m back (tracking RMS
+        // 353 mm in the simulated `track` scenario, 168 mm with a noise-free skeleton).
         let dt = frame.t_capture_s - self.people_t_s;
         let same_layout = self.people.len() == self.people_previous.len();
-        for (k, v) in self.people_velocity.iter_mut().enumerate() {
-            *v = match (self.people.get(k), self.people_previous.get(k)) {
-                (Some(now), Some(before)) if same_layout && dt > 1e-6 && dt.is_finite() => {
-                    ((now.a + now.b) - (before.a + before.b)) * (0.5 / dt)
-                }
-                _ => Vector3::zeros(),
+        for (k, (v, p)) in self
+            .people_velocity
+            .iter_mut()
+            .zip(self.people_centre.iter_mut())
+            .enumerate()
+        {
+            let Some(now) = self.people.get(k) else {
+                *v = Vector3::zeros();
+                continue;
             };
+            let z = (now.a + now.b) * 0.5;
+            if same_layout && dt > 1e-6 && dt.is_finite() && self.people_previous.get(k).is_some() {
+                let predicted = *p + *v * dt;
+                let residual = z - predicted;
+                *p = predicted + residual * PEOPLE_ALPHA;
+                *v += residual * (PEOPLE_BETA / dt);
+            } else {
+                *p = z;
+                *v = Vector3::zeros();
+            }
         }
         self.people_t_s = frame.t_capture_s;
         result

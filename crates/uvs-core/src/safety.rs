@@ -516,6 +516,9 @@ pub struct FilterReport {
     /// (rad/s along the rows' unit gradients) the least-violation solution falls short of the
     /// worst one, which the tick then commanded instead of the safe stop. 0 otherwise.
     pub damper_shortfall: f64,
+    /// clarabel solves this tick (0 to 4: the QP, the QP with the widened bound, the fallback
+    /// with hard margins, and with yielding ones); clarabel allocates once per solve.
+    pub solves: u32,
 }
 
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
@@ -1133,6 +1136,7 @@ impl SafetyFilter {
             relaxed_acceleration: false,
             margin_rows: 0,
             damper_shortfall: 0.0,
+            solves: 0,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
             report.correction_norm = out
@@ -1220,6 +1224,7 @@ impl SafetyFilter {
                                 && solver.update_A(&self.a_values).is_ok()
                                 && solver.update_b(&self.b).is_ok();
                             if updated {
+                                report.solves += 1;
                                 solver.solve();
                                 let status = solver.solution.status;
                                 report.iterations = solver.solution.iterations;
@@ -1296,10 +1301,14 @@ impl SafetyFilter {
             Err(SafeStopReason::Infeasible) => {
                 // The margins (elbow, base column) stay hard unless keeping them would leave
                 // the arm well short of backing off from an obstacle: then they yield too.
+                report.solves += 1;
                 let hard = self.least_violation(des, margins, rows, out);
                 let shortfall = match hard {
                     Some(t) if t <= MARGIN_YIELD_SHORTFALL || margins == 0 => Some(t),
-                    _ => self.least_violation(des, 0, rows, out),
+                    _ => {
+                        report.solves += 1;
+                        self.least_violation(des, 0, rows, out)
+                    }
                 };
                 match shortfall {
                     Some(t) => {

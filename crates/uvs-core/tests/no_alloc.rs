@@ -325,8 +325,10 @@ struct Replay {
     solver_ticks: usize,
     /// Counted ticks in which the filter had to relax the acceleration bound (up to two solves).
     relaxed_ticks: usize,
-    /// Ticks that also solved the least-violation fallback (a third clarabel solve).
+    /// Ticks that also solved the least-violation fallback.
     fallback_ticks: usize,
+    /// clarabel solves, as the filter reports them.
+    solves: usize,
     /// Counted ticks with a human pair reported (inside the influence distance).
     human_pair_ticks: usize,
     min_human_m: f64,
@@ -371,13 +373,8 @@ fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
             out.counted_ticks += 1;
             out.solver_ticks += usize::from(d.filter.iterations > 0);
             out.relaxed_ticks += usize::from(d.filter.relaxed_acceleration);
-            out.fallback_ticks += usize::from(
-                d.filter.damper_shortfall > 0.0
-                    || d.filter.status
-                        == uvs_core::safety::FilterStatus::SafeStop(
-                            uvs_core::safety::SafeStopReason::Infeasible,
-                        ),
-            );
+            out.fallback_ticks += usize::from(d.filter.damper_shortfall > 0.0);
+            out.solves += d.filter.solves as usize;
             out.human_pair_ticks += usize::from(d.min_human_distance_m.is_finite());
             out.min_human_m = out.min_human_m.min(d.min_human_distance_m);
             out.stopped_ticks += usize::from(d.mode == Mode::Stopped);
@@ -446,9 +443,10 @@ fn controller_ticks() {
     };
     let rec = record(&qp, ticks, hold, sweeping_person);
     let r = replay(&qp, &rec, warmup);
-    // clarabel allocates once per solve; a tick that relaxes the acceleration bound solves twice,
-    // and three times when it needs the least-violation fallback.
-    let solves = r.solver_ticks + r.relaxed_ticks + r.fallback_ticks;
+    // clarabel allocates once per solve (a tick that relaxes the acceleration bound solves
+    // twice, the least-violation fallback once or twice more), and once more on the first solve
+    // of a problem: the fallback's may fall in the counted ticks.
+    let solves = r.solves + usize::from(r.fallback_ticks > 0);
     eprintln!(
         "controller, QP filter: {} allocations in {} ticks; clarabel ran in {} ticks \
          ({} of them solved twice, relaxing the acceleration bound) ({r:?})",
@@ -461,10 +459,10 @@ fn controller_ticks() {
     assert!(r.solver_ticks > 0, "the QP never ran");
     assert!(
         r.allocations <= solves,
-        "{} allocations, clarabel ran in {} ticks, {} of them twice",
+        "{} allocations for {} clarabel solves in {} ticks",
         r.allocations,
-        r.solver_ticks,
-        r.relaxed_ticks
+        r.solves,
+        r.solver_ticks
     );
 
     // From the uncalibrated start through collecting, re-estimation (SVD + maximum likelihood)

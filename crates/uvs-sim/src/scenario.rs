@@ -705,7 +705,7 @@ pub struct Scenario {
 const BUILTINS: [(&str, &str, &str); 9] = [
     (
         "default",
-        "The paper's experiment in 75 s: calibrate, track a walking person's target, other arm across the path, below the table, out of reach, close to the base, rig moved, recalibrate, resume.",
+        "The paper's experiment in 70 s: calibrate, track a walking person's target, other arm across the path, below the table, out of reach, close to the base, rig moved, recalibrate, resume.",
         include_str!("../../../data/scenarios/default.toml"),
     ),
     (

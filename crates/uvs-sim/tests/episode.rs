@@ -105,11 +105,12 @@ fn track_calibrates_then_follows_the_person_safely() {
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
     assert!(s.modes["tracking"] >= 15.0, "{:?}", s.modes);
-    // Not a requirement, today's controller: the flange stays 0.3–0.5 m short of the goal
-    // (0.35 m in front of the marker) while the person's arm is near, RMS about 0.36 m. The
-    // bound is that measurement plus 25 % (issue 5 says why it stays open).
+    // The goal is 0.45 m in front of the marker; the person's field (0.30 m from their hand
+    // and arm) and the lag behind a walking person keep the flange about 0.13 m from it (RMS
+    // 129 mm, p95 139 mm measured; 168 mm with the former 0.35 m standoff and a noise-free
+    // skeleton, 353 mm with raw skeleton velocities). The bound is that plus 25 %.
     let rms = s.tracking.rms_mm.expect("tracked");
-    assert!(rms < 450.0, "tracking RMS {rms} mm");
+    assert!(rms < 160.0, "tracking RMS {rms} mm");
 }
 
 #[test]
