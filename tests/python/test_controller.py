@@ -47,7 +47,13 @@ def person(x, y):
 
 def test_tracks_a_target_with_a_known_rig_and_returns_finite_commands():
     robot = uvs.RobotModel.tx90()
-    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM, "table_height": None})
+    # The marker faces the rig, which stands beyond the arm's reach: track it directly (no
+    # standoff, which would put the goal between the marker and the rig; tested below).
+    ctrl = uvs.Controller(
+        robot,
+        rig(),
+        {"fixed_base_T_cam": BASE_T_CAM, "table_height": None, "tracking_standoff": 0.0},
+    )
     np.testing.assert_allclose(ctrl.base_T_cam, BASE_T_CAM, atol=1e-12)
     target = robot.fk(Q0)[:3, 3] + [0.0, 0.1, 0.05]
     left, right = target_pixels(target)
@@ -78,7 +84,7 @@ def test_tracks_a_target_with_a_known_rig_and_returns_finite_commands():
     normal = -BASE_T_CAM[:3, 2]
     offset = goal - target
     assert np.linalg.norm(np.cross(offset, normal)) <= 0.02 * max(np.linalg.norm(offset), 1e-3)
-    assert offset @ normal >= 0
+    assert offset @ normal >= -1e-9
     flange = robot.fk(q)[:3, 3]
     assert np.linalg.norm(flange - goal) < 0.25 * np.linalg.norm(start - goal)
     assert out["min_table_distance"] == np.inf  # no table
@@ -178,3 +184,31 @@ def test_step_rejects_bad_shapes_and_keys():
     # Nothing above reached the controller: its first tick is still ahead.
     out = ctrl.step(0.0, Q0)
     np.testing.assert_allclose(out["q_cmd"], Q0, atol=1e-2)
+
+
+@pytest.mark.parametrize("standoff", [0.0, 0.2])
+def test_tracking_standoff_puts_the_goal_in_front_of_the_marker(standoff):
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(
+        robot,
+        rig(),
+        {"fixed_base_T_cam": BASE_T_CAM, "table_height": None, "tracking_standoff": standoff},
+    )
+    target = robot.fk(Q0)[:3, 3] + [0.0, 0.1, 0.05]
+    left, right = target_pixels(target)
+    q = Q0.copy()
+    for k in range(300):
+        camera = None
+        if k % 33 == 0:
+            camera = {"t_capture": k * DT, "target_left": left, "target_right": right}
+        out = ctrl.step(k * DT, q, camera=camera)
+        q = out["q_cmd"]
+    assert out["mode"] == "tracking"
+    # The marker faces the rig: its normal is minus the optical axis.
+    normal = -BASE_T_CAM[:3, 2]
+    offset = out["mass_goal"] - target
+    assert abs(np.linalg.norm(offset) - standoff) < 5e-3, offset
+    if standoff > 0:
+        assert offset @ normal > 0.99 * standoff
+    with pytest.raises(TypeError):
+        uvs.Controller(robot, rig(), {"tracking_standoff": "far"})

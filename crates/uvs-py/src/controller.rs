@@ -18,7 +18,7 @@ use crate::{ArrayIn, RobotModel, StereoRig, array_to_pose, err, pose_to_array, s
 /// The keys `Controller(config=...)` accepts.
 const CONFIG_KEYS: &str = "dt, fixed_base_T_cam, protective_distance, resume_hysteresis, \
      safety_filter, table_height, max_flange_speed, pixel_sigma, marker_side, flange_T_marker, \
-     target_side, max_people";
+     target_side, max_people, tracking_standoff";
 
 fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig> {
     let mut c = ControllerConfig::default();
@@ -38,6 +38,7 @@ fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig>
             "dt" => c.dt_s = float(&v)?,
             "protective_distance" => c.protective_distance_m = float(&v)?,
             "resume_hysteresis" => c.resume_hysteresis_m = float(&v)?,
+            "tracking_standoff" => c.tracking_standoff_m = float(&v)?,
             "max_flange_speed" => c.max_flange_speed_m_s = float(&v)?,
             "pixel_sigma" => c.pixel_sigma_px = float(&v)?,
             "table_height" => c.table_height_m = if v.is_none() { None } else { Some(float(&v)?) },
@@ -227,7 +228,9 @@ impl Controller {
     /// `resume_hysteresis` (m, 0.10), `safety_filter` ("qp" or "none"), `table_height` (m in
     /// base, 0.0; None: no table), `max_flange_speed` (m/s, 1.0), `pixel_sigma` (px, 0.3),
     /// `marker_side` (m, 0.06) and `flange_T_marker` (4, 4; default 30 mm along flange z) of
-    /// the end-effector marker, `target_side` (m, 0.08) of the target marker, `max_people` (2).
+    /// the end-effector marker, `target_side` (m, 0.08) of the target marker, `max_people` (2),
+    /// `tracking_standoff` (m, 0.45: how far in front of the marker, along its normal, the
+    /// flange tracks it).
     /// Unknown keys are a `ValueError`.
     #[new]
     #[pyo3(signature = (model, rig, config=None))]

@@ -133,9 +133,13 @@ fn the_default_scenario_covers_every_phase_of_the_experiment() {
         !s.controller.fixed_calibration,
         "starts uncalibrated: no fixed base_T_cam"
     );
-    // The target starts in front of the robot, within reach, for calibration and tracking.
-    let p0 = s.target_pose(5.0).translation.vector;
-    assert!(p0.norm() < 1.0 && p0.z > s.table_height_m, "{p0}");
+    // The target starts in front of the robot, above the table, with the tracking goal (the
+    // controller's standoff in front of the marker, along its normal) within reach.
+    let pose = s.target_pose(5.0);
+    let p0 = pose.translation.vector;
+    let standoff = uvs_core::controller::ControllerConfig::default().tracking_standoff_m;
+    let goal = p0 + pose.rotation * Vector3::z() * standoff;
+    assert!(goal.norm() < 1.0 && p0.z > s.table_height_m, "{p0} {goal}");
     // The person walks while carrying the target.
     let walked = (s.person_skeleton(16.0)[0] - s.person_skeleton(12.0)[0]).norm();
     assert!(walked > 0.5, "walked {walked} m");
@@ -149,9 +153,14 @@ fn the_default_scenario_covers_every_phase_of_the_experiment() {
         sample(&s, 0.05).any(|t| s.target_pose(t).translation.vector.norm() > 1.2),
         "never out of reach"
     );
-    // The target comes close to the robot base (within 0.35 m of the J1 axis).
+    // The target comes close to the robot base: the tracking goal within 0.35 m of the J1
+    // axis, where the base column's field and margin must keep the arm out.
+    let goal_at = |t: f64| {
+        let pose = s.target_pose(t);
+        pose.translation.vector + pose.rotation * Vector3::z() * standoff
+    };
     assert!(
-        sample(&s, 0.05).any(|t| s.target_pose(t).translation.vector.xy().norm() < 0.35),
+        sample(&s, 0.05).any(|t| goal_at(t).xy().norm() < 0.35),
         "never close to the base"
     );
     // The rig is moved after tracking started, and the episode continues after it.
@@ -159,10 +168,10 @@ fn the_default_scenario_covers_every_phase_of_the_experiment() {
     assert!(e.t_s > 30.0 && e.t_s + e.duration_s + 3.0 < s.duration_s);
     let moved = s.rig_pose(s.duration_s).translation.vector - s.rig_pose(0.0).translation.vector;
     assert!(moved.norm() > 0.2);
-    // The other (left, non-target) hand passes close to a point in the robot's workspace.
-    let workspace = Vector3::new(0.6, 0.0, 0.4);
+    // The other (left, non-target) hand passes close to where the arm is tracking: within
+    // 0.3 m of the tracking goal.
     let closest = sample(&s, 0.05)
-        .map(|t| (s.person_skeleton(t)[7] - workspace).norm())
+        .map(|t| (s.person_skeleton(t)[7] - goal_at(t)).norm())
         .fold(f64::INFINITY, f64::min);
     assert!(closest < 0.3, "left hand comes only to {closest} m");
 }

@@ -211,7 +211,8 @@ class Controller:
     online), ``protective_distance`` (m), ``resume_hysteresis`` (m), ``safety_filter``
     (``"qp"`` or ``"none"``), ``table_height`` (m; None: no table), ``max_flange_speed`` (m/s),
     ``pixel_sigma`` (px), ``marker_side`` (m), ``flange_T_marker`` (4, 4), ``target_side`` (m),
-    ``max_people``. Unknown keys raise ``ValueError``.
+    ``max_people``, ``tracking_standoff`` (m: the flange tracks this far in front of the marker,
+    along its normal). Unknown keys raise ``ValueError``.
     """
 
     def __init__(self, model: RobotModel, rig: StereoRig, config: dict[str, object] | None = None) -> None: ...
