@@ -189,6 +189,32 @@ fn rig_moves_are_detected_at_once_and_recalibrated() {
     }
 }
 
+/// Everything at once, with 0.8 px corners, 90 % detection, a 5 cm skeleton and a faster person.
+#[test]
+fn stress_keeps_every_bound_and_recalibrates_twice() {
+    let s = run("stress", None, None);
+    assert_safe(&s);
+    let human = s.safety.min_human_distance_m.expect("a person");
+    assert!(human >= protective_m(), "min human distance {human}");
+    // 0.8 px instead of 0.3: the workspace error grows with the noise (measured 0.69 mm).
+    assert_calibrated(&s, 15.0, 2.0);
+    assert_eq!(s.rig_moves.len(), 2);
+    for m in &s.rig_moves {
+        let after = m.detected_after_s.expect("detected");
+        assert!(after <= 0.5, "move at {} s detected after {after} s", m.t_s);
+        // Measured 16.6 s and 11.0 s (the first recalibration has a left-camera occlusion and
+        // the person's sweeps in its way).
+        let recal = m.recalibrated_after_s.expect("recalibrated");
+        assert!(
+            recal <= 22.0,
+            "move at {} s recalibrated after {recal} s",
+            m.t_s
+        );
+        let ws = m.workspace_error_mm.expect("an estimate");
+        assert!(ws <= 2.0, "move at {} s: workspace error {ws} mm", m.t_s);
+    }
+}
+
 #[test]
 fn same_seed_same_episode_other_seed_other_noise() {
     #[derive(Default)]
