@@ -1261,8 +1261,8 @@ impl Scenario {
     }
 
     /// `base` with this scenario's overrides and cell applied: safety filter kind, protective
-    /// distance, flange speed, table height, static boxes, pixel noise (triangulation,
-    /// calibrator and target filter), and (with
+    /// distance, flange speed, table height, static boxes, pixel noise (the triangulation's;
+    /// at least that for the calibrator and the target filter), and (with
     /// `fixed_calibration`) the true initial rig pose.
     pub fn controller_config(&self, base: ControllerConfig) -> ControllerConfig {
         let mut c = base;
@@ -1283,13 +1283,14 @@ impl Scenario {
             .map(|b| (b.base_T_box, b.half_extents_m))
             .collect();
         // The detector's corner noise is a known property of the cameras, like their
-        // intrinsics: the triangulation, the calibrator and the target filter all weigh pixels
-        // by it (the calibrator's consistency check compares its fit against it: left at its
-        // 0.3 px default it refused every fit of the 0.8 px `stress` rig).
+        // intrinsics: the triangulation weighs pixels by it, and the calibrator and the target
+        // filter never assume less (the calibrator's consistency check compares its fit against
+        // it: left at its 0.3 px default it refused every fit of the 0.8 px `stress` rig). The
+        // filter's own default (0.5 px) is kept when larger: it is inflated on purpose.
         let sigma = self.rig.pixel_noise_px.max(1e-3);
         c.pixel_sigma_px = sigma;
-        c.calibrator.solver.pixel_sigma_px = sigma;
-        c.ekf.pixel_sigma_px = sigma;
+        c.calibrator.solver.pixel_sigma_px = c.calibrator.solver.pixel_sigma_px.max(sigma);
+        c.ekf.pixel_sigma_px = c.ekf.pixel_sigma_px.max(sigma);
         c.fixed_base_T_cam = self
             .controller
             .fixed_calibration
