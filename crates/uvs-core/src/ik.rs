@@ -211,6 +211,8 @@ pub struct IkSolver {
     dq: Vec<f64>,
     /// Warm start of the inverse iteration that estimates σ_min.
     power: Vector6<f64>,
+    /// Joints the differential step holds at a limit (its active set).
+    held: Vec<bool>,
 }
 
 /// Result of the shared linear core.
@@ -232,6 +234,7 @@ impl IkSolver {
             q_try: vec![0.0; n],
             dq: vec![0.0; n],
             power: Vector6::repeat(1.0 / 6f64.sqrt()),
+            held: vec![false; n],
         })
     }
 
@@ -481,22 +484,22 @@ impl IkSolver {
         // is taken off the twist). Clamping it alone would leave the rest of the step solving
         // for a motion that no longer happens: the flange drifted away from its goal while the
         // elbow sat in its limit.
-        let held = &mut self.dq;
+        let held = &mut self.held;
         let value = &mut self.q_try;
-        held.fill(0.0);
+        held.fill(false);
         let mut position_limited = false;
         let mut step = step;
         for _ in 0..n {
             let mut newly = false;
             for i in 0..n {
-                if held[i] != 0.0 {
+                if held[i] {
                     continue;
                 }
                 let (lo, hi) = bounds(i);
                 let (plo, phi) = ((lower[i] - q[i]) / dt, (upper[i] - q[i]) / dt);
                 let v = qdot_out[i];
                 if v < plo || v > phi {
-                    held[i] = 1.0;
+                    held[i] = true;
                     value[i] = v.clamp(lo, hi);
                     newly = true;
                 }
@@ -508,7 +511,7 @@ impl IkSolver {
             let mut rest = *twist_base;
             for i in 0..n {
                 let col = jac.column(i);
-                if held[i] != 0.0 {
+                if held[i] {
                     for r in 0..6 {
                         rest[r] -= col[r] * value[i];
                         self.jw[(r, i)] = 0.0;
@@ -530,7 +533,7 @@ impl IkSolver {
                 step = again;
             }
             for i in 0..n {
-                if held[i] != 0.0 {
+                if held[i] {
                     qdot_out[i] = value[i];
                 }
             }
@@ -538,12 +541,12 @@ impl IkSolver {
         // Velocity limits: the free joints' step is scaled down as a whole.
         let mut scale: f64 = 1.0;
         for i in 0..n {
-            if held[i] == 0.0 && qdot_out[i].abs() > vmax[i] {
+            if !held[i] && qdot_out[i].abs() > vmax[i] {
                 scale = scale.min(vmax[i] / qdot_out[i].abs());
             }
         }
         for i in 0..n {
-            let v = if held[i] == 0.0 {
+            let v = if !held[i] {
                 qdot_out[i] * scale
             } else {
                 qdot_out[i]

@@ -1194,26 +1194,20 @@ impl SafetyFilter {
 
                 // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
                 let n = self.dof;
-                let md = self.slots;
-                let per_col = 2 + md;
-                for (ql, d) in self.q_lin.iter_mut().zip(des) {
-                    *ql = -d;
-                }
-                for j in 0..n {
-                    let col = &mut self.a_values[j * per_col + 2..(j + 1) * per_col];
-                    for (k, v) in col.iter_mut().enumerate() {
-                        *v = if k < rows {
-                            -self.damper_a[k * n + j]
-                        } else {
-                            0.0
-                        };
-                    }
-                    self.b[j] = self.hi[j];
-                    self.b[n + j] = -self.lo[j];
-                }
-                for k in 0..md {
-                    self.b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
-                }
+                write_rows(
+                    &QpRows {
+                        des,
+                        lo: &self.lo,
+                        hi: &self.hi,
+                        damper_a: &self.damper_a,
+                        damper_b: &self.damper_b,
+                        rows,
+                        slots: self.slots,
+                    },
+                    &mut self.q_lin,
+                    &mut self.a_values,
+                    &mut self.b,
+                );
                 let tol = self.config.constraint_tolerance;
                 let outcome =
                     match self.solver.as_mut() {
@@ -1344,23 +1338,22 @@ impl SafetyFilter {
         let md = self.slots;
         let per_col = 2 + md;
         let solver = self.fallback.as_mut()?;
-        for (ql, d) in self.fallback_q.iter_mut().zip(des) {
-            *ql = -d;
-        }
-        for j in 0..n {
-            let col = &mut self.fallback_a[j * per_col + 2..(j + 1) * per_col];
-            for (k, v) in col.iter_mut().enumerate() {
-                *v = if k < rows {
-                    -self.damper_a[k * n + j]
-                } else {
-                    0.0
-                };
-            }
-            self.fallback_b[j] = self.hi[j];
-            self.fallback_b[n + j] = -self.lo[j];
-        }
+        // The q̇ part is the main problem's; the shortfall column follows the q̇ columns.
+        write_rows(
+            &QpRows {
+                des,
+                lo: &self.lo,
+                hi: &self.hi,
+                damper_a: &self.damper_a,
+                damper_b: &self.damper_b,
+                rows,
+                slots: md,
+            },
+            &mut self.fallback_q,
+            &mut self.fallback_a,
+            &mut self.fallback_b,
+        );
         for k in 0..md {
-            self.fallback_b[2 * n + k] = if k < rows { -self.damper_b[k] } else { 1.0 };
             // The margins stay hard: only distances to obstacles may fall short.
             self.fallback_a[n * per_col + k] = if k < margins { 0.0 } else { -1.0 };
         }
@@ -1384,6 +1377,44 @@ impl SafetyFilter {
             *o = sol.x[j].clamp(self.lo[j], self.hi[j]);
         }
         Some(sol.x[n].max(0.0))
+    }
+}
+
+/// One tick's data of the fixed-pattern problem `A q̇ ≤ b`: the joint box and the rows
+/// `damper_a_k·q̇ ≥ damper_b_k` (the first `rows` of `slots`; the others are written inert).
+struct QpRows<'a> {
+    des: &'a [f64],
+    lo: &'a [f64],
+    hi: &'a [f64],
+    damper_a: &'a [f64],
+    damper_b: &'a [f64],
+    rows: usize,
+    slots: usize,
+}
+
+/// Write `q_lin = −q̇_des`, the damper coefficients of the first `dof` columns of `a_values`
+/// (column `j`: box rows `j`, `dof + j`, then one entry per slot) and `b` (box, then slots).
+/// Entries past those (the fallback's shortfall column and row) are left as they are.
+fn write_rows(r: &QpRows<'_>, q_lin: &mut [f64], a_values: &mut [f64], b: &mut [f64]) {
+    let n = r.lo.len();
+    let per_col = 2 + r.slots;
+    for (ql, d) in q_lin.iter_mut().zip(r.des) {
+        *ql = -d;
+    }
+    for j in 0..n {
+        let col = &mut a_values[j * per_col + 2..(j + 1) * per_col];
+        for (k, v) in col.iter_mut().enumerate() {
+            *v = if k < r.rows {
+                -r.damper_a[k * n + j]
+            } else {
+                0.0
+            };
+        }
+        b[j] = r.hi[j];
+        b[n + j] = -r.lo[j];
+    }
+    for k in 0..r.slots {
+        b[2 * n + k] = if k < r.rows { -r.damper_b[k] } else { 1.0 };
     }
 }
 

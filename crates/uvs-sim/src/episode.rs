@@ -641,19 +641,15 @@ impl Episode {
         self.world.qd(&mut self.qd);
         self.kin.forward_unchecked(&self.model, &self.q_true);
         let flange = *self.kin.tip_pose();
-        for ((_, world), (link, local)) in self.robot_capsules.iter_mut().zip(
-            self.model
-                .links()
-                .iter()
-                .enumerate()
-                .flat_map(|(i, l)| l.capsules.iter().map(move |c| (i, c))),
-        ) {
-            let pose = self.kin.link_poses()[link];
-            *world = Capsule {
-                a: (pose * Point3::from(local.a)).coords,
-                b: (pose * Point3::from(local.b)).coords,
-                radius: local.radius,
-            };
+        // The true distances of this tick; the query also places the robot's capsules, which
+        // the cameras' ray casts and the recorder use.
+        let truth = self.true_distances(n);
+        for (dst, (link, c)) in self
+            .robot_capsules
+            .iter_mut()
+            .zip(self.truth_query.robot_capsules())
+        {
+            *dst = (link, *c);
         }
         self.profile.truth_s += seconds(clock);
 
@@ -737,7 +733,6 @@ impl Episode {
 
         // Truth: distances, events, metrics.
         let clock = Instant::now();
-        let truth = self.true_distances(n);
         if diagnostics.mode != self.previous_mode {
             self.events.push(Event::Mode {
                 from: self.previous_mode,

@@ -57,6 +57,29 @@ fn assert_safe(s: &Summary) {
     assert!(own >= 0.0, "{}: self distance {own}", s.scenario);
 }
 
+/// Every scripted rig move detected within 0.5 s (a knocked rig shows in the first frames after
+/// it, a carried one as soon as the residuals leave the noise: a few frames of 33 ms), then
+/// recalibrated within `recal_s` to `workspace_mm` over the workspace grid.
+fn assert_rig_moves(s: &Summary, count: usize, recal_s: f64, workspace_mm: f64) {
+    assert_eq!(s.rig_moves.len(), count, "{}: rig moves", s.scenario);
+    for m in &s.rig_moves {
+        let after = m.detected_after_s.expect("detected");
+        assert!(after <= 0.5, "move at {} s detected after {after} s", m.t_s);
+        let recal = m.recalibrated_after_s.expect("recalibrated");
+        assert!(
+            recal <= recal_s,
+            "move at {} s recalibrated after {recal} s",
+            m.t_s
+        );
+        let ws = m.workspace_error_mm.expect("an estimate");
+        assert!(
+            ws <= workspace_mm,
+            "move at {} s: workspace error {ws} mm",
+            m.t_s
+        );
+    }
+}
+
 fn assert_calibrated(s: &Summary, by_s: f64, workspace_mm: f64) {
     let c = &s.calibration;
     let t = c.time_to_first_s.expect("calibrated");
@@ -83,15 +106,8 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     // target pulled out of reach while the person steps in): measured 0.14 rad.
     let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
     assert!(q3 >= 0.1, "min |q3| {q3}");
-    assert_eq!(s.rig_moves.len(), 1);
-    let m = &s.rig_moves[0];
-    let detected = m.detected_after_s.expect("detected");
-    assert!(detected <= 0.5, "detected after {detected} s");
     // A recalibration goes home and explores anew: about 12 s on the simulated arm.
-    let recal = m.recalibrated_after_s.expect("recalibrated");
-    assert!(recal <= 20.0, "recalibrated after {recal} s");
-    let ws = m.workspace_error_mm.expect("an estimate");
-    assert!(ws <= 1.5, "workspace error after the move {ws} mm");
+    assert_rig_moves(&s, 1, 20.0, 1.5);
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
 }
 
@@ -172,21 +188,7 @@ fn occlusion_is_ridden_out_and_tracking_resumes() {
 fn rig_moves_are_detected_at_once_and_recalibrated() {
     let s = run("rig-move", None, None);
     assert_safe(&s);
-    assert_eq!(s.rig_moves.len(), 2);
-    for m in &s.rig_moves {
-        // A knocked rig shows in the first frames after it; a carried one as soon as the
-        // residuals leave the noise (a few frames of 33 ms).
-        let after = m.detected_after_s.expect("detected");
-        assert!(after <= 0.5, "move at {} s detected after {after} s", m.t_s);
-        let recal = m.recalibrated_after_s.expect("recalibrated");
-        assert!(
-            recal <= 20.0,
-            "move at {} s recalibrated after {recal} s",
-            m.t_s
-        );
-        let ws = m.workspace_error_mm.expect("an estimate");
-        assert!(ws <= 1.5, "move at {} s: workspace error {ws} mm", m.t_s);
-    }
+    assert_rig_moves(&s, 2, 20.0, 1.5);
 }
 
 /// Everything at once, with 0.8 px corners, 90 % detection, a 5 cm skeleton and a faster person.
@@ -198,21 +200,9 @@ fn stress_keeps_every_bound_and_recalibrates_twice() {
     assert!(human >= protective_m(), "min human distance {human}");
     // 0.8 px instead of 0.3: the workspace error grows with the noise (measured 0.69 mm).
     assert_calibrated(&s, 15.0, 2.0);
-    assert_eq!(s.rig_moves.len(), 2);
-    for m in &s.rig_moves {
-        let after = m.detected_after_s.expect("detected");
-        assert!(after <= 0.5, "move at {} s detected after {after} s", m.t_s);
-        // Measured 16.6 s and 11.0 s (the first recalibration has a left-camera occlusion and
-        // the person's sweeps in its way).
-        let recal = m.recalibrated_after_s.expect("recalibrated");
-        assert!(
-            recal <= 22.0,
-            "move at {} s recalibrated after {recal} s",
-            m.t_s
-        );
-        let ws = m.workspace_error_mm.expect("an estimate");
-        assert!(ws <= 2.0, "move at {} s: workspace error {ws} mm", m.t_s);
-    }
+    // Measured 16.6 s and 11.0 s (the first recalibration has a left-camera occlusion and the
+    // person's sweeps in its way).
+    assert_rig_moves(&s, 2, 22.0, 2.0);
 }
 
 #[test]
