@@ -347,6 +347,9 @@ struct FilterOut {
     iterations: u32,
     relaxed_acceleration: bool,
     margin_rows: usize,
+    damper_shortfall_mps: Option<f32>,
+    margin_shortfall: Option<f32>,
+    solves: u32,
 }
 
 #[derive(Serialize)]
@@ -439,6 +442,9 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
             iterations: d.filter.iterations,
             relaxed_acceleration: d.filter.relaxed_acceleration,
             margin_rows: d.filter.margin_rows,
+            damper_shortfall_mps: f(d.filter.damper_shortfall),
+            margin_shortfall: f(d.filter.margin_shortfall),
+            solves: d.filter.solves,
         },
     }
 }

@@ -88,6 +88,7 @@ fn filter_tick(c: &mut Criterion) {
         let pairs = binding_pairs(&model, &kin, &des, count, cfg.static_obstacle.security_m);
         let input = FilterInput {
             q: &Q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &pairs,

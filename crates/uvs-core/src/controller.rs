@@ -15,10 +15,12 @@
 //! calibration re-estimation costs up to about a millisecond, see [`crate::calibration`]).
 //!
 //! **Which configuration.** The command integrator `q_cmd` is the reference: FK, distances, IK
-//! and the safety filter run at `q_cmd`, so the command is smooth and its safety does not
-//! depend on how well the robot tracks it. The measured `q` feeds the joint history that pairs
-//! camera frames for calibration (what the camera saw is where the arm *was*), initialises
-//! `q_cmd` on the first tick, and its distance to `q_cmd` is reported as the tracking error.
+//! and the safety filter run at `q_cmd`, so the command is smooth. Its distances describe the
+//! arm only while the arm follows, so the filter keeps `q_cmd` within a following window of
+//! the measured `q` ([`FOLLOWING_WINDOW_RAD`]). The measured `q` also feeds the joint history
+//! that pairs camera frames for calibration (what the camera saw is where the arm *was*),
+//! initialises `q_cmd` on the first tick, and its distance to `q_cmd` is reported as the
+//! tracking error.
 //!
 //! **Modes.** `Uncalibrated`/`Calibrating`: the mass follows the exploration waypoints around
 //! the flange's first pose (recalibrations return there first); `Tracking`: the target (mapped to
@@ -51,8 +53,8 @@ use crate::impedance::{Forces, ImpedanceConfig, ImpedanceError, RobotState, Virt
 use crate::kinematics::Kinematics;
 use crate::robot::{Capsule, RobotModel};
 use crate::safety::{
-    ColumnMargin, DamperDistances, FilterInput, FilterReport, JointMargin, SafetyError,
-    SafetyFilter, SafetyFilterConfig,
+    ColumnMargin, DamperDistances, FilterInput, FilterReport, JointMargin, MeasuredJoints,
+    SafetyError, SafetyFilter, SafetyFilterConfig,
 };
 use crate::so3;
 use crate::stereo::{StereoPixels, StereoRig};
@@ -95,6 +97,15 @@ pub enum ControllerError {
     Human(#[from] HumanError),
 }
 
+/// The controller's default following window (rad): a joint's command is braked before it runs
+/// more than this far ahead of the measured joint (a joint that stalls at once overshoots by
+/// its braking distance at the acceleration limit). The distances and margins are evaluated at
+/// the command. Without a window the simulated TX90's shoulder (166 N·m) could not follow the
+/// commanded motion and fell 0.29 rad behind (`default` scenario), and where the filter saw
+/// 11 cm of table clearance the arm had 2 mm (`stress`). With the simulated motors' lag of
+/// about 0.02 s per rad/s it leaves steady commands up to 2.5 rad/s alone.
+pub const FOLLOWING_WINDOW_RAD: f64 = 0.05;
+
 /// Everything the controller is tuned by. Defaults in [`Default`].
 #[derive(Debug, Clone)]
 pub struct ControllerConfig {
@@ -121,7 +132,8 @@ pub struct ControllerConfig {
     /// [`SafetyFilterConfig::default`], the elbow margin on the TX90's q3 (`|q3| ≥ 0.2 rad`,
     /// damper from 0.6 rad at 0.5 rad/s) and the base-column margin on the flange (radius
     /// `impedance.base_radius_m`, `d_s` 0.02 m, `d_i` 0.15 m): the potential fields act on the
-    /// virtual mass, which the flange may not reach, and these rows hold for the flange itself.
+    /// virtual mass, which the flange may not reach, and these rows hold for the flange itself;
+    /// and the following window ([`FOLLOWING_WINDOW_RAD`]).
     pub safety: SafetyFilterConfig,
     /// Height of the table top in the base frame (m); `None`: no table.
     pub table_height_m: Option<f64>,
@@ -206,6 +218,7 @@ impl Default for ControllerConfig {
                         influence_m: 0.15,
                     },
                 }),
+                following_window_rad: Some(FOLLOWING_WINDOW_RAD),
                 ..SafetyFilterConfig::default()
             },
             table_height_m: Some(0.0),
@@ -471,6 +484,10 @@ pub struct Controller {
     ekf: TargetEkf,
     calibrator: OnlineCalibrator,
     history: JointHistory,
+    /// The previous encoder reading and its time, and the velocity they give.
+    q_measured_prev: Vec<f64>,
+    q_measured_t_s: Option<f64>,
+    qdot_measured: Vec<f64>,
     exploration: Option<Exploration>,
     /// Where the first exploration started; every later one starts there too.
     exploration_home: Option<Isometry3<f64>>,
@@ -534,6 +551,7 @@ fn empty_filter_report() -> FilterReport {
         relaxed_acceleration: false,
         margin_rows: 0,
         damper_shortfall: 0.0,
+        margin_shortfall: 0.0,
         solves: 0,
     }
 }
@@ -625,6 +643,9 @@ impl Controller {
             ekf: TargetEkf::new(rig, config.ekf)?,
             calibrator: OnlineCalibrator::new(rig, config.ee_marker, &model, config.calibrator)?,
             history: JointHistory::new(n, config.joint_history_len)?,
+            q_measured_prev: vec![0.0; n],
+            q_measured_t_s: None,
+            qdot_measured: vec![0.0; n],
             exploration: None,
             exploration_home: None,
             homing: false,
@@ -773,6 +794,22 @@ impl Controller {
         }
         self.last_t_s = Some(input.t_s);
         let _ = self.history.push(input.t_s, input.q);
+        // Encoder velocities by differences, for the filter's following window.
+        let since = self.q_measured_t_s.map_or(0.0, |t| input.t_s - t);
+        for ((v, prev), &q) in self
+            .qdot_measured
+            .iter_mut()
+            .zip(self.q_measured_prev.iter_mut())
+            .zip(input.q)
+        {
+            *v = if since > 0.0 {
+                (q - *prev) / since
+            } else {
+                0.0
+            };
+            *prev = q;
+        }
+        self.q_measured_t_s = Some(input.t_s);
         self.diagnostics.tracking_error_rad = input
             .q
             .iter()
@@ -970,6 +1007,10 @@ impl Controller {
         };
         let filter_input = FilterInput {
             q: &self.q_cmd,
+            measured: Some(MeasuredJoints {
+                q: input.q,
+                qdot: &self.qdot_measured,
+            }),
             qdot_prev: &self.qdot_prev,
             qdot_desired: &self.qdot_ik,
             pairs: self.distances.pairs(),

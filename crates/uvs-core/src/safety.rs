@@ -36,7 +36,11 @@
 //!   `a_max`. (A bare one-tick bound `(upper − q)/dt` would let a joint arrive at full speed,
 //!   and then the acceleration bound could not stop it: the box would become empty.) If the last
 //!   command obeyed the envelope, decelerating at `a_max` obeys the next one, so the box never
-//!   empties in closed loop.
+//!   empties in closed loop,
+//! - optionally ([`SafetyFilterConfig::following_window_rad`]) the same envelope on the
+//!   following error `q − q_meas` within `±w`, relative to the measured joint speed: the
+//!   distances are evaluated at the command, which must not run away from an arm that cannot
+//!   follow it. It yields to the bounds above rather than empty the box.
 //!
 //! Solver: clarabel, built once in [`SafetyFilter::new`] with a fixed number of rows
 //! (`2·dof + max_dampers`, plus one per enabled margin) and a fixed dense sparsity pattern
@@ -48,8 +52,11 @@
 //! out is clamped into the box, so the joint limits hold exactly, not to a solver tolerance.
 //!
 //! Two exact shortcuts skip the solver: when `q̇_des` satisfies every constraint the QP's solution
-//! is `q̇_des` itself (status [`FilterStatus::Passed`]); when no damper is active the QP is
-//! separable and its solution is `q̇_des` clamped into the box.
+//! is `q̇_des` itself (status [`FilterStatus::Passed`]); when `q̇_des` clamped into the box (the
+//! minimiser over the box alone) meets every damper row, it is the QP's solution (always so
+//! when no damper is active). In the simulated `default` scenario the second one spares
+//! the solver on most ticks (the acceleration bound clips `q̇_des` far more often than a damper
+//! binds).
 //!
 //! Allocation: our code allocates nothing per tick. clarabel 0.11.1 does: its internal timers
 //! re-create a hash-map entry in every `solve` (one allocation per solve, two on a filter's first
@@ -58,12 +65,18 @@
 //! Infeasible ticks (a person closing in faster than the arm can retreat within its
 //! acceleration limits): solved once more with the acceleration bound widened by
 //! [`EMERGENCY_ACCELERATION_FACTOR`]; if the dampers still cannot all be met, the command is
-//! the solution of the least-violation problem `min ‖q̇ − q̇_des‖² + w·t²` over the same joint
-//! box and margins with every damper row relaxed by one shortfall `t ≥ 0` (the margins yield
-//! too when keeping them would leave `t` above [`MARGIN_YIELD_SHORTFALL`]) (reported as
-//! [`FilterReport::damper_shortfall`]): the arm backs off as fast as its box allows. Braking to
-//! rest instead (the previous behaviour) let a person who kept coming walk into a frozen arm:
-//! 26 contacts in the simulated `default` scenario, none with the fallback.
+//! the solution of the least-violation problem `min ‖q̇ − q̇_des‖² + Σ_k w_k·s_k²` over the
+//! same joint box, where damper row `k` is relaxed by a shortfall of its own, `s_k ≥ 0` (m/s),
+//! weighted by what the row keeps apart: the table, static boxes and the arm itself 1e8, a
+//! person 1e6 (per (m/s)², against 1 per (rad/s)² of departure from `q̇_des`). The margins stay
+//! hard unless that leaves a damper short by more than [`MARGIN_YIELD_SHORTFALL`]; then they
+//! yield too, weighted 1e6. The worst shortfalls are reported
+//! ([`FilterReport::damper_shortfall`], [`FilterReport::margin_shortfall`]): the arm backs off
+//! as fast as its box allows. Braking to rest instead (an earlier behaviour) let a person who
+//! kept coming walk into a frozen arm: 26 contacts in the simulated `default` scenario, none
+//! with the fallback. One shortfall shared by every row (another earlier behaviour) let a row
+//! no command could meet — a person closing in on a link the joints can hardly move — relax
+//! the table's row by as much: the same scenario once went 2.7 cm into the table.
 //!
 //! Failure: when clarabel fails, returns a point that violates the constraints by more than
 //! the tolerance, or cannot solve the fallback either, the output is the safe stop: every joint
@@ -287,6 +300,15 @@ pub struct SafetyFilterConfig {
     /// Largest constraint violation accepted from the solver (rad/s for the box, m/s per unit
     /// gradient for a damper, > 0); a worse point triggers the safe stop. Default 1e-6.
     pub constraint_tolerance: f64,
+    /// Keep the command within this much (rad or m, > 0) of the measured joints
+    /// ([`FilterInput::measured`]): the following error `e = q − q_meas` and its rate
+    /// `q̇ − q̇_meas` get the braking envelope of the position limits, with `w − e` and `w + e`
+    /// as the room, so a command the arm cannot follow (a motor at its effort limit) waits
+    /// for it. The distances are evaluated at the
+    /// command, so they describe the arm only while it follows. The envelope yields to the
+    /// other bounds of the box rather than empty it. Default `None` (off); the controller's
+    /// default sets 0.05 rad.
+    pub following_window_rad: Option<f64>,
 }
 
 impl Default for SafetyFilterConfig {
@@ -316,6 +338,7 @@ impl Default for SafetyFilterConfig {
             constraint_tolerance: 1e-6,
             elbow_margin: None,
             base_column: None,
+            following_window_rad: None,
         }
     }
 }
@@ -402,6 +425,15 @@ impl SafetyFilterConfig {
                     expected: "a positive finite speed",
                 });
             }
+        }
+        if let Some(w) = self.following_window_rad
+            && !(w.is_finite() && w > 0.0)
+        {
+            return Err(SafetyError::BadSetting {
+                key: "following_window_rad",
+                value: w,
+                expected: "a positive finite window",
+            });
         }
         if let Some(c) = self.base_column {
             if !(c.radius_m.is_finite() && c.radius_m >= 0.0) {
@@ -513,9 +545,12 @@ pub struct FilterReport {
     /// not counted in `active_dampers`.
     pub margin_rows: usize,
     /// When the dampers could not all be met even with the widened acceleration bound: how far
-    /// (rad/s along the rows' unit gradients) the least-violation solution falls short of the
-    /// worst one, which the tick then commanded instead of the safe stop. 0 otherwise.
+    /// (m/s) the least-violation command, which the tick then sent instead of the safe stop,
+    /// falls short of the damper it meets worst. 0 otherwise.
     pub damper_shortfall: f64,
+    /// In such a tick, how far the command falls short of a margin that yielded (rad/s for
+    /// the elbow, m/s for the base column); 0 when the margins held.
+    pub margin_shortfall: f64,
     /// clarabel solves this tick (0 to 4: the QP, the QP with the widened bound, the fallback
     /// with hard margins, and with yielding ones); clarabel allocates once per solve.
     pub solves: u32,
@@ -524,8 +559,12 @@ pub struct FilterReport {
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
 #[derive(Debug, Clone, Copy)]
 pub struct FilterInput<'a> {
-    /// Joint positions q (rad or m) at which the kinematics workspace was evaluated.
+    /// Joint positions q (rad or m) at which the kinematics workspace was evaluated: the
+    /// command of the previous tick, integrated.
     pub q: &'a [f64],
+    /// What the encoders report, for [`SafetyFilterConfig::following_window_rad`]; `None`:
+    /// no window.
+    pub measured: Option<MeasuredJoints<'a>>,
     /// The command of the previous tick (rad/s), for the acceleration limit and the safe stop.
     pub qdot_prev: &'a [f64],
     /// The desired command q̇_des (rad/s), e.g. the DLS step towards the virtual mass.
@@ -536,6 +575,15 @@ pub struct FilterInput<'a> {
     pub obstacles: &'a [Obstacle],
     /// Control period (s, > 0).
     pub dt: f64,
+}
+
+/// The arm's joints as measured (one entry per joint, coordinate order).
+#[derive(Debug, Clone, Copy)]
+pub struct MeasuredJoints<'a> {
+    /// Positions (rad or m).
+    pub q: &'a [f64],
+    /// Velocities (rad/s or m/s), e.g. differences of successive encoder readings.
+    pub qdot: &'a [f64],
 }
 
 /// The safety filter: a clarabel QP built once for one model, plus every work buffer.
@@ -564,12 +612,49 @@ pub struct SafetyFilter {
     selected: Vec<(f64, usize)>,
     /// Damper slots of the QP: `max_dampers` plus one per enabled margin.
     slots: usize,
-    /// The least-violation problem over `[q̇; t]`: the same rows with every damper row relaxed
-    /// by the shortfall `t ≥ 0`, whose square costs [`SHORTFALL_WEIGHT`].
+    /// Per slot: what the row keeps apart, and `‖g‖`, the norm of its gradient before it was
+    /// scaled to a unit row (m/rad; 1 for the elbow), which turns a shortfall along the unit
+    /// row back into m/s (rad/s).
+    slot_class: Vec<RowClass>,
+    slot_norm: Vec<f64>,
+    /// The least-violation problem over `[q̇; t_1..t_slots]`: the same rows, row `k` relaxed
+    /// by its own shortfall `t_k ≥ 0`, whose square costs its class's weight (see
+    /// [`RowClass::weight`]).
     fallback: Option<DefaultSolver<f64>>,
     fallback_a: Vec<f64>,
     fallback_b: Vec<f64>,
     fallback_q: Vec<f64>,
+    /// Diagonal of the fallback's cost: 1 per joint, then each shortfall's weight.
+    fallback_p: Vec<f64>,
+}
+
+/// What a damper row keeps apart: sets the weight of its shortfall in the least-violation
+/// fallback, so that a row no command can meet (a person closing in on a link the joints can
+/// hardly move) does not spend another row's margin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum RowClass {
+    /// Elbow margin or base column: hard unless the obstacles fall short by more than
+    /// [`MARGIN_YIELD_SHORTFALL`].
+    Margin,
+    /// The table, a static box, or the arm itself: exactly known geometry, and a real
+    /// collision when crossed.
+    Fixed,
+    /// A person.
+    Human,
+}
+
+impl RowClass {
+    /// Cost of a shortfall of 1 m/s (rad/s for the elbow) in the least-violation fallback,
+    /// against 1 for 1 rad/s of departure from `q̇_des` on one joint. The fixed geometry
+    /// outweighs the person by 100: pinned between a person and the table, the arm falls short
+    /// of the table's damper by about 1 % of what it falls short of the person's.
+    fn weight(self) -> f64 {
+        match self {
+            RowClass::Margin => 1e6,
+            RowClass::Fixed => 1e8,
+            RowClass::Human => 1e6,
+        }
+    }
 }
 
 impl std::fmt::Debug for SafetyFilter {
@@ -686,34 +771,42 @@ impl SafetyFilter {
                 Some(solver)
             }
         };
-        // The fallback: variables [q̇; t], rows as above plus `−t ≤ 0`; the damper rows get
-        // `−t` (so `a_k·q̇ + t ≥ b_k`).
-        let fm = m + 1;
+        // The fallback: variables [q̇; t_1..t_md], rows as above plus `−t_k ≤ 0`; damper row
+        // `k` gets `−t_k` (so `a_k·q̇ + t_k ≥ b_k`), or 0 where it is hard or unused. Columns:
+        // the q̇ columns as above, then per shortfall its damper row and its sign row.
+        let fm = m + md;
         let mut fallback_a = a_values.clone();
         let mut fcolptr: Vec<usize> = (0..=n).map(|j| j * per_col).collect();
-        let mut frowval = Vec::with_capacity(n * per_col + md + 1);
+        let mut frowval = Vec::with_capacity(n * per_col + 2 * md);
         for j in 0..n {
             frowval.push(j);
             frowval.push(n + j);
             frowval.extend(2 * n..m);
         }
-        frowval.extend(2 * n..fm);
-        fallback_a.extend(std::iter::repeat_n(-1.0, md + 1));
-        fcolptr.push(n * per_col + md + 1);
+        for k in 0..md {
+            frowval.push(2 * n + k);
+            frowval.push(m + k);
+            fallback_a.extend([0.0, -1.0]);
+            fcolptr.push(n * per_col + 2 * (k + 1));
+        }
         let fallback_b = {
             let mut b = vec![1.0; fm];
-            b[m] = 0.0;
+            b[m..].fill(0.0);
             b
         };
-        let fallback_q = vec![0.0; n + 1];
+        let fallback_q = vec![0.0; n + md];
+        let fallback_p = vec![1.0; n + md];
         let fallback = match config.kind {
             SafetyFilterKind::None => None,
             SafetyFilterKind::Qp => {
-                let mut diag = vec![1.0; n];
-                diag.push(SHORTFALL_WEIGHT);
-                let p =
-                    CscMatrix::new(n + 1, n + 1, (0..=n + 1).collect(), (0..=n).collect(), diag);
-                let a = CscMatrix::new(fm, n + 1, fcolptr, frowval, fallback_a.clone());
+                let p = CscMatrix::new(
+                    n + md,
+                    n + md,
+                    (0..=n + md).collect(),
+                    (0..n + md).collect(),
+                    fallback_p.clone(),
+                );
+                let a = CscMatrix::new(fm, n + md, fcolptr, frowval, fallback_a.clone());
                 let settings = DefaultSettingsBuilder::default()
                     .verbose(false)
                     .presolve_enable(false)
@@ -744,10 +837,13 @@ impl SafetyFilter {
             damper_b: vec![0.0; md],
             selected: Vec::with_capacity(config.max_dampers),
             slots: md,
+            slot_class: vec![RowClass::Fixed; md],
+            slot_norm: vec![1.0; md],
             fallback,
             fallback_a,
             fallback_b,
             fallback_q,
+            fallback_p,
         })
     }
 
@@ -825,6 +921,8 @@ impl SafetyFilter {
         }
         for (what, v) in [
             ("q", input.q),
+            ("measured.q", input.measured.map_or(input.q, |m| m.q)),
+            ("measured.qdot", input.measured.map_or(input.q, |m| m.qdot)),
             ("qdot_prev", input.qdot_prev),
             ("qdot_desired", input.qdot_desired),
             ("qdot_out", qdot_out),
@@ -918,7 +1016,7 @@ impl SafetyFilter {
             let vmax = model.velocity_limits()[j];
             let up = braking_speed(model.upper_limits()[j] - q, a, dt);
             let down = braking_speed(q - model.lower_limits()[j], a, dt);
-            let hi = vmax.min(up).min(v_prev + dv);
+            let mut hi = vmax.min(up).min(v_prev + dv);
             let mut lo = (-vmax).max(-down).max(v_prev - dv);
             if lo > hi {
                 // A rounding-level overlap (the braking envelope against the acceleration bound
@@ -928,6 +1026,14 @@ impl SafetyFilter {
                 } else {
                     ok = false;
                 }
+            }
+            if let (Some(w), Some(m)) = (self.config.following_window_rad, input.measured) {
+                // The following error brakes like a position at a limit, relative to the arm;
+                // the window yields to the bounds above rather than empty the box (the arm,
+                // not the command, may have moved it).
+                let (e, v) = (q - m.q[j], m.qdot[j]);
+                hi = hi.min(v + braking_speed(w - e, a, dt)).max(lo);
+                lo = lo.max(v - braking_speed(w + e, a, dt)).min(hi);
             }
             self.lo[j] = lo;
             self.hi[j] = hi;
@@ -1005,6 +1111,8 @@ impl SafetyFilter {
                 let reachable = sign * input.qdot_prev[m.joint] + a * input.dt;
                 let envelope = -braking_speed(q.abs() - m.security_rad, a, input.dt);
                 self.damper_b[k] = damper.min(reachable).max(envelope);
+                self.slot_class[k] = RowClass::Margin;
+                self.slot_norm[k] = 1.0;
                 k += 1;
             }
         }
@@ -1029,6 +1137,8 @@ impl SafetyFilter {
                         *dst = src / norm;
                     }
                     self.damper_b[k] = bound / norm;
+                    self.slot_class[k] = RowClass::Margin;
+                    self.slot_norm[k] = norm;
                     k += 1;
                 }
             }
@@ -1099,6 +1209,18 @@ impl SafetyFilter {
                 *dst = src / norm;
             }
             self.damper_b[slot] = bound / norm;
+            self.slot_norm[slot] = norm;
+            self.slot_class[slot] = match pair.other {
+                PairOther::Obstacle(i)
+                    if input
+                        .obstacles
+                        .get(i)
+                        .is_some_and(|o| o.kind == ObstacleKind::Human) =>
+                {
+                    RowClass::Human
+                }
+                _ => RowClass::Fixed,
+            };
         }
         Ok((rows, candidates - rows, uncontrollable))
     }
@@ -1136,6 +1258,7 @@ impl SafetyFilter {
             relaxed_acceleration: false,
             margin_rows: 0,
             damper_shortfall: 0.0,
+            margin_shortfall: 0.0,
             solves: 0,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
@@ -1185,9 +1308,10 @@ impl SafetyFilter {
                     report.status = FilterStatus::Passed;
                     return finish(report, out);
                 }
-                if rows == 0 {
-                    // Separable QP: its solution is the clamp.
-                    clamp(&self.lo, &self.hi, out);
+                // The clamp into the box minimises the cost over the box; when it meets every
+                // row too (always when there is none), it is the QP's solution.
+                clamp(&self.lo, &self.hi, out);
+                if (0..rows).all(|k| self.damper_slack(k, out) >= 0.0) {
                     report.status = FilterStatus::Filtered;
                     return finish(report, out);
                 }
@@ -1296,17 +1420,18 @@ impl SafetyFilter {
                 // The margins (elbow, base column) stay hard unless keeping them would leave
                 // the arm well short of backing off from an obstacle: then they yield too.
                 report.solves += 1;
-                let hard = self.least_violation(des, margins, rows, out);
-                let shortfall = match hard {
-                    Some(t) if t <= MARGIN_YIELD_SHORTFALL || margins == 0 => Some(t),
-                    _ => {
-                        report.solves += 1;
-                        self.least_violation(des, 0, rows, out)
-                    }
-                };
-                match shortfall {
-                    Some(t) => {
-                        report.damper_shortfall = t;
+                let mut solved = self.least_violation(des, margins, rows, out);
+                if margins > 0
+                    && solved
+                        .is_none_or(|()| self.shortfall(rows, out, false) > MARGIN_YIELD_SHORTFALL)
+                {
+                    report.solves += 1;
+                    solved = self.least_violation(des, 0, rows, out);
+                }
+                match solved {
+                    Some(()) => {
+                        report.damper_shortfall = self.shortfall(rows, out, false);
+                        report.margin_shortfall = self.shortfall(rows, out, true);
                         Ok(())
                     }
                     None => Err(SafeStopReason::Infeasible),
@@ -1323,22 +1448,32 @@ impl SafetyFilter {
         finish(report, out)
     }
 
+    /// The worst shortfall of `x` below the first `rows` rows, in the rows' own units (m/s;
+    /// rad/s for the elbow): over the margin rows if `margins`, else over the pair rows.
+    fn shortfall(&self, rows: usize, x: &[f64], margins: bool) -> f64 {
+        (0..rows)
+            .filter(|&k| (self.slot_class[k] == RowClass::Margin) == margins)
+            .map(|k| (-self.damper_slack(k, x)).max(0.0) * self.slot_norm[k])
+            .fold(0.0, f64::max)
+    }
+
     /// Solve the least-violation problem for this tick's rows (already in `damper_a/b`, box in
-    /// `lo/hi`): `min ‖q̇ − q̇_des‖² + w·t²` s.t. the box, the first `margins` rows (elbow,
-    /// base column) as they are, `a_k·q̇ + t ≥ b_k` for the damper rows, and `t ≥ 0`. Writes
-    /// `q̇` (clamped into the box) to `out` and returns `t`, or `None` if it did not solve.
+    /// `lo/hi`): `min ‖q̇ − q̇_des‖² + Σ w_k·(‖g_k‖·t_k)²` s.t. the box, the first `hard` rows
+    /// (the margins, or none) as they are, `a_k·q̇ + t_k ≥ b_k` for the others, and `t ≥ 0`
+    /// (`w_k` the weight of the row's class, `‖g_k‖·t_k` its shortfall in m/s or rad/s).
+    /// Writes `q̇` (clamped into the box) to `out`; `None` if it did not solve.
     fn least_violation(
         &mut self,
         des: &[f64],
-        margins: usize,
+        hard: usize,
         rows: usize,
         out: &mut [f64],
-    ) -> Option<f64> {
+    ) -> Option<()> {
         let n = self.dof;
         let md = self.slots;
         let per_col = 2 + md;
         let solver = self.fallback.as_mut()?;
-        // The q̇ part is the main problem's; the shortfall column follows the q̇ columns.
+        // The q̇ part is the main problem's; the shortfall columns follow the q̇ columns.
         write_rows(
             &QpRows {
                 des,
@@ -1354,10 +1489,17 @@ impl SafetyFilter {
             &mut self.fallback_b,
         );
         for k in 0..md {
-            // The margins stay hard: only distances to obstacles may fall short.
-            self.fallback_a[n * per_col + k] = if k < margins { 0.0 } else { -1.0 };
+            let soft = k >= hard && k < rows;
+            self.fallback_a[n * per_col + 2 * k] = if soft { -1.0 } else { 0.0 };
+            self.fallback_p[n + k] = if soft {
+                let norm = self.slot_norm[k];
+                self.slot_class[k].weight() * norm * norm
+            } else {
+                1.0
+            };
         }
-        let updated = solver.update_q(&self.fallback_q).is_ok()
+        let updated = solver.update_P(&self.fallback_p).is_ok()
+            && solver.update_q(&self.fallback_q).is_ok()
             && solver.update_A(&self.fallback_a).is_ok()
             && solver.update_b(&self.fallback_b).is_ok();
         if !updated {
@@ -1368,7 +1510,7 @@ impl SafetyFilter {
         if !matches!(
             sol.status,
             SolverStatus::Solved | SolverStatus::AlmostSolved
-        ) || sol.x.len() != n + 1
+        ) || sol.x.len() != n + md
             || !sol.x.iter().all(|v| v.is_finite())
         {
             return None;
@@ -1376,7 +1518,7 @@ impl SafetyFilter {
         for (j, o) in out.iter_mut().enumerate() {
             *o = sol.x[j].clamp(self.lo[j], self.hi[j]);
         }
-        Some(sol.x[n].max(0.0))
+        Some(())
     }
 }
 
@@ -1418,11 +1560,7 @@ fn write_rows(r: &QpRows<'_>, q_lin: &mut [f64], a_values: &mut [f64], b: &mut [
     }
 }
 
-/// Cost weight of the damper shortfall `t` in the least-violation fallback: meeting the dampers
-/// matters far more than following `q̇_des`.
-const SHORTFALL_WEIGHT: f64 = 1e6;
-
-/// Shortfall (along the dampers' unit rows) above which the least-violation fallback lets the
+/// Worst shortfall of a pair's damper (m/s) above which the least-violation fallback lets the
 /// margins yield as well: a person about to be hit matters more than the elbow margin. In the
 /// simulated `singularity` scenario hard margins let a person reach the stretched arm (3
 /// contacts); in `default` this keeps |q3| above the 0.2 rad margin and every contact away.

@@ -38,6 +38,8 @@ struct Record {
     modes: Vec<Mode>,
     flange_min_radius_m: f64,
     faults: usize,
+    /// Largest |q_cmd − q| over the joints and ticks (rad).
+    max_following_error_rad: f64,
 }
 
 struct Sim {
@@ -49,6 +51,9 @@ struct Sim {
     rng: StdRng,
     q: Vec<f64>,
     qdot_prev: Vec<f64>,
+    /// From this time (s) on, this joint no longer follows its command (a motor at its effort
+    /// limit); the others still follow exactly.
+    stall: Option<(usize, f64)>,
 }
 
 fn start_q() -> Vec<f64> {
@@ -69,6 +74,7 @@ impl Sim {
             rng: StdRng::seed_from_u64(seed),
             q: start_q(),
             qdot_prev: vec![0.0; 6],
+            stall: None,
         }
     }
 
@@ -195,7 +201,16 @@ impl Sim {
                 rec.tracking.push((flange - p).norm());
             }
             self.qdot_prev = qdot;
-            self.q = q_cmd; // the kinematic robot follows exactly
+            for (j, (q, c)) in self.q.iter_mut().zip(&q_cmd).enumerate() {
+                // The kinematic robot follows exactly, but for a stalled joint.
+                if !self
+                    .stall
+                    .is_some_and(|(joint, from)| joint == j && t >= from)
+                {
+                    *q = *c;
+                }
+                rec.max_following_error_rad = rec.max_following_error_rad.max((c - *q).abs());
+            }
         }
         rec
     }
@@ -376,6 +391,39 @@ fn circle_tracking_error_with_and_without_feedforward() {
         b > 0.7 * lag,
         "without feed-forward the mass lags: {b} vs {lag}"
     );
+}
+
+/// A shoulder that stalls while the arm tracks a circle (a motor at its effort limit): the
+/// command waits within the following window (plus its braking distance) instead of running
+/// on with distances computed for an arm that is not there.
+#[test]
+fn a_stalled_joint_holds_the_command_in_the_following_window() {
+    let run = |window: Option<f64>| {
+        let mut cfg = calibrated(SafetyFilterKind::Qp);
+        cfg.safety.following_window_rad = window;
+        let mut sim = Sim::new(cfg, 5);
+        sim.stall = Some((1, 5.0));
+        sim.run(12.0, 4.0, circle, no_people)
+    };
+    let (with, without) = (run(Some(0.05)), run(None));
+    eprintln!(
+        "shoulder stalled at 5 s: largest following error {:.3} rad with the 0.05 rad window, \
+         {:.3} rad without",
+        with.max_following_error_rad, without.max_following_error_rad
+    );
+    // At most 0.05 rad plus the braking distance from the circle's joint speeds (< 0.5 rad/s
+    // on the shoulder: 0.5²/(2·10) = 0.0125 rad).
+    assert!(
+        with.max_following_error_rad < 0.05 + 0.0125,
+        "{}",
+        with.max_following_error_rad
+    );
+    assert!(
+        without.max_following_error_rad > 0.1,
+        "the circle needs the shoulder: {}",
+        without.max_following_error_rad
+    );
+    assert_eq!(with.faults, 0);
 }
 
 fn circle(t: f64) -> Option<Vector3<f64>> {

@@ -20,8 +20,8 @@ use uvs_core::kinematics::{Kinematics, transform_point};
 use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::{
     ColumnMargin, DamperDistances, FilterInput, FilterReport, FilterStatus, JointMargin,
-    SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig, SafetyFilterKind,
-    static_obstacles,
+    MeasuredJoints, SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig,
+    SafetyFilterKind, static_obstacles,
 };
 use uvs_core::so3;
 
@@ -247,6 +247,7 @@ fn without_active_constraints_the_output_is_the_desired_command() {
         };
         let input = FilterInput {
             q: &Q_MID,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &pairs,
@@ -314,6 +315,7 @@ fn a_single_damper_projects_onto_its_half_space() {
         let prev = [0.0; 6];
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: des.as_slice(),
             pairs: std::slice::from_ref(&pair),
@@ -394,6 +396,7 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
         }
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &pairs,
@@ -564,6 +567,7 @@ fn the_damper_rate_matches_finite_differences_of_the_distance_query() {
             let prev = [0.0; 6];
             let input = FilterInput {
                 q: &q,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &des,
                 pairs: std::slice::from_ref(pair),
@@ -705,6 +709,7 @@ fn pole_scenario(kind: SafetyFilterKind) -> LoopResult {
             .expect("valid");
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &pairs,
@@ -815,6 +820,7 @@ fn closed_loop_the_arm_yields_to_a_person_walking_into_it() {
         }
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &pairs,
@@ -874,6 +880,7 @@ fn a_joint_driven_into_its_limit_stops_at_the_limit() {
             kin.forward(&model, &q).expect("valid");
             let input = FilterInput {
                 q: &q,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &des,
                 pairs: &[],
@@ -931,6 +938,7 @@ fn velocity_and_acceleration_limits_hold_for_wild_commands() {
             kin.forward(&model, &q).expect("valid");
             let input = FilterInput {
                 q: &q,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &des,
                 pairs: &[],
@@ -974,6 +982,7 @@ fn an_infeasible_damper_gives_the_least_violating_motion() {
     let pair = synthetic_pair(&kin, 6, Vector3::zeros(), n, 0.05, 0);
     let input = FilterInput {
         q: &Q_MID,
+        measured: None,
         qdot_prev: &prev,
         qdot_desired: &des,
         pairs: std::slice::from_ref(&pair),
@@ -1022,6 +1031,210 @@ fn an_infeasible_damper_gives_the_least_violating_motion() {
     assert!(r_out > r_stop + 1e-3, "{r_out} vs safe stop {r_stop}");
 }
 
+/// Every row of the least-violation fallback has a shortfall of its own, weighted by what it
+/// keeps apart: a person no command can keep away does not spend the table's margin. (With
+/// one shortfall shared by every row, as before, the table's row fell short by as much as the
+/// person's, and the simulated `default` scenario once went 2.7 cm into the table.)
+#[test]
+fn a_person_out_of_reach_of_the_dampers_does_not_spend_the_tables_margin() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let cfg = SafetyFilterConfig::default();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [
+        human_obstacle(),
+        Obstacle {
+            kind: ObstacleKind::Table,
+            ..static_obstacle()
+        },
+    ];
+    let prev = [0.0; 6];
+    let des = [0.2, -0.1, 0.1, 0.0, 0.1, 0.0];
+    // The person is above the flange, inside d_s and coming down at 2 m/s: backing off means
+    // going down, towards the table 3 cm below (d_s 2 cm).
+    let down = Unit::new_normalize(Vector3::new(0.3, -0.2, -1.0)).into_inner();
+    let person = synthetic_pair(&kin, 6, Vector3::zeros(), down, 0.05, 0);
+    let table = synthetic_pair(&kin, 6, Vector3::zeros(), Vector3::z(), 0.03, 1);
+    let pairs = [person, table];
+    let input = FilterInput {
+        q: &Q_MID,
+        measured: None,
+        qdot_prev: &prev,
+        qdot_desired: &des,
+        pairs: &pairs,
+        obstacles: &obstacles,
+        dt: DT,
+    };
+    let mut out = [0.0; 6];
+    let report = filter
+        .filter(
+            &model,
+            &kin,
+            &input,
+            |p: &PairDistance| match p.other {
+                PairOther::Obstacle(0) => p.normal * 2.0,
+                _ => Vector3::zeros(),
+            },
+            &mut out,
+        )
+        .expect("valid input");
+    assert_eq!(report.status, FilterStatus::Filtered, "{report:?}");
+    let rate = |pair: &PairDistance| {
+        let g = gradient(&model, &kin, pair);
+        (0..6).map(|j| g[j] * out[j]).sum::<f64>()
+    };
+    let person_short = (damper_bound(&cfg, 0.10, 0.40, 0.05) + 2.0 - rate(&person)).max(0.0);
+    let table_short = (damper_bound(&cfg, 0.02, 0.15, 0.03) - rate(&table)).max(0.0);
+    eprintln!("shortfall: person {person_short:.4} m/s, table {table_short:.6} m/s");
+    assert!(
+        person_short > 0.5,
+        "the person's row cannot be met: {person_short}"
+    );
+    assert!(
+        (report.damper_shortfall - person_short).abs() < 1e-6,
+        "{report:?} vs {person_short}"
+    );
+    assert!(
+        table_short <= 0.02 * person_short,
+        "the table's row fell short by {table_short} m/s (the person's by {person_short})"
+    );
+}
+
+/// The following window: the command of a joint that stalls (a motor at its effort limit) is
+/// braked at `a_max` at once and stops within its braking distance of where the window stood;
+/// without the window the command runs away, and every distance the filter computes at it
+/// describes an arm that is not there.
+#[test]
+fn the_command_waits_for_an_arm_that_cannot_follow() {
+    let (model, mut kin) = tx90();
+    let window = 0.05;
+    let mut worst = [0.0; 2];
+    let mut at_stall = 0.0;
+    let mut last = [0.0; 6];
+    let mut commands: [Vec<[f64; 6]>; 2] = [Vec::new(), Vec::new()];
+    for (i, following) in [Some(window), None].into_iter().enumerate() {
+        let cfg = SafetyFilterConfig {
+            following_window_rad: following,
+            ..SafetyFilterConfig::default()
+        };
+        let a_max = cfg.joint_acceleration_limit_radps2;
+        let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+        // Joint 1 (the shoulder) follows its command with a first-order lag of 20 ms (30 mrad
+        // behind at 1.5 rad/s) until t = 0.3 s, then stalls where it is.
+        let mut q = Q_MID.to_vec();
+        let mut measured = Q_MID.to_vec();
+        let mut measured_qdot = [0.0; 6];
+        let mut prev = [0.0; 6];
+        let des = [0.0, 1.5, 0.0, 0.0, 0.0, 0.0];
+        let mut out = [0.0; 6];
+        for tick in 0..1000 {
+            kin.forward(&model, &q).expect("valid");
+            let input = FilterInput {
+                q: &q,
+                measured: Some(MeasuredJoints {
+                    q: &measured,
+                    qdot: &measured_qdot,
+                }),
+                qdot_prev: &prev,
+                qdot_desired: &des,
+                pairs: &[],
+                obstacles: &[],
+                dt: DT,
+            };
+            run(&mut filter, &model, &kin, &input, &mut out);
+            assert_within_limits(&model, &q, &prev, &out, a_max);
+            for j in 0..6 {
+                q[j] += out[j] * DT;
+                measured_qdot[j] = if tick < 300 {
+                    (q[j] - measured[j]) / 0.02
+                } else {
+                    0.0
+                };
+                measured[j] += measured_qdot[j] * DT;
+            }
+            prev = out;
+            if tick < 300 {
+                commands[i].push(out);
+            } else if tick == 300 {
+                at_stall = q[1] - measured[1];
+            }
+            worst[i] = f64::max(worst[i], (q[1] - measured[1]).abs());
+        }
+        if i == 0 {
+            last = out;
+        }
+    }
+    eprintln!(
+        "largest following error: window {:.4}, none {:.4} rad",
+        worst[0], worst[1]
+    );
+    // While the arm follows, the window changes nothing: the command ramps up at a_max to
+    // 1.5 rad/s exactly as without it.
+    assert_eq!(commands[0], commands[1]);
+    assert!(
+        (commands[0][299][1] - 1.5).abs() < 1e-12,
+        "{:?}",
+        commands[0][299]
+    );
+    // Braking at a_max from 1.5 rad/s takes 1.5²/(2·10) = 0.1125 rad; then the command rests.
+    let a_max = SafetyFilterConfig::default().joint_acceleration_limit_radps2;
+    let bound = at_stall + 1.5 * 1.5 / (2.0 * a_max) + 1.5 * DT;
+    assert!(
+        at_stall < window,
+        "following error at the stall: {at_stall}"
+    );
+    assert!(worst[0] <= bound, "with the window: {} > {bound}", worst[0]);
+    assert_eq!(last, [0.0; 6], "the command comes to rest");
+    assert!(
+        worst[1] > 0.5,
+        "without the window the command runs on: {}",
+        worst[1]
+    );
+}
+
+#[test]
+fn measured_joints_of_the_wrong_size_or_not_finite_are_errors() {
+    let (model, mut kin) = tx90();
+    kin.forward(&model, &Q_MID).expect("valid");
+    let mut filter = SafetyFilter::new(
+        &model,
+        SafetyFilterConfig {
+            following_window_rad: Some(0.05),
+            ..SafetyFilterConfig::default()
+        },
+    )
+    .expect("valid config");
+    let zeros = [0.0; 6];
+    let short = [0.0; 5];
+    let mut nan = Q_MID;
+    nan[3] = f64::NAN;
+    for (q, qdot, what) in [
+        (&Q_MID[..], &short[..], "measured.qdot"),
+        (&short[..], &zeros[..], "measured.q"),
+        (&nan[..], &zeros[..], "measured.q"),
+    ] {
+        let input = FilterInput {
+            q: &Q_MID,
+            measured: Some(MeasuredJoints { q, qdot }),
+            qdot_prev: &zeros,
+            qdot_desired: &zeros,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let mut out = [1.0; 6];
+        let err = filter
+            .filter(&model, &kin, &input, static_obstacles, &mut out)
+            .expect_err("bad measured joints");
+        let named = match err {
+            SafetyError::WrongLength { what, .. } | SafetyError::NonFinite { what, .. } => what,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(named, what);
+        assert!(out.iter().all(|v| v.is_finite()));
+    }
+}
+
 #[test]
 fn an_empty_joint_box_gives_the_safe_stop() {
     // q̇_prev far over the velocity limit (not a command this filter made).
@@ -1037,6 +1250,7 @@ fn an_empty_joint_box_gives_the_safe_stop() {
         let des = [20.0, 0.0, 0.0, 0.0, 0.0, 0.0];
         let input = FilterInput {
             q: &Q_MID,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &[],
@@ -1073,6 +1287,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &Q_MID,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &nan_des,
                 pairs: &[],
@@ -1084,6 +1299,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &inf_q,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &good,
                 pairs: &[],
@@ -1095,6 +1311,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &Q_MID,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &good,
                 pairs: std::slice::from_ref(&nan_pair),
@@ -1106,6 +1323,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &Q_MID,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &good,
                 pairs: &[],
@@ -1117,6 +1335,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &Q_MID[..5],
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &good,
                 pairs: &[],
@@ -1128,6 +1347,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
         (
             FilterInput {
                 q: &Q_MID,
+                measured: None,
                 qdot_prev: &prev,
                 qdot_desired: &good,
                 pairs: std::slice::from_ref(&pair),
@@ -1156,6 +1376,7 @@ fn nan_and_malformed_input_is_an_error_and_the_output_stays_safe() {
     let des = [-2.0; 6];
     let input = FilterInput {
         q: &Q_MID,
+        measured: None,
         qdot_prev: &prev,
         qdot_desired: &des,
         pairs: std::slice::from_ref(&pair),
@@ -1194,6 +1415,13 @@ fn config_errors_name_the_key() {
                 ..base
             },
             "damper_gain_mps",
+        ),
+        (
+            SafetyFilterConfig {
+                following_window_rad: Some(0.0),
+                ..base
+            },
+            "following_window_rad",
         ),
         (
             SafetyFilterConfig {
@@ -1321,6 +1549,7 @@ fn the_closest_pairs_get_the_damper_rows() {
     let des = [0.0; 6];
     let input = FilterInput {
         q: &Q_MID,
+        measured: None,
         qdot_prev: &prev,
         qdot_desired: &des,
         pairs: &pairs,
@@ -1357,6 +1586,7 @@ fn allocations_per_tick() {
     let mut tick = |des: &[f64], pairs: &[PairDistance]| {
         let input = FilterInput {
             q: &Q_MID,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: des,
             pairs,
@@ -1426,6 +1656,7 @@ fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
         des[2] = -2.0 * sign;
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &[],
@@ -1447,6 +1678,7 @@ fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
         des[2] = 1.0 * sign;
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &[],
@@ -1462,6 +1694,7 @@ fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
     let des = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0];
     let input = FilterInput {
         q: &Q_MID,
+        measured: None,
         qdot_prev: &[0.0; 6],
         qdot_desired: &des,
         pairs: &[],
@@ -1493,6 +1726,7 @@ fn closed_loop_the_elbow_never_crosses_its_security_margin() {
         let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &prev,
             qdot_desired: &des,
             pairs: &[],
@@ -1545,6 +1779,7 @@ fn the_base_column_row_keeps_the_flange_radial_speed_above_its_bound() {
         let des: Vec<f64> = (0..6).map(|_| rng.random_range(-1.0..1.0)).collect();
         let input = FilterInput {
             q: &q,
+            measured: None,
             qdot_prev: &[0.0; 6],
             qdot_desired: &des,
             pairs: &[],

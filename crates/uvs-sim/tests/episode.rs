@@ -101,11 +101,16 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     assert_calibrated(&s, 15.0, 1.0);
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
-    // The elbow never reaches the stretched singularity. The filter's margin is 0.2 rad; it
-    // yields when holding it would leave the arm short of backing off from the person (the
-    // target pulled out of reach while the person steps in): measured 0.14 rad.
+    // The elbow stays above the filter's margin throughout, on the arm itself (not just the
+    // command: the following window keeps the arm within 0.05 rad of it). Measured 0.206 rad
+    // (seeds 1 to 5: 0.205 to 0.84).
+    let margin = ControllerConfig::default()
+        .safety
+        .elbow_margin
+        .expect("the TX90's elbow margin")
+        .security_rad;
     let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
-    assert!(q3 >= 0.1, "min |q3| {q3}");
+    assert!(q3 >= margin, "min |q3| {q3} below the margin {margin}");
     // A recalibration goes home and explores anew: about 12 s on the simulated arm.
     assert_rig_moves(&s, 1, 20.0, 1.5);
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
@@ -198,11 +203,12 @@ fn stress_keeps_every_bound_and_recalibrates_twice() {
     assert_safe(&s);
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
-    // 0.8 px instead of 0.3: the workspace error grows with the noise (measured 0.69 mm).
+    // 0.8 px instead of 0.3: the workspace error grows with the noise, about 2.7 times the
+    // default's 0.4–1 mm. Seeds 1 to 4: first calibration 0.76–1.27 mm; recalibrations after
+    // 11–16.6 s (the first one has a left-camera occlusion and the person's sweeps in its way)
+    // to 0.76–2.94 mm.
     assert_calibrated(&s, 15.0, 2.0);
-    // Measured 16.6 s and 11.0 s (the first recalibration has a left-camera occlusion and the
-    // person's sweeps in its way).
-    assert_rig_moves(&s, 2, 22.0, 2.0);
+    assert_rig_moves(&s, 2, 22.0, 3.5);
 }
 
 #[test]
