@@ -126,7 +126,8 @@ pub struct RigMoveSummary {
     pub t_s: f64,
     /// Detection, from the start of the move (s); `None`: not detected.
     pub detected_after_s: Option<f64>,
-    /// Recalibration, from the start of the move (s); `None`: not recalibrated.
+    /// Recalibration (the first new estimate after the detection), from the start of the move
+    /// (s); `None`: not recalibrated.
     pub recalibrated_after_s: Option<f64>,
     /// Rotation error at the recalibration (deg).
     pub rotation_error_deg: Option<f64>,
@@ -321,14 +322,19 @@ impl Metrics {
 
         // Calibration and rig moves.
         let entered = self.previous_calibration != Some(s.calibration);
+        // A new estimate, not a suspicion withdrawn (Suspect back to Calibrated keeps the old
+        // one: after a real move that is a miss, not a recalibration).
+        let estimated = entered
+            && s.calibration == CalibrationState::Calibrated
+            && matches!(
+                self.previous_calibration,
+                Some(CalibrationState::Collecting | CalibrationState::Recalibrating)
+            );
         if entered && s.calibration == CalibrationState::Calibrated {
             if self.first_calibration_s.is_none() {
                 self.first_calibration_s = Some(s.t_s);
             }
-            if matches!(
-                self.previous_calibration,
-                Some(CalibrationState::Collecting | CalibrationState::Recalibrating)
-            ) {
+            if estimated {
                 self.calibrations += 1;
             }
         }
@@ -345,7 +351,7 @@ impl Metrics {
                 {
                     m.detected_s = Some(s.t_s);
                 }
-                (Some(_), None) if entered && s.calibration == CalibrationState::Calibrated => {
+                (Some(_), None) if estimated => {
                     let errors = s.rig_estimate.map(|e| {
                         (
                             pose_error(&e, &s.rig_true).0,
@@ -480,6 +486,64 @@ impl Metrics {
 mod tests {
     use super::*;
     use nalgebra::Translation3;
+
+    /// A suspicion withdrawn (Suspect back to Calibrated, the old estimate kept) is not a
+    /// recalibration: the move counts as recalibrated at the next new estimate only.
+    #[test]
+    fn a_withdrawn_suspicion_is_not_a_recalibration() {
+        use CalibrationState::*;
+        let config = MetricsConfig {
+            scenario: "unit".into(),
+            seed: 0,
+            dt_s: 0.001,
+            lower: vec![-3.0; 6],
+            upper: vec![3.0; 6],
+            velocity_limits: vec![5.0; 6],
+            rig_move_times_s: vec![1.0],
+            tracking_standoff_m: 0.0,
+            orientation_offset: UnitQuaternion::identity(),
+        };
+        let mut metrics = Metrics::new(config, 10);
+        let rig = Isometry3::translation(0.3, -1.5, 1.1);
+        let q = [0.5; 6];
+        let script = [
+            (0.5, Calibrated),
+            (1.1, Suspect),
+            (1.2, Calibrated),
+            (1.3, Suspect),
+            (1.4, Recalibrating),
+            (9.0, Calibrated),
+        ];
+        for (t_s, calibration) in script {
+            metrics.observe(&Sample {
+                t_s,
+                wall_s: t_s,
+                mode: Mode::Holding,
+                calibration,
+                q: &q,
+                qd: &[0.0; 6],
+                flange: Isometry3::identity(),
+                target_seen: None,
+                rig_true: rig,
+                rig_estimate: Some(rig),
+                min_human_m: f64::INFINITY,
+                min_table_m: 1.0,
+                min_self_m: 1.0,
+                controller_tick_us: 1.0,
+                contacts_started: 0,
+            });
+        }
+        let summary = metrics.summary();
+        let m = &summary.rig_moves[0];
+        assert!(
+            (m.detected_after_s.expect("detected") - 0.1).abs() < 1e-9,
+            "{m:?}"
+        );
+        assert!(
+            (m.recalibrated_after_s.expect("recalibrated") - 8.0).abs() < 1e-9,
+            "{m:?}"
+        );
+    }
 
     #[test]
     fn workspace_error_of_a_shift_is_the_shift() {
