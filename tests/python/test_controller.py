@@ -212,3 +212,12 @@ def test_tracking_standoff_puts_the_goal_in_front_of_the_marker(standoff):
         assert offset @ normal > 0.99 * standoff
     with pytest.raises(TypeError):
         uvs.Controller(robot, rig(), {"tracking_standoff": "far"})
+
+
+@pytest.mark.parametrize("timeout", [0.0, -1.0, float("nan")])
+def test_verify_timeout_must_be_a_positive_time(timeout):
+    with pytest.raises(ValueError, match="verify_timeout_s"):
+        uvs.Controller(uvs.RobotModel.tx90(), rig(), {"verify_timeout": timeout})
+    # Infinity (never) and a positive time are accepted.
+    uvs.Controller(uvs.RobotModel.tx90(), rig(), {"verify_timeout": float("inf")})
+    uvs.Controller(uvs.RobotModel.tx90(), rig(), {"verify_timeout": 2.5})

@@ -171,6 +171,15 @@ pub struct ControllerConfig {
     pub exploration: ExplorationConfig,
     /// A waypoint not reached within this time is skipped (s). Default 3.
     pub waypoint_timeout_s: f64,
+    /// An online calibration that no end-effector marker frame has confirmed (frame test
+    /// consistent) for this long (s, > 0; infinity: never) is in doubt: a rig moved while the
+    /// arm hid the marker would go unnoticed, and the arm would follow the target to the
+    /// wrong place. The controller then stops chasing the target (mode `Suspect`) and takes
+    /// the arm back to the configuration it calibrated in, where the rig saw the marker,
+    /// until a frame confirms the calibration or the calibrator finds that the rig moved.
+    /// Default 10 s. (In the simulated `default` scenario with 1 ms physics steps the arm hid
+    /// the marker from 26 s on, and the rig carried away at 52 s went unnoticed: 0.43 m off.)
+    pub verify_timeout_s: f64,
     /// Standard deviation of a detected corner (px), for triangulating the EE marker.
     /// Default 0.3.
     pub pixel_sigma_px: f64,
@@ -237,6 +246,7 @@ impl Default for ControllerConfig {
                 .expect("a 60 mm square at a finite pose is a valid marker"),
             exploration: ExplorationConfig::default(),
             waypoint_timeout_s: 3.0,
+            verify_timeout_s: 10.0,
             pixel_sigma_px: 0.3,
             joint_history_len: 1000,
             fixed_base_T_cam: None,
@@ -264,6 +274,13 @@ impl ControllerConfig {
                     expected: "a positive finite number",
                 });
             }
+        }
+        if self.verify_timeout_s.is_nan() || self.verify_timeout_s <= 0.0 {
+            return Err(ControllerError::BadConfig {
+                key: "verify_timeout_s",
+                value: self.verify_timeout_s,
+                expected: "a positive time (s; infinity: never)",
+            });
         }
         for (key, value) in [
             ("protective_distance_m", self.protective_distance_m),
@@ -330,7 +347,9 @@ pub enum Mode {
     Calibrating,
     /// Following the target.
     Tracking,
-    /// The calibration residuals jumped: holding, not chasing the target.
+    /// The calibration is in doubt: its residuals jumped (holding), or no marker frame has
+    /// confirmed it for [`ControllerConfig::verify_timeout_s`] (back to the calibration's
+    /// configuration to look). Not chasing the target.
     Suspect,
     /// The rig moved: exploring again for a new calibration.
     Recalibrating,
@@ -491,8 +510,12 @@ pub struct Controller {
     exploration: Option<Exploration>,
     /// Where the first exploration started; every later one starts there too.
     exploration_home: Option<Isometry3<f64>>,
-    /// A recalibration is taking the arm back to `q_home` (joint space) before exploring.
+    /// A recalibration or a verification is taking the arm back to `q_home` (joint space).
     homing: bool,
+    /// Capture time of the last marker frame that confirmed the calibration (s).
+    verified_s: f64,
+    /// The calibration is in doubt for want of confirmation ([`ControllerConfig::verify_timeout_s`]).
+    verifying: bool,
     /// The joint configuration the first exploration started from.
     q_home: Vec<f64>,
     /// The exploration waypoint last checked for reachability, and the IK scratch for it.
@@ -649,6 +672,8 @@ impl Controller {
             exploration: None,
             exploration_home: None,
             homing: false,
+            verified_s: f64::NEG_INFINITY,
+            verifying: false,
             q_home: vec![0.0; n],
             probed_waypoint: None,
             q_probe: vec![0.0; n],
@@ -881,6 +906,16 @@ impl Controller {
             self.calibrator.state()
         };
         self.diagnostics.calibration = calibration;
+        let unverified = self.config.fixed_base_T_cam.is_none()
+            && calibration == CalibrationState::Calibrated
+            && input.t_s - self.verified_s > self.config.verify_timeout_s;
+        if unverified && !self.verifying {
+            // The trip home to look for the marker starts now (its timeout counts from here).
+            self.waypoint_since_s = input.t_s;
+        } else if !unverified && self.verifying {
+            self.homing = false;
+        }
+        self.verifying = unverified;
         let target = self.ekf.estimate();
         self.diagnostics.target_cam = target;
         self.diagnostics.target_base = match (target, base_T_cam) {
@@ -899,6 +934,7 @@ impl Controller {
                 CalibrationState::Collecting => Mode::Calibrating,
                 CalibrationState::Recalibrating => Mode::Recalibrating,
                 CalibrationState::Suspect => Mode::Suspect,
+                CalibrationState::Calibrated if self.verifying => Mode::Suspect,
                 CalibrationState::Calibrated => {
                     if self.diagnostics.target_base.is_some() {
                         Mode::Tracking
@@ -1133,6 +1169,16 @@ impl Controller {
                     None => hold,
                 }
             }
+            Mode::Suspect if self.verifying => {
+                // Back to where the rig saw the marker at calibration, then hold and look.
+                let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
+                self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD && !late;
+                if self.homing {
+                    (flange.translation.vector, Vector3::zeros(), flange.rotation)
+                } else {
+                    hold
+                }
+            }
             Mode::Suspect | Mode::Holding | Mode::Stopped => hold,
         }
     }
@@ -1169,6 +1215,12 @@ impl Controller {
                     .calibrator
                     .observe(&self.model, &self.history, &observation)
                     .ok();
+                if let Some(u) = &self.diagnostics.calibration_update
+                    && u.state == CalibrationState::Calibrated
+                    && (u.transition.is_some() || u.frame_test.is_some_and(|f| f.consistent))
+                {
+                    self.verified_s = self.verified_s.max(frame.t_capture_s);
+                }
             }
         }
         // Target marker → EKF (centre pixels) and orientation (triangulated corners).

@@ -54,6 +54,8 @@ struct Sim {
     /// From this time (s) on, this joint no longer follows its command (a motor at its effort
     /// limit); the others still follow exactly.
     stall: Option<(usize, f64)>,
+    /// The end-effector marker is out of sight in this time interval (s).
+    hide_marker: Option<(f64, f64)>,
 }
 
 fn start_q() -> Vec<f64> {
@@ -75,6 +77,7 @@ impl Sim {
             q: start_q(),
             qdot_prev: vec![0.0; 6],
             stall: None,
+            hide_marker: None,
         }
     }
 
@@ -143,7 +146,10 @@ impl Sim {
                 kin.forward(&self.model, &past_q[k - FRAME_TICKS])
                     .expect("valid");
                 let flange = *kin.tip_pose();
-                for (i, m) in marker.iter().enumerate() {
+                let hidden = self
+                    .hide_marker
+                    .is_some_and(|(from, to)| (from..to).contains(&t_capture));
+                for (i, m) in marker.iter().enumerate().filter(|_| !hidden) {
                     let (l, r) = self.pixels(&(flange * Point3::from(*m)).coords);
                     frame.marker_left[i] = l;
                     frame.marker_right[i] = r;
@@ -517,6 +523,59 @@ fn uncalibrated_start_calibrates_then_tracks() {
     // Before calibration, the arm never chased the target.
     let before = first_tracking.unwrap_or(0);
     assert!(rec.modes[..before].iter().all(|m| *m != Mode::Tracking));
+}
+
+/// A calibration the marker has not confirmed for `verify_timeout_s` is in doubt: the arm stops
+/// chasing the target and goes back to where it calibrated, and tracks again once a frame
+/// confirms it. With no timeout the arm would follow the target on an unchecked calibration for
+/// ever (a rig moved meanwhile would go unnoticed).
+#[test]
+fn an_unconfirmed_calibration_stops_the_chase_until_the_marker_confirms_it() {
+    let run = |timeout: f64| {
+        let cfg = ControllerConfig {
+            verify_timeout_s: timeout,
+            ..ControllerConfig::default()
+        };
+        let mut sim = Sim::new(cfg, 6);
+        sim.hide_marker = Some((15.0, 30.0));
+        sim.run(35.0, 25.0, hold_target, no_people)
+    };
+    let with = run(5.0);
+    let never = run(f64::INFINITY);
+    let mode_at = |rec: &Record, t: f64| rec.modes[(t / DT) as usize];
+    let suspect_from = with.modes[(15.0 / DT) as usize..]
+        .iter()
+        .position(|m| *m == Mode::Suspect)
+        .map(|k| 15.0 + k as f64 * DT);
+    let tracking_again = with.modes[(30.0 / DT) as usize..]
+        .iter()
+        .position(|m| *m == Mode::Tracking)
+        .map(|k| 30.0 + k as f64 * DT);
+    eprintln!(
+        "marker hidden 15–30 s: in doubt from {suspect_from:?} s, tracking again at \
+         {tracking_again:?} s"
+    );
+    // Calibrated and tracking before the marker disappears, in both runs.
+    assert_eq!(mode_at(&with, 14.9), Mode::Tracking);
+    assert_eq!(mode_at(&never, 14.9), Mode::Tracking);
+    // In doubt 5 s after the last confirming frame (captured just before 15 s).
+    let from = suspect_from.expect("in doubt");
+    assert!((19.9..20.2).contains(&from), "in doubt from {from} s");
+    assert!(
+        with.modes[(20.2 / DT) as usize..(30.0 / DT) as usize]
+            .iter()
+            .all(|m| *m == Mode::Suspect),
+        "not chasing while in doubt"
+    );
+    // The first frames after 30 s confirm it (the rig did not move).
+    let again = tracking_again.expect("tracking again");
+    assert!(again < 31.0, "tracking again at {again} s");
+    assert!(
+        never.modes[(15.0 / DT) as usize..]
+            .iter()
+            .all(|m| *m == Mode::Tracking)
+    );
+    assert_eq!(with.faults + never.faults, 0);
 }
 
 fn out_of_reach(t: f64) -> Option<Vector3<f64>> {

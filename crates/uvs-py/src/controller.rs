@@ -18,7 +18,7 @@ use crate::{ArrayIn, RobotModel, StereoRig, array_to_pose, err, pose_to_array, s
 /// The keys `Controller(config=...)` accepts.
 const CONFIG_KEYS: &str = "dt, fixed_base_T_cam, protective_distance, resume_hysteresis, \
      safety_filter, table_height, max_flange_speed, pixel_sigma, marker_side, flange_T_marker, \
-     target_side, max_people, tracking_standoff";
+     target_side, max_people, tracking_standoff, verify_timeout";
 
 fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig> {
     let mut c = ControllerConfig::default();
@@ -39,6 +39,7 @@ fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig>
             "protective_distance" => c.protective_distance_m = float(&v)?,
             "resume_hysteresis" => c.resume_hysteresis_m = float(&v)?,
             "tracking_standoff" => c.tracking_standoff_m = float(&v)?,
+            "verify_timeout" => c.verify_timeout_s = float(&v)?,
             "max_flange_speed" => c.max_flange_speed_m_s = float(&v)?,
             "pixel_sigma" => c.pixel_sigma_px = float(&v)?,
             "table_height" => c.table_height_m = if v.is_none() { None } else { Some(float(&v)?) },
@@ -230,7 +231,9 @@ impl Controller {
     /// `marker_side` (m, 0.06) and `flange_T_marker` (4, 4; default 30 mm along flange z) of
     /// the end-effector marker, `target_side` (m, 0.08) of the target marker, `max_people` (2),
     /// `tracking_standoff` (m, 0.45: how far in front of the marker, along its normal, the
-    /// flange tracks it).
+    /// flange tracks it), `verify_timeout` (s, 10; `inf`: never: an online calibration that no
+    /// marker frame confirmed for this long stops the chase, mode `suspect`, and the arm goes
+    /// back to where it calibrated to look).
     /// Unknown keys are a `ValueError`.
     #[new]
     #[pyo3(signature = (model, rig, config=None))]

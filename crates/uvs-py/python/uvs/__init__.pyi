@@ -212,7 +212,9 @@ class Controller:
     (``"qp"`` or ``"none"``), ``table_height`` (m; None: no table), ``max_flange_speed`` (m/s),
     ``pixel_sigma`` (px), ``marker_side`` (m), ``flange_T_marker`` (4, 4), ``target_side`` (m),
     ``max_people``, ``tracking_standoff`` (m: the flange tracks this far in front of the marker,
-    along its normal). Unknown keys raise ``ValueError``.
+    along its normal), ``verify_timeout`` (s, 10; ``inf``: never: an online calibration no
+    marker frame confirmed for this long stops the chase, mode ``"suspect"``, and the arm goes
+    back to where it calibrated to look). Unknown keys raise ``ValueError``.
     """
 
     def __init__(self, model: RobotModel, rig: StereoRig, config: dict[str, object] | None = None) -> None: ...
