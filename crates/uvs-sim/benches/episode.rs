@@ -1,6 +1,7 @@
 //! Simulated seconds per wall second of a scenario with no logging, and where the wall time
 //! goes: `cargo bench -p uvs-sim --bench episode [-- SCENARIO]` (default: `default`).
-//! Physics is run at 1, 2 (the episode default) and 4 substeps side by side.
+//! Physics is run side by side at the episode default (1 rapier step per tick, 1 solver
+//! iteration) and at finer settings (steps × iterations 1 × 4, 2 × 4).
 
 use uvs_sim::episode::{Episode, EpisodeOptions};
 use uvs_sim::scenario::Scenario;
@@ -18,7 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     println!(
         "{:>9} {:>9} {:>8} {:>9} {:>11} {:>8} {:>8} {:>8} {:>8}",
-        "substeps",
+        "physics",
         "realtime",
         "wall s",
         "physics",
@@ -28,12 +29,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "script",
         "tick p99"
     );
-    for substeps in [1, 2, 4] {
+    for (substeps, solver_iterations) in [(1, 1), (1, 4), (2, 4)] {
         let mut episode = Episode::new(
             &scenario,
             EpisodeOptions {
                 world: WorldConfig {
                     substeps,
+                    solver_iterations,
                     ..WorldConfig::default()
                 },
                 ..EpisodeOptions::default()
@@ -49,7 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let pct = |x: f64| format!("{:.0} %", 100.0 * x / wall);
         println!(
             "{:>9} {:>8.1}x {:>8.1} {:>9} {:>11} {:>8} {:>8} {:>8} {:>5.0} µs",
-            substeps,
+            format!("{substeps} × {solver_iterations}"),
             summary.timing.realtime_factor,
             wall,
             pct(p.physics_s),

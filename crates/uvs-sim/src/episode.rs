@@ -92,8 +92,8 @@ pub struct EpisodeOptions {
     /// The controller configuration the scenario's overrides are applied to.
     pub controller: ControllerConfig,
     /// The world settings the scenario's cell (table, floor, initial joints) is applied to.
-    /// Default: [`WorldConfig::default`] with 2 substeps instead of 4 (half the physics time;
-    /// the `track` scenario's summary changed by less than 0.1 mm in every distance).
+    /// Default: [`WorldConfig::default`] with one 1 ms rapier step per tick and one solver
+    /// iteration ([`EPISODE_SUBSTEPS`], [`EPISODE_SOLVER_ITERATIONS`]).
     pub world: WorldConfig,
     /// Where the true end-effector marker sits relative to the nominal one the controller is
     /// told about, in the flange frame (m): a marker is never glued exactly where the drawing
@@ -103,6 +103,17 @@ pub struct EpisodeOptions {
     pub max_view_angle_rad: f64,
 }
 
+/// Rapier steps per 1 ms tick in an episode. With [`EPISODE_SOLVER_ITERATIONS`], measured
+/// against 16 steps × 4 iterations (`tests/world.rs`): a 0.3 rad, 0.8 Hz sinusoid on every
+/// joint (1.5 rad/s, 7.6 rad/s², the controller's kind of command) is followed to within
+/// 0.9 mrad, and the `default` scenario's 70 s of commands to within 1.3 mrad away from the
+/// joint limits (the rapier limits sit one step of travel inside the URDF's: up to 13 mrad
+/// at the wrist). The physics then costs about 11 µs per tick instead of 65 µs at 2 × 4.
+pub const EPISODE_SUBSTEPS: usize = 1;
+
+/// Rapier solver iterations per step in an episode (see [`EPISODE_SUBSTEPS`]).
+pub const EPISODE_SOLVER_ITERATIONS: usize = 1;
+
 impl Default for EpisodeOptions {
     fn default() -> Self {
         Self {
@@ -110,7 +121,8 @@ impl Default for EpisodeOptions {
             duration_s: None,
             controller: ControllerConfig::default(),
             world: WorldConfig {
-                substeps: 2,
+                substeps: EPISODE_SUBSTEPS,
+                solver_iterations: EPISODE_SOLVER_ITERATIONS,
                 ..WorldConfig::default()
             },
             marker_error_m: Vector3::new(0.004, -0.003, 0.005),

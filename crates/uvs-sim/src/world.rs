@@ -61,6 +61,10 @@ const HUMAN_BIT: u32 = 1 << 30;
 pub struct WorldConfig {
     /// Rapier steps per 1 ms tick (≥ 1).
     pub substeps: usize,
+    /// Rapier's solver iterations per step (≥ 1; its `num_solver_iterations`, default 4). Each
+    /// is an internal substep, and each recomputes the arm's mass matrix: most of the physics
+    /// time.
+    pub solver_iterations: usize,
     /// Motor stiffness (acceleration-based: s⁻², ≥ 0, finite).
     pub motor_stiffness: f64,
     /// Motor damping (acceleration-based: s⁻¹, ≥ 0, finite).
@@ -103,6 +107,7 @@ impl Default for WorldConfig {
     fn default() -> Self {
         Self {
             substeps: 4,
+            solver_iterations: 4,
             motor_stiffness: 1e4,
             motor_damping: 200.0,
             gravity: [0.0, 0.0, -9.81],
@@ -160,6 +165,9 @@ impl WorldConfig {
         let pos = |v: f64| v.is_finite() && v > 0.0;
         if self.substeps == 0 {
             return bad("substeps", "must be at least 1");
+        }
+        if self.solver_iterations == 0 {
+            return bad("solver_iterations", "must be at least 1");
         }
         if !nonneg(self.motor_stiffness) {
             return bad("motor_stiffness", "must be finite and >= 0");
@@ -357,6 +365,7 @@ impl World {
         let mut physics = PhysicsWorld::new();
         physics.gravity = Vector::new(config.gravity[0], config.gravity[1], config.gravity[2]);
         physics.integration_parameters.dt = TICK_S / config.substeps as f64;
+        physics.integration_parameters.num_solver_iterations = config.solver_iterations;
 
         // Collision groups: link i is bit i and sees links at least `gap` joints away.
         let gap = config.self_min_joint_gap;

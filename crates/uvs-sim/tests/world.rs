@@ -4,6 +4,7 @@ use nalgebra::{Point3, Vector3};
 use std::time::Instant;
 use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::{Capsule, RobotModel};
+use uvs_sim::episode::EpisodeOptions;
 use uvs_sim::world::{ContactOther, World, WorldConfig, WorldError};
 
 /// A bent working pose: shoulder forward, elbow bent, wrist bent. Gravity loads every joint.
@@ -74,6 +75,50 @@ fn sinusoid_is_tracked_with_a_lag() {
     eprintln!("sinusoid (0.2 rad, 0.5 Hz, all joints): max tracking error {worst:.3e} rad");
     assert!(worst > 1e-4, "no lag at all ({worst})");
     assert!(worst < 0.05, "tracking error {worst} rad");
+}
+
+/// The episode's cheap physics (one 1 ms step per tick, one solver iteration) follows the
+/// kind of command the controller sends (every joint at up to 1.5 rad/s and 7.6 rad/s²) as a
+/// world stepped 16 × 4 times finer does, to within 2 mrad; the lag itself is ten times that.
+#[test]
+fn the_episode_physics_follows_commands_like_a_fine_stepped_world() {
+    let model = RobotModel::tx90();
+    let run = |substeps: usize, solver_iterations: usize| {
+        let config = WorldConfig {
+            q0: BENT.to_vec(),
+            substeps,
+            solver_iterations,
+            ..WorldConfig::default()
+        };
+        let mut world = World::new(&model, config).expect("valid world");
+        let mut cmd = BENT;
+        let mut out = Vec::with_capacity(2000);
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            for (j, c) in cmd.iter_mut().enumerate() {
+                *c = BENT[j] + 0.3 * (2.0 * std::f64::consts::PI * 0.8 * t).sin();
+            }
+            world.set_command(&cmd);
+            world.step();
+            out.push((world.q().to_vec(), cmd));
+        }
+        out
+    };
+    let episode = EpisodeOptions::default().world;
+    let cheap = run(episode.substeps, episode.solver_iterations);
+    let fine = run(16, 4);
+    let (mut gap, mut lag): (f64, f64) = (0.0, 0.0);
+    for ((q, cmd), (q_fine, _)) in cheap.iter().zip(&fine) {
+        gap = gap.max(max_err(q, q_fine));
+        lag = lag.max(max_err(q_fine, cmd));
+    }
+    eprintln!(
+        "episode physics vs 16 × 4: largest difference {:.2} mrad; lag behind the command {:.1} mrad",
+        gap * 1e3,
+        lag * 1e3
+    );
+    assert!(gap < 2e-3, "{gap} rad from the fine-stepped world");
+    assert!(lag > 10.0 * gap, "lag {lag} rad");
 }
 
 #[test]
@@ -277,6 +322,17 @@ fn config_is_validated_and_parsed_from_toml() {
             ..
         })
     ));
+    let no_iterations = WorldConfig {
+        solver_iterations: 0,
+        ..WorldConfig::default()
+    };
+    assert!(matches!(
+        World::new(&model, no_iterations),
+        Err(WorldError::BadSetting {
+            key: "solver_iterations",
+            ..
+        })
+    ));
     let short_q0 = WorldConfig {
         q0: vec![0.0; 3],
         ..WorldConfig::default()
@@ -285,8 +341,9 @@ fn config_is_validated_and_parsed_from_toml() {
         World::new(&model, short_q0),
         Err(WorldError::BadSetting { key: "q0", .. })
     ));
-    let parsed: WorldConfig = toml::from_str("substeps = 2\nmotor_stiffness = 5e3").expect("toml");
-    assert_eq!(parsed.substeps, 2);
+    let parsed: WorldConfig =
+        toml::from_str("substeps = 2\nsolver_iterations = 3\nmotor_stiffness = 5e3").expect("toml");
+    assert_eq!((parsed.substeps, parsed.solver_iterations), (2, 3));
     assert_eq!(parsed.motor_damping, WorldConfig::default().motor_damping);
     assert!(toml::from_str::<WorldConfig>("substep = 2").is_err());
     // Bad commands are refused and leave the command unchanged.
