@@ -235,11 +235,15 @@ impl Default for ImpedanceConfig {
                 gain_n: 20.0,
                 alpha: 30.0,
             },
-            // Balances the capped attraction (60 N) at 0.19 m from a person: the arm can hold
-            // a target a person shows at the tracking standoff without being pushed back, and
-            // the QP filter keeps the hard 0.10 m.
+            // Balances the capped attraction (60 N) at 0.14 m from a person, above the
+            // protective distance (0.10 m), so a target held close to the body never pulls the
+            // arm into a stop; the QP filter keeps the hard 0.10 m. The former 0.30 m (balance
+            // at 0.19 m) held the flange about 6 cm short of the goal along the marker's normal
+            // whenever the person was near: tracking RMS in the simulated scenarios `track`
+            // 127 → 113 mm, `human-avoid` 297 → 116 mm, `default` 273 → 205 mm; the smallest
+            // person distance stays ≥ 0.148 m in every scenario, no contact.
             human: Barrier {
-                threshold: 0.30,
+                threshold: 0.25,
                 gain_n: 30.0,
                 alpha: 10.0,
             },

@@ -111,8 +111,14 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
         .security_rad;
     let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
     assert!(q3 >= margin, "min |q3| {q3} below the margin {margin}");
-    // A recalibration goes home and explores anew: about 12 s on the simulated arm.
+    // A recalibration goes home and explores anew: about 11 s on the simulated arm.
     assert_rig_moves(&s, 1, 20.0, 1.5);
+    // The script puts the target where the goal cannot be reached on purpose (below the table,
+    // out of reach, at the base) and makes the approach after calibration and after the
+    // recalibration; in between the flange follows within centimetres. Measured 205 mm RMS
+    // (273 mm with the former 0.30 m person field); the bound is that plus 25 %.
+    let rms = s.tracking.rms_mm.expect("tracked");
+    assert!(rms < 256.0, "tracking RMS {rms} mm");
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
 }
 
@@ -126,12 +132,14 @@ fn track_calibrates_then_follows_the_person_safely() {
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
     assert!(s.modes["tracking"] >= 15.0, "{:?}", s.modes);
-    // The goal is 0.45 m in front of the marker; the person's field (0.30 m from their hand
-    // and arm) and the lag behind a walking person keep the flange about 0.13 m from it (RMS
-    // 129 mm, p95 139 mm measured; 168 mm with the former 0.35 m standoff and a noise-free
-    // skeleton, 353 mm with raw skeleton velocities). The bound is that plus 25 %.
+    // The goal is 0.45 m in front of the marker. The RMS counts every tick in Tracking, the
+    // approach too: tracking starts with the flange about 0.6 m from the goal, where the
+    // calibration left it, and it closes in at up to 1 m/s. Once there, the flange stays within
+    // a few centimetres of the goal but where the person's field (0.25 m from their hand and
+    // arm) holds it back. Measured 113 mm RMS, p95 133 mm (127 mm with the former 0.30 m field,
+    // 353 mm with raw skeleton velocities); the bound is that plus 25 %.
     let rms = s.tracking.rms_mm.expect("tracked");
-    assert!(rms < 160.0, "tracking RMS {rms} mm");
+    assert!(rms < 140.0, "tracking RMS {rms} mm");
 }
 
 #[test]
@@ -140,6 +148,11 @@ fn the_free_arm_sweeping_through_is_kept_at_the_protective_distance() {
     assert_safe(&s);
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
+    // The arm gives way to the sweep and comes back: measured 116 mm RMS (297 mm with the
+    // former 0.30 m person field, which held it off the goal while the free arm was near);
+    // the bound is that plus 25 %.
+    let rms = s.tracking.rms_mm.expect("tracked");
+    assert!(rms < 145.0, "tracking RMS {rms} mm");
 }
 
 #[test]
