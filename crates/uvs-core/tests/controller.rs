@@ -286,7 +286,7 @@ fn table_dip_keeps_clear_of_the_table_with_the_qp() {
 fn sweeping_person(t: f64) -> Vec<Vec<Vector3<f64>>> {
     let y = -0.8 + 0.3 * t;
     let reach = (t / 2.0).min(1.0);
-    vec![person(1.05, y, reach)]
+    vec![person(0.90, y, reach)]
 }
 
 fn hold_target(_: f64) -> Option<Vector3<f64>> {
@@ -303,9 +303,14 @@ fn a_sweeping_arm_is_avoided_with_the_qp_and_hit_without() {
         &uvs_core::human::HumanModel::new(SkeletonLayout::KinectV2, Default::default())
             .expect("valid"),
     );
+    // The person's field (on by default) keeps a sweep 0.15 m farther out 0.22 m away on its
+    // own, with or without the filter; with the field all but off, what is left is the
+    // filter's doing.
+    let mut none_cfg = calibrated(SafetyFilterKind::None);
+    qp_cfg.impedance.human.gain_n = 1e-6;
+    none_cfg.impedance.human.gain_n = 1e-6;
     let qp = Sim::new(qp_cfg, 4).run(6.0, 1.0, hold_target, sweeping_person);
-    let none =
-        Sim::new(calibrated(SafetyFilterKind::None), 4).run(6.0, 1.0, hold_target, sweeping_person);
+    let none = Sim::new(none_cfg, 4).run(6.0, 1.0, hold_target, sweeping_person);
     let ds = ControllerConfig::default().safety.human.security_m;
     let stopped = qp.modes.iter().filter(|m| **m == Mode::Stopped).count();
     eprintln!(
@@ -314,8 +319,9 @@ fn a_sweeping_arm_is_avoided_with_the_qp_and_hit_without() {
     );
     assert!(qp.min_human_m >= ds - 1e-3, "{}", qp.min_human_m);
     assert!(
-        none.min_human_m < qp.min_human_m,
-        "the comparison shows what the filter does"
+        none.min_human_m < 0.5 * ds,
+        "without the filter the sweep reaches the arm: {}",
+        none.min_human_m
     );
     assert_limits(&qp, accel);
 }
