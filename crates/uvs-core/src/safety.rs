@@ -45,7 +45,10 @@
 //! Solver: clarabel, built once in [`SafetyFilter::new`] with a fixed number of rows
 //! (`2·dof + max_dampers`, plus one per enabled margin) and a fixed dense sparsity pattern
 //! (explicit zeros in unused damper rows, `0·q̇ ≤ 1`), presolve and equilibration off (the
-//! setup-time scaling would be stale for the next tick's data), so that each tick only calls `update_q`, `update_A`, `update_b` and `solve`.
+//! setup-time scaling would be stale for the next tick's data), so that each tick only calls
+//! `update_q`, `update_A`, `update_b` and `solve`. An interior-point iteration costs with every
+//! row, unused ones too, so the same problem is also built with 4 and 8 damper slots and each
+//! tick solves the smallest that holds its rows.
 //! The interior-point point is then polished: the constraints it found active are solved as
 //! equalities, and the result replaces it when its multipliers are ≥ 0 and every constraint
 //! holds, i.e. when it is the QP's exact solution ([`FilterReport::polished`]). Whatever comes
@@ -590,13 +593,11 @@ pub struct MeasuredJoints<'a> {
 pub struct SafetyFilter {
     config: SafetyFilterConfig,
     dof: usize,
-    /// `None` for kind `None` (no QP is ever solved).
-    solver: Option<DefaultSolver<f64>>,
-    /// Nonzeros of `A` in the fixed CSC pattern: column `j` holds rows `j` (+1), `dof + j` (−1),
-    /// then every damper row `2·dof + k`.
-    a_values: Vec<f64>,
-    /// Right-hand side `b` of `A·q̇ ≤ b`.
-    b: Vec<f64>,
+    /// The QP in a few sizes (damper slots [`QP_TIER_SLOTS`] and all of them), smallest first:
+    /// each tick solves the smallest that holds its rows. Empty for kind `None`.
+    tiers: Vec<Tier>,
+    /// Rows of the largest QP.
+    rows: usize,
     /// Linear cost `−q̇_des`.
     q_lin: Vec<f64>,
     lo: Vec<f64>,
@@ -662,7 +663,7 @@ impl std::fmt::Debug for SafetyFilter {
         f.debug_struct("SafetyFilter")
             .field("config", &self.config)
             .field("dof", &self.dof)
-            .field("rows", &self.b.len())
+            .field("rows", &self.rows)
             .finish_non_exhaustive()
     }
 }
@@ -710,9 +711,9 @@ fn safe_stop_joint(model: &RobotModel, j: usize, q: f64, v_prev: f64, a_max: f64
 }
 
 impl SafetyFilter {
-    /// A filter for `model` with `config` (validated). Builds the clarabel problem once (kind
+    /// A filter for `model` with `config` (validated). Builds the clarabel problems once (kind
     /// `Qp`): 6 variables for the TX90 and `2·dof + max_dampers` rows, plus one per enabled
-    /// margin.
+    /// margin, and the same with 4 and 8 damper slots, and the least-violation fallback.
     pub fn new(model: &RobotModel, config: SafetyFilterConfig) -> Result<Self, SafetyError> {
         config.validate()?;
         let n = model.dof();
@@ -730,59 +731,22 @@ impl SafetyFilter {
         let md = config.max_dampers + margins;
         let m = 2 * n + md;
         let per_col = 2 + md;
-        let mut a_values = vec![0.0; n * per_col];
-        let mut colptr = Vec::with_capacity(n + 1);
-        let mut rowval = Vec::with_capacity(n * per_col);
-        for j in 0..n {
-            colptr.push(j * per_col);
-            rowval.push(j);
-            rowval.push(n + j);
-            rowval.extend(2 * n..m);
-            a_values[j * per_col] = 1.0;
-            a_values[j * per_col + 1] = -1.0;
-        }
-        colptr.push(n * per_col);
-        let b = vec![1.0; m];
-        let q_lin = vec![0.0; n];
-        let solver = match config.kind {
-            SafetyFilterKind::None => None,
-            SafetyFilterKind::Qp => {
-                let p = CscMatrix::new(n, n, (0..=n).collect(), (0..n).collect(), vec![1.0; n]);
-                let a = CscMatrix::new(m, n, colptr, rowval, a_values.clone());
-                let settings = DefaultSettingsBuilder::default()
-                    .verbose(false)
-                    .presolve_enable(false)
-                    .equilibrate_enable(false)
-                    .input_sparse_dropzeros(false)
-                    // Measured 35 % faster on this QP; the active-set polish below restores
-                    // the accuracy refinement would have bought.
-                    .iterative_refinement_enable(false)
-                    .max_iter(config.max_iterations)
-                    .build()
-                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
-                let cones = [NonnegativeConeT(m)];
-                let solver = DefaultSolver::new(&p, &q_lin, &a, &b, &cones, settings)
-                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
-                if !solver.is_data_update_allowed() {
-                    return Err(SafetyError::SolverSetup(
-                        "clarabel does not allow data updates with these settings".into(),
-                    ));
-                }
-                Some(solver)
-            }
+        let tiers = match config.kind {
+            SafetyFilterKind::None => Vec::new(),
+            SafetyFilterKind::Qp => QP_TIER_SLOTS
+                .iter()
+                .copied()
+                .filter(|&slots| slots < md)
+                .chain(std::iter::once(md))
+                .map(|slots| Tier::new(n, slots, config.max_iterations))
+                .collect::<Result<Vec<_>, _>>()?,
         };
-        // The fallback: variables [q̇; t_1..t_md], rows as above plus `−t_k ≤ 0`; damper row
-        // `k` gets `−t_k` (so `a_k·q̇ + t_k ≥ b_k`), or 0 where it is hard or unused. Columns:
-        // the q̇ columns as above, then per shortfall its damper row and its sign row.
+        // The fallback: variables [q̇; t_1..t_md], rows as the largest QP's plus `−t_k ≤ 0`;
+        // damper row `k` gets `−t_k` (so `a_k·q̇ + t_k ≥ b_k`), or 0 where it is hard or unused.
+        // Columns: the q̇ columns of the QP's pattern, then per shortfall its damper row and its
+        // sign row.
         let fm = m + md;
-        let mut fallback_a = a_values.clone();
-        let mut fcolptr: Vec<usize> = (0..=n).map(|j| j * per_col).collect();
-        let mut frowval = Vec::with_capacity(n * per_col + 2 * md);
-        for j in 0..n {
-            frowval.push(j);
-            frowval.push(n + j);
-            frowval.extend(2 * n..m);
-        }
+        let (mut fcolptr, mut frowval, mut fallback_a) = qp_pattern(n, md);
         for k in 0..md {
             frowval.push(2 * n + k);
             frowval.push(m + k);
@@ -824,10 +788,9 @@ impl SafetyFilter {
         Ok(Self {
             config,
             dof: n,
-            solver,
-            a_values,
-            b,
-            q_lin,
+            tiers,
+            rows: m,
+            q_lin: vec![0.0; n],
             lo: vec![0.0; n],
             hi: vec![0.0; n],
             jac: Matrix6xX::zeros(n),
@@ -855,7 +818,7 @@ impl SafetyFilter {
     /// Rows of the QP (`2·dof + max_dampers`, plus one per enabled margin), fixed at
     /// construction.
     pub fn rows(&self) -> usize {
-        self.b.len()
+        self.rows
     }
 
     /// Lower bounds of the joint box of the last tick (rad/s).
@@ -1316,31 +1279,34 @@ impl SafetyFilter {
                     return finish(report, out);
                 }
 
-                // Per-tick data of the fixed-pattern QP: A q̇ ≤ b.
+                // Per-tick data of the fixed-pattern QP: A q̇ ≤ b, in the smallest size that
+                // holds this tick's rows.
                 let n = self.dof;
-                write_rows(
-                    &QpRows {
-                        des,
-                        lo: &self.lo,
-                        hi: &self.hi,
-                        damper_a: &self.damper_a,
-                        damper_b: &self.damper_b,
-                        rows,
-                        slots: self.slots,
-                    },
-                    &mut self.q_lin,
-                    &mut self.a_values,
-                    &mut self.b,
-                );
                 let tol = self.config.constraint_tolerance;
                 let outcome =
-                    match self.solver.as_mut() {
-                        // Unreachable: kind Qp always has a solver. Stop rather than pass the command.
+                    match self.tiers.iter_mut().find(|t| t.slots >= rows) {
+                        // Unreachable: kind Qp always has a tier of every slot. Stop rather than
+                        // pass the command.
                         None => Err(SafeStopReason::SolverFailed),
-                        Some(solver) => {
+                        Some(tier) => {
+                            write_rows(
+                                &QpRows {
+                                    des,
+                                    lo: &self.lo,
+                                    hi: &self.hi,
+                                    damper_a: &self.damper_a,
+                                    damper_b: &self.damper_b,
+                                    rows,
+                                    slots: tier.slots,
+                                },
+                                &mut self.q_lin,
+                                &mut tier.a_values,
+                                &mut tier.b,
+                            );
+                            let solver = &mut tier.solver;
                             let updated = solver.update_q(&self.q_lin).is_ok()
-                                && solver.update_A(&self.a_values).is_ok()
-                                && solver.update_b(&self.b).is_ok();
+                                && solver.update_A(&tier.a_values).is_ok()
+                                && solver.update_b(&tier.b).is_ok();
                             if updated {
                                 report.solves += 1;
                                 solver.solve();
@@ -1519,6 +1485,77 @@ impl SafetyFilter {
             *o = sol.x[j].clamp(self.lo[j], self.hi[j]);
         }
         Some(())
+    }
+}
+
+/// Damper slots of the smaller QPs a filter also builds (besides the one with every slot). An
+/// interior-point iteration costs with every row, used or not: most ticks have a handful of
+/// rows, and the smallest QP that holds them is solved.
+const QP_TIER_SLOTS: [usize; 2] = [4, 8];
+
+/// The CSC pattern of `A` with `slots` damper rows over `n` joints: column `j` holds rows `j`
+/// (+1), `n + j` (−1), then every damper row `2·n + k` (explicit zeros until used). Returns
+/// (column pointers, row indices, values).
+fn qp_pattern(n: usize, slots: usize) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+    let per_col = 2 + slots;
+    let mut a_values = vec![0.0; n * per_col];
+    let mut colptr = Vec::with_capacity(n + 1);
+    let mut rowval = Vec::with_capacity(n * per_col);
+    for j in 0..n {
+        colptr.push(j * per_col);
+        rowval.push(j);
+        rowval.push(n + j);
+        rowval.extend(2 * n..2 * n + slots);
+        a_values[j * per_col] = 1.0;
+        a_values[j * per_col + 1] = -1.0;
+    }
+    colptr.push(n * per_col);
+    (colptr, rowval, a_values)
+}
+
+/// One size of the main QP: `min ½‖q̇‖² − q̇_desᵀq̇` s.t. `A q̇ ≤ b` with `slots` damper rows,
+/// built once with its data buffers.
+struct Tier {
+    slots: usize,
+    solver: DefaultSolver<f64>,
+    /// Nonzeros of `A` in the pattern of [`qp_pattern`].
+    a_values: Vec<f64>,
+    /// Right-hand side `b`.
+    b: Vec<f64>,
+}
+
+impl Tier {
+    fn new(n: usize, slots: usize, max_iterations: u32) -> Result<Self, SafetyError> {
+        let m = 2 * n + slots;
+        let (colptr, rowval, a_values) = qp_pattern(n, slots);
+        let b = vec![1.0; m];
+        let p = CscMatrix::new(n, n, (0..=n).collect(), (0..n).collect(), vec![1.0; n]);
+        let a = CscMatrix::new(m, n, colptr, rowval, a_values.clone());
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .presolve_enable(false)
+            .equilibrate_enable(false)
+            .input_sparse_dropzeros(false)
+            // Measured 35 % faster on this QP; the active-set polish restores the accuracy
+            // refinement would have bought.
+            .iterative_refinement_enable(false)
+            .max_iter(max_iterations)
+            .build()
+            .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+        let cones = [NonnegativeConeT(m)];
+        let solver = DefaultSolver::new(&p, &vec![0.0; n], &a, &b, &cones, settings)
+            .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+        if !solver.is_data_update_allowed() {
+            return Err(SafetyError::SolverSetup(
+                "clarabel does not allow data updates with these settings".into(),
+            ));
+        }
+        Ok(Self {
+            slots,
+            solver,
+            a_values,
+            b,
+        })
     }
 }
 
