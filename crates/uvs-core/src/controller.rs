@@ -1005,9 +1005,10 @@ impl Controller {
             self.config.max_flange_rate_rad_s,
         );
         let twist = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
-        if self.homing {
+        if self.homing && self.mode != Mode::Stopped {
             // Back to the home configuration joint by joint (the safety filter still acts);
-            // the mass rides along with the flange.
+            // the mass rides along with the flange. Not while a person is inside the
+            // protective distance: then the arm only gives way (below), and homes after.
             let vmax = self.model.velocity_limits();
             for (((out, home), q), vmax) in self
                 .qdot_ik

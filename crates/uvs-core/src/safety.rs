@@ -307,10 +307,9 @@ pub struct SafetyFilterConfig {
     /// ([`FilterInput::measured`]): the following error `e = q − q_meas` and its rate
     /// `q̇ − q̇_meas` get the braking envelope of the position limits, with `w − e` and `w + e`
     /// as the room, so a command the arm cannot follow (a motor at its effort limit) waits
-    /// for it. The distances are evaluated at the
-    /// command, so they describe the arm only while it follows. The envelope yields to the
-    /// other bounds of the box rather than empty it. Default `None` (off); the controller's
-    /// default sets 0.05 rad.
+    /// for it. The distances are evaluated at the command, so they describe the arm only
+    /// while it follows. The envelope yields to the other bounds of the box rather than empty
+    /// it. Default `None` (off); the controller's default sets 0.05 rad.
     pub following_window_rad: Option<f64>,
 }
 
@@ -611,7 +610,8 @@ pub struct SafetyFilter {
     damper_b: Vec<f64>,
     /// (urgency score, pair index) of the selected pairs, most urgent first.
     selected: Vec<(f64, usize)>,
-    /// Damper slots of the QP: `max_dampers` plus one per enabled margin.
+    /// Damper slots of the largest QP and of the fallback: `max_dampers` plus one per enabled
+    /// margin.
     slots: usize,
     /// Per slot: what the row keeps apart, and `‖g‖`, the norm of its gradient before it was
     /// scaled to a unit row (m/rad; 1 for the elbow), which turns a shortfall along the unit
