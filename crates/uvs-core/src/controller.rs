@@ -16,8 +16,8 @@
 //!
 //! **Which configuration.** The command integrator `q_cmd` is the reference: FK, distances, IK
 //! and the safety filter run at `q_cmd`, so the command is smooth. Its distances describe the
-//! arm only while the arm follows, so the filter keeps `q_cmd` within a following window of
-//! the measured `q` ([`FOLLOWING_WINDOW_RAD`]). The measured `q` also feeds the joint history
+//! arm only while the arm follows, so the filter brakes `q_cmd` before it runs more than a
+//! following window ahead of the measured `q` ([`FOLLOWING_WINDOW_RAD`]). The measured `q` also feeds the joint history
 //! that pairs camera frames for calibration (what the camera saw is where the arm *was*),
 //! initialises `q_cmd` on the first tick, and its distance to `q_cmd` is reported as the
 //! tracking error.
@@ -99,12 +99,15 @@ pub enum ControllerError {
 
 /// The controller's default following window (rad): a joint's command is braked before it runs
 /// more than this far ahead of the measured joint (a joint that stalls at once overshoots by
-/// its braking distance at the acceleration limit). The distances and margins are evaluated at
+/// its braking distance at the acceleration limit, 0.11 rad from 1.5 rad/s). The distances and margins are evaluated at
 /// the command. Without a window the simulated TX90's shoulder (166 N·m) could not follow the
 /// commanded motion and fell 0.29 rad behind (`default` scenario), and where the filter saw
 /// 11 cm of table clearance the arm had 2 mm (`stress`). With the simulated motors' lag of
 /// about 0.02 s per rad/s it leaves steady commands up to 2.5 rad/s alone.
 pub const FOLLOWING_WINDOW_RAD: f64 = 0.05;
+
+/// Time constant of the low-pass on the encoder velocities the following window uses (s).
+const ENCODER_VELOCITY_TIME_CONSTANT_S: f64 = 0.005;
 
 /// Everything the controller is tuned by. Defaults in [`Default`].
 #[derive(Debug, Clone)]
@@ -175,8 +178,9 @@ pub struct ControllerConfig {
     /// consistent) for this long (s, > 0; infinity: never) is in doubt: a rig moved while the
     /// arm hid the marker would go unnoticed, and the arm would follow the target to the
     /// wrong place. The controller then stops chasing the target (mode `Suspect`) and takes
-    /// the arm back to the configuration it calibrated in, where the rig saw the marker,
-    /// until a frame confirms the calibration or the calibrator finds that the rig moved.
+    /// the arm back to the configuration the first calibration started from, where the rig
+    /// saw the marker, until a frame confirms the calibration or the calibrator finds that the
+    /// rig moved.
     /// Default 10 s. (In the simulated `default` scenario with 1 ms physics steps the arm hid
     /// the marker from 26 s on, and the rig carried away at 52 s went unnoticed: 0.43 m off.)
     pub verify_timeout_s: f64,
@@ -819,22 +823,25 @@ impl Controller {
         }
         self.last_t_s = Some(input.t_s);
         let _ = self.history.push(input.t_s, input.q);
-        // Encoder velocities by differences, for the filter's following window.
+        // Encoder velocities for the filter's following window: differences of successive
+        // readings, low-passed (a difference turns 0.01° of encoder noise into 0.25 rad/s).
+        // Readings less than half a tick apart are not differenced (the velocity is kept).
         let since = self.q_measured_t_s.map_or(0.0, |t| input.t_s - t);
-        for ((v, prev), &q) in self
-            .qdot_measured
-            .iter_mut()
-            .zip(self.q_measured_prev.iter_mut())
-            .zip(input.q)
-        {
-            *v = if since > 0.0 {
-                (q - *prev) / since
-            } else {
-                0.0
-            };
-            *prev = q;
+        if self.q_measured_t_s.is_none() || since >= 0.5 * dt {
+            let gain = dt / (ENCODER_VELOCITY_TIME_CONSTANT_S + dt);
+            for ((v, prev), &q) in self
+                .qdot_measured
+                .iter_mut()
+                .zip(self.q_measured_prev.iter_mut())
+                .zip(input.q)
+            {
+                if since > 0.0 {
+                    *v += gain * ((q - *prev) / since - *v);
+                }
+                *prev = q;
+            }
+            self.q_measured_t_s = Some(input.t_s);
         }
-        self.q_measured_t_s = Some(input.t_s);
         self.diagnostics.tracking_error_rad = input
             .q
             .iter()
@@ -914,6 +921,11 @@ impl Controller {
             self.waypoint_since_s = input.t_s;
         } else if !unverified && self.verifying {
             self.homing = false;
+        }
+        if self.stopped && self.homing {
+            // Homing waits while a person is inside the protective distance (see below); its
+            // timeout must not run out meanwhile.
+            self.waypoint_since_s = input.t_s;
         }
         self.verifying = unverified;
         let target = self.ekf.estimate();
