@@ -47,8 +47,8 @@
 //! (explicit zeros in unused damper rows, `0·q̇ ≤ 1`), presolve and equilibration off (the
 //! setup-time scaling would be stale for the next tick's data), so that each tick only calls
 //! `update_q`, `update_A`, `update_b` and `solve`. An interior-point iteration costs with every
-//! row, unused ones too, so the same problem is also built with 4 and 8 damper slots and each
-//! tick solves the smallest that holds its rows.
+//! row, unused ones too, so the same problem is also built with 4 and 8 damper slots (where
+//! that is fewer) and each tick solves the smallest that holds its rows.
 //! The interior-point point is then polished: the constraints it found active are solved as
 //! equalities, and the result replaces it when its multipliers are ≥ 0 and every constraint
 //! holds, i.e. when it is the QP's exact solution ([`FilterReport::polished`]). Whatever comes
@@ -713,7 +713,8 @@ fn safe_stop_joint(model: &RobotModel, j: usize, q: f64, v_prev: f64, a_max: f64
 impl SafetyFilter {
     /// A filter for `model` with `config` (validated). Builds the clarabel problems once (kind
     /// `Qp`): 6 variables for the TX90 and `2·dof + max_dampers` rows, plus one per enabled
-    /// margin, and the same with 4 and 8 damper slots, and the least-violation fallback.
+    /// margin, the same with 4 and 8 damper slots where that is fewer, and the least-violation
+    /// fallback.
     pub fn new(model: &RobotModel, config: SafetyFilterConfig) -> Result<Self, SafetyError> {
         config.validate()?;
         let n = model.dof();
@@ -1483,6 +1484,12 @@ impl SafetyFilter {
         }
         for (j, o) in out.iter_mut().enumerate() {
             *o = sol.x[j].clamp(self.lo[j], self.hi[j]);
+        }
+        // The hard rows must hold to the tolerance, after the clamp too (the problem mixes
+        // weights up to 1e8 with equilibration off: do not take the solver's word for it).
+        let tol = self.config.constraint_tolerance;
+        if (0..hard.min(rows)).any(|k| self.damper_slack(k, out) < -tol) {
+            return None;
         }
         Some(())
     }
