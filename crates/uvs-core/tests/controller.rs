@@ -303,9 +303,9 @@ fn a_sweeping_arm_is_avoided_with_the_qp_and_hit_without() {
         &uvs_core::human::HumanModel::new(SkeletonLayout::KinectV2, Default::default())
             .expect("valid"),
     );
-    // The person's field (on by default) keeps a sweep 0.15 m farther out 0.22 m away on its
-    // own, with or without the filter; with the field all but off, what is left is the
-    // filter's doing.
+    // With the person's field on (the default), a sweep 0.15 m farther out stays 0.22 m from
+    // the arm with or without the filter: the field alone does it. With the field all but
+    // off, what is left is the filter's doing.
     let mut none_cfg = calibrated(SafetyFilterKind::None);
     qp_cfg.impedance.human.gain_n = 1e-6;
     none_cfg.impedance.human.gain_n = 1e-6;
@@ -582,6 +582,34 @@ fn an_unconfirmed_calibration_stops_the_chase_until_the_marker_confirms_it() {
             .all(|m| *m == Mode::Tracking)
     );
     assert_eq!(with.faults + never.faults, 0);
+    // While in doubt the arm went back to the configuration the first calibration started
+    // from (the start here), where the rig saw the marker; tracking had taken it elsewhere.
+    let off_start = |q: &[f64]| {
+        q.iter()
+            .zip(start_q())
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut tracking = Sim::new(ControllerConfig::default(), 6);
+    tracking.run(14.9, 25.0, hold_target, no_people);
+    let mut doubting = Sim::new(
+        ControllerConfig {
+            verify_timeout_s: 5.0,
+            ..ControllerConfig::default()
+        },
+        6,
+    );
+    doubting.hide_marker = Some((15.0, 40.0));
+    doubting.run(29.0, 25.0, hold_target, no_people);
+    eprintln!(
+        "joints from the start configuration: {:.3} rad while tracking, {:.4} rad after the \
+         trip home",
+        off_start(&tracking.q),
+        off_start(&doubting.q)
+    );
+    assert!(off_start(&tracking.q) > 0.1, "tracking left the start");
+    // Homing ends within 0.02 rad of it.
+    assert!(off_start(&doubting.q) < 0.025, "{:?}", doubting.q);
 }
 
 fn out_of_reach(t: f64) -> Option<Vector3<f64>> {

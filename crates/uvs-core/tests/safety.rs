@@ -1155,7 +1155,7 @@ fn the_command_waits_for_an_arm_that_cannot_follow() {
             prev = out;
             if tick < 300 {
                 commands[i].push(out);
-            } else if tick == 300 {
+            } else if tick == 300 && following.is_some() {
                 at_stall = q[1] - measured[1];
             }
             worst[i] = f64::max(worst[i], (q[1] - measured[1]).abs());
@@ -1572,55 +1572,88 @@ fn the_closest_pairs_get_the_damper_rows() {
 fn allocations_per_tick() {
     let (model, mut kin) = tx90();
     kin.forward(&model, &Q_MID).expect("valid");
-    let cfg = SafetyFilterConfig::default();
+    let cfg = SafetyFilterConfig {
+        following_window_rad: Some(0.05),
+        ..SafetyFilterConfig::default()
+    };
     let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
-    let obstacles = [static_obstacle()];
+    let obstacles = [static_obstacle(), human_obstacle()];
     let prev = [0.0; 6];
+    let measured_q = Q_MID.map(|q| q - 0.01);
+    let measured_qdot = [0.0; 6];
     let small = [0.005, -0.005, 0.0, 0.002, 0.0, 0.0];
     let big = [3.0, -3.0, 1.0, 0.0, 2.0, 0.0];
     let probe = synthetic_pair(&kin, 5, Vector3::zeros(), Vector3::z(), 0.0505, 0);
     let a = gradient(&model, &kin, &probe);
     let towards: Vec<f64> = (0..6).map(|j| -0.01 * a[j] / a.norm()).collect();
-    let pairs = [probe];
+    let one = [probe];
+    // Ten rows: the largest of the QP's sizes.
+    let ten = [probe; 10];
+    // A person inside d_s closing in at 2 m/s: infeasible, the least-violation fallback.
+    let n = Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8)).into_inner();
+    let lunge = [synthetic_pair(&kin, 6, Vector3::zeros(), n, 0.05, 1)];
     let mut out = [0.0; 6];
     let mut tick = |des: &[f64], pairs: &[PairDistance]| {
         let input = FilterInput {
             q: &Q_MID,
-            measured: None,
+            measured: Some(MeasuredJoints {
+                q: &measured_q,
+                qdot: &measured_qdot,
+            }),
             qdot_prev: &prev,
             qdot_desired: des,
             pairs,
             obstacles: &obstacles,
             dt: DT,
         };
-        allocations_in(|| run(&mut filter, &model, &kin, &input, &mut out))
+        let velocity = |p: &PairDistance| match p.other {
+            PairOther::Obstacle(1) => p.normal * 2.0,
+            _ => Vector3::zeros(),
+        };
+        allocations_in(|| {
+            filter
+                .filter(&model, &kin, &input, velocity, &mut out)
+                .expect("valid input")
+        })
     };
-    // Our own paths: passed, clamped, dampers present but not binding.
+    // Our own paths: passed, clamped (the window on).
     for (des, pairs, expected) in [
         (&small[..], &[][..], FilterStatus::Passed),
         (&big[..], &[][..], FilterStatus::Filtered),
     ] {
         let (report, n) = tick(des, pairs);
         assert_eq!(report.status, expected);
+        assert_eq!(report.solves, 0);
         assert_eq!(n, 0, "{expected:?} allocated {n} times");
     }
-    // The clarabel path.
-    let mut counts = Vec::new();
-    for _ in 0..20 {
-        let (report, n) = tick(&towards, &pairs);
-        assert_eq!(report.status, FilterStatus::Filtered);
-        assert!(report.iterations > 0);
-        counts.push(n);
+    // The clarabel paths: the smallest QP, the largest, the fallback.
+    for (label, des, pairs) in [
+        ("one row", &towards[..], &one[..]),
+        ("ten rows", &towards[..], &ten[..]),
+        ("fallback", &big[..], &lunge[..]),
+    ] {
+        let mut counts = Vec::new();
+        let mut solves = 0;
+        for _ in 0..20 {
+            let (report, n) = tick(des, pairs);
+            assert_eq!(report.status, FilterStatus::Filtered, "{label}: {report:?}");
+            assert!(report.iterations > 0, "{label}");
+            solves = report.solves;
+            counts.push(n);
+        }
+        println!("{label}: {solves} clarabel solves per tick, allocations per tick {counts:?}");
+        // clarabel 0.11.1 is not allocation-free: its internal timers re-create a hash map
+        // entry in every `solve` (one allocation; two on a solver's first solve). Our code adds
+        // none, and nothing accumulates from tick to tick.
+        assert!(solves >= 1);
+        assert!(counts[0] <= 2 * solves as usize, "{label}: {counts:?}");
+        assert!(
+            counts[1..]
+                .iter()
+                .all(|&n| n == counts[1] && n <= solves as usize),
+            "{label}: {counts:?}"
+        );
     }
-    println!("allocations per clarabel solve (update_q/A/b + solve): {counts:?}");
-    // clarabel 0.11.1 is not allocation-free: its internal timers re-create a hash map entry in
-    // every `solve` (one allocation; two on a filter's first solve). Our code adds none, and
-    // nothing accumulates from tick to tick.
-    assert!(counts[0] <= 2, "{counts:?}");
-    assert!(
-        counts[1..].iter().all(|&n| n == counts[1] && n <= 1),
-        "{counts:?}"
-    );
     // The counter works: a Vec allocates.
     let (_, n) = allocations_in(|| std::hint::black_box(Vec::<u64>::with_capacity(16)));
     assert_eq!(n, 1);

@@ -233,7 +233,7 @@ impl Controller {
     /// `tracking_standoff` (m, 0.45: how far in front of the marker, along its normal, the
     /// flange tracks it), `verify_timeout` (s, 10; `inf`: never: an online calibration that no
     /// marker frame confirmed for this long stops the chase, mode `suspect`, and the arm goes
-    /// back to where it calibrated to look).
+    /// back to the configuration the first calibration started from, to look).
     /// Unknown keys are a `ValueError`.
     #[new]
     #[pyo3(signature = (model, rig, config=None))]

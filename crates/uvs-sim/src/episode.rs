@@ -108,7 +108,8 @@ pub struct EpisodeOptions {
 /// joint (1.5 rad/s, 7.6 rad/s², the controller's kind of command) is followed to within
 /// 0.9 mrad, and the `default` scenario's 70 s of commands to within 1.3 mrad away from the
 /// joint limits (the rapier limits sit one step of travel inside the URDF's: up to 13 mrad
-/// at the wrist). The physics then costs about 11 µs per tick instead of 65 µs at 2 × 4.
+/// at the wrist). The physics then costs about 18 µs per tick of the `default` scenario
+/// instead of 75 µs at 2 × 4 (`cargo bench -p uvs-sim --bench episode`).
 pub const EPISODE_SUBSTEPS: usize = 1;
 
 /// Rapier solver iterations per step in an episode (see [`EPISODE_SUBSTEPS`]).

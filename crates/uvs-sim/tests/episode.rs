@@ -102,7 +102,7 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
     // The elbow stays above the filter's margin throughout, on the arm itself (not just the
-    // command: the following window keeps the arm within 0.05 rad of it). Measured 0.206 rad
+    // command: the following window keeps the command from running ahead of the arm). Measured 0.206 rad
     // (seeds 1 to 5: 0.205 to 0.84).
     let margin = ControllerConfig::default()
         .safety
@@ -115,7 +115,7 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     assert_rig_moves(&s, 1, 20.0, 1.5);
     // The script puts the target where the goal cannot be reached on purpose (below the table,
     // out of reach, at the base) and makes the approach after calibration and after the
-    // recalibration; in between the flange follows within centimetres. Measured 205 mm RMS
+    // recalibration; in between the flange follows within centimetres. Measured 204 mm RMS
     // (273 mm with the former 0.30 m person field); the bound is that plus 25 %.
     let rms = s.tracking.rms_mm.expect("tracked");
     assert!(rms < 256.0, "tracking RMS {rms} mm");

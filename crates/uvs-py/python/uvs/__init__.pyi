@@ -214,7 +214,8 @@ class Controller:
     ``max_people``, ``tracking_standoff`` (m: the flange tracks this far in front of the marker,
     along its normal), ``verify_timeout`` (s, 10; ``inf``: never: an online calibration no
     marker frame confirmed for this long stops the chase, mode ``"suspect"``, and the arm goes
-    back to where it calibrated to look). Unknown keys raise ``ValueError``.
+    back to the configuration the first calibration started from, to look). Unknown keys
+    raise ``ValueError``.
     """
 
     def __init__(self, model: RobotModel, rig: StereoRig, config: dict[str, object] | None = None) -> None: ...
