@@ -1114,21 +1114,10 @@ impl Controller {
                 (p + away * self.config.tracking_standoff_m, v, r)
             }
             Mode::Uncalibrated | Mode::Calibrating | Mode::Recalibrating => {
-                let exhausted = self
-                    .exploration
-                    .as_ref()
-                    .is_some_and(|e| e.status() == ExplorationStatus::Exhausted);
-                if exhausted
-                    && self.calibrator.needs_exploration()
-                    && self.calibrator.pairs().is_full()
-                {
-                    // A whole pattern left a full pair set still short of the spread: its pairs
-                    // bunch where the arm was held or pushed (a person in the way), and a full
-                    // set only swaps pairs one by one for a better spread; the rig may also have
-                    // moved again meanwhile. Start over with an empty set.
-                    self.calibrator.drop_pairs();
-                }
-                let restart = self.exploration.is_none() || exhausted;
+                let restart = match &self.exploration {
+                    None => true,
+                    Some(e) => e.status() == ExplorationStatus::Exhausted,
+                };
                 if restart {
                     // Recalibrations explore where the first calibration did, and first take
                     // the arm back to the joint configuration it started from: where tracking

@@ -1506,35 +1506,3 @@ fn transition_log_is_bounded_and_chronological() {
         ]
     );
 }
-
-#[test]
-fn drop_pairs_restarts_the_collection_in_the_same_state() {
-    let model = RobotModel::tx90();
-    let mut cal =
-        OnlineCalibrator::new(rig(), marker_nominal(), &model, CalibratorConfig::default())
-            .expect("valid");
-    let mut rng = StdRng::seed_from_u64(11);
-    let s = scene(&mut rng, 5, 0.05, 0.0, &marker_nominal());
-    for (k, pair) in s.pairs.iter().enumerate() {
-        let obs = pair
-            .observation()
-            .with_capture_time(k as f64)
-            .expect("finite");
-        cal.observe_pose(pair.base_T_flange(), &obs).expect("valid");
-    }
-    assert_eq!(cal.state(), CalibrationState::Collecting);
-    assert!(cal.pairs().len() >= 2, "{} pairs", cal.pairs().len());
-    let transitions = cal.transitions_total();
-    cal.drop_pairs();
-    assert!(cal.pairs().is_empty());
-    assert_eq!(cal.state(), CalibrationState::Collecting);
-    assert_eq!(cal.transitions_total(), transitions, "no state change");
-    // Collection goes on from the next frame.
-    let obs = s.pairs[0]
-        .observation()
-        .with_capture_time(10.0)
-        .expect("finite");
-    cal.observe_pose(s.pairs[0].base_T_flange(), &obs)
-        .expect("valid");
-    assert_eq!(cal.pairs().len(), 1);
-}

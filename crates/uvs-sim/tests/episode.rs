@@ -224,18 +224,6 @@ fn stress_keeps_every_bound_and_recalibrates_twice() {
     assert_rig_moves(&s, 2, 22.0, 3.5);
 }
 
-/// Seed 2 of `stress`: the person pushes the arm round the base during the first
-/// recalibration, the pattern ends with a full pair set still short of the spread, and the rig
-/// moves again at 44 s. The controller drops those pairs and explores again: both moves end
-/// recalibrated (the first one together with the second, after 29.7 s; measured 9.7 s for the
-/// second). Before, the recalibration never finished and the arm held for the last 46 s.
-#[test]
-fn stress_recalibrates_after_the_exploration_was_pushed_aside() {
-    let s = run("stress", Some(2), None);
-    assert_safe(&s);
-    assert_rig_moves(&s, 2, 35.0, 3.5);
-}
-
 #[test]
 fn same_seed_same_episode_other_seed_other_noise() {
     #[derive(Default)]

@@ -389,23 +389,6 @@ impl OnlineCalibrator {
         ) && !self.pairs.conditioning().well_conditioned
     }
 
-    /// Drops the pairs collected so far, and any candidate, while collecting (`Collecting`,
-    /// `Recalibrating`; no effect in another state): the collection starts over in the same
-    /// state. For a caller whose exploration ended with the pairs still short of the spread
-    /// (bunched where a person held the arm, or taken across a second rig move).
-    pub fn drop_pairs(&mut self) {
-        if matches!(
-            self.state,
-            CalibrationState::Collecting | CalibrationState::Recalibrating
-        ) {
-            self.pairs.clear();
-            self.candidate = None;
-            self.confirmations = 0;
-            self.failures = 0;
-            self.pairs_since_estimate = 0;
-        }
-    }
-
     /// Forgets everything and returns to `Uncalibrated` (logged at `t_s`).
     pub fn reset(&mut self, t_s: f64) {
         self.restart();

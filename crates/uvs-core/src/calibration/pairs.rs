@@ -267,11 +267,6 @@ impl PairSet {
         self.pairs.is_empty()
     }
 
-    /// Whether the set holds `capacity` pairs (a new pair can then only replace one).
-    pub fn is_full(&self) -> bool {
-        self.pairs.len() >= self.config.capacity
-    }
-
     /// The conditioning of the kept pairs (updated on every change).
     pub fn conditioning(&self) -> &Conditioning {
         &self.conditioning
