@@ -240,7 +240,7 @@ impl Default for ImpedanceConfig {
             // arm into a stop; the QP filter keeps the hard 0.10 m. The former 0.30 m (balance
             // at 0.19 m) held the flange about 6 cm short of the goal along the marker's normal
             // whenever the person was near: tracking RMS in the simulated scenarios `track`
-            // 127 → 113 mm, `human-avoid` 297 → 116 mm, `default` 273 → 204 mm; the smallest
+            // 127 → 113 mm, `human-avoid` 297 → 117 mm, `default` 273 → 200 mm; the smallest
             // person distance stays ≥ 0.148 m in every scenario, no contact.
             human: Barrier {
                 threshold: 0.25,
