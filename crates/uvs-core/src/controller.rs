@@ -1136,8 +1136,7 @@ impl Controller {
                     self.probed_waypoint = None;
                 }
                 if self.homing {
-                    let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
-                    if self.home_distance_rad() > HOME_TOLERANCE_RAD && !late {
+                    if self.still_homing(t_s) {
                         return (flange.translation.vector, Vector3::zeros(), flange.rotation);
                     }
                     self.homing = false;
@@ -1184,8 +1183,7 @@ impl Controller {
             }
             Mode::Suspect if self.verifying => {
                 // Back to where the rig saw the marker at calibration, then hold and look.
-                let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
-                self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD && !late;
+                self.homing = self.still_homing(t_s);
                 if self.homing {
                     (flange.translation.vector, Vector3::zeros(), flange.rotation)
                 } else {
@@ -1194,6 +1192,13 @@ impl Controller {
             }
             Mode::Suspect | Mode::Holding | Mode::Stopped => hold,
         }
+    }
+
+    /// Whether the arm still has to go home: farther than the tolerance from `q_home`, and
+    /// within twice the waypoint timeout since the trip started (`waypoint_since_s`).
+    fn still_homing(&self, t_s: f64) -> bool {
+        let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
+        self.home_distance_rad() > HOME_TOLERANCE_RAD && !late
     }
 
     /// Largest joint distance (rad) from the home configuration.

@@ -91,7 +91,8 @@ use crate::kinematics::{Kinematics, KinematicsError};
 use crate::robot::RobotModel;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT,
+    SolverStatus,
 };
 use nalgebra::{Matrix6, Matrix6xX, Point3, Vector3, Vector6};
 use std::str::FromStr;
@@ -772,14 +773,7 @@ impl SafetyFilter {
                     fallback_p.clone(),
                 );
                 let a = CscMatrix::new(fm, n + md, fcolptr, frowval, fallback_a.clone());
-                let settings = DefaultSettingsBuilder::default()
-                    .verbose(false)
-                    .presolve_enable(false)
-                    .equilibrate_enable(false)
-                    .input_sparse_dropzeros(false)
-                    .max_iter(config.max_iterations)
-                    .build()
-                    .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+                let settings = solver_settings(config.max_iterations, true)?;
                 let cones = [NonnegativeConeT(fm)];
                 let solver = DefaultSolver::new(&p, &fallback_q, &a, &fallback_b, &cones, settings)
                     .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
@@ -1520,6 +1514,23 @@ fn qp_pattern(n: usize, slots: usize) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
     (colptr, rowval, a_values)
 }
 
+/// clarabel settings for a problem whose data change every tick: no presolve, no
+/// equilibration (setup-time scaling would be stale), explicit zeros kept (a fixed pattern).
+fn solver_settings(
+    max_iterations: u32,
+    iterative_refinement: bool,
+) -> Result<DefaultSettings<f64>, SafetyError> {
+    DefaultSettingsBuilder::default()
+        .verbose(false)
+        .presolve_enable(false)
+        .equilibrate_enable(false)
+        .input_sparse_dropzeros(false)
+        .iterative_refinement_enable(iterative_refinement)
+        .max_iter(max_iterations)
+        .build()
+        .map_err(|e| SafetyError::SolverSetup(e.to_string()))
+}
+
 /// One size of the main QP: `min ½‖q̇‖² − q̇_desᵀq̇` s.t. `A q̇ ≤ b` with `slots` damper rows,
 /// built once with its data buffers.
 struct Tier {
@@ -1538,17 +1549,9 @@ impl Tier {
         let b = vec![1.0; m];
         let p = CscMatrix::new(n, n, (0..=n).collect(), (0..n).collect(), vec![1.0; n]);
         let a = CscMatrix::new(m, n, colptr, rowval, a_values.clone());
-        let settings = DefaultSettingsBuilder::default()
-            .verbose(false)
-            .presolve_enable(false)
-            .equilibrate_enable(false)
-            .input_sparse_dropzeros(false)
-            // Measured 35 % faster on this QP; the active-set polish restores the accuracy
-            // refinement would have bought.
-            .iterative_refinement_enable(false)
-            .max_iter(max_iterations)
-            .build()
-            .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
+        // Without iterative refinement: measured 35 % faster on this QP; the active-set polish
+        // restores the accuracy refinement would have bought.
+        let settings = solver_settings(max_iterations, false)?;
         let cones = [NonnegativeConeT(m)];
         let solver = DefaultSolver::new(&p, &vec![0.0; n], &a, &b, &cones, settings)
             .map_err(|e| SafetyError::SolverSetup(e.to_string()))?;
