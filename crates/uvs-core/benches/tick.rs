@@ -148,7 +148,7 @@ fn main() {
             let tick = controller.step(&input);
             times.push(start.elapsed().as_secs_f64() * 1e6);
             solved += (tick.diagnostics.filter.iterations > 0) as usize;
-            q_now.copy_from_slice(tick.q_cmd);
+            q_now.copy_from_slice(tick.command.expect("a command after a valid reading").q_cmd);
         }
         let name = match kind {
             SafetyFilterKind::None => "controller tick, safety filter none".to_string(),

@@ -32,12 +32,19 @@
 //! walked into), until the person is back beyond the protective distance plus a hysteresis.
 //!
 //! **Never NaN.** Every input is checked; a tick with bad input (or any internal failure) is a
-//! fault: the command decelerates to rest within the limits and the fault is reported.
+//! fault: the command decelerates to rest within the limits and the fault is reported. Before
+//! the first valid joint reading there is no command at all ([`Tick::command`] is `None`): a
+//! command integrated from anything but the arm's own pose would send it elsewhere.
+//!
+//! **People are never forgotten.** A skeleton with untracked joints still gives capsules for
+//! the whole body (bridged from the last frame or bounded by tracked neighbours, see
+//! [`crate::human`]); a person who cannot be placed at all stops the arm, as one inside the
+//! protective distance does.
 
 use crate::calibration::{
     CalibrationError, CalibrationState, CalibrationUpdate, CalibratorConfig, Exploration,
-    ExplorationConfig, ExplorationStatus, JointHistory, MarkerModel, MarkerObservation,
-    OnlineCalibrator,
+    ExplorationConfig, ExplorationStatus, JointHistory, MAX_MARKER_POINTS, MarkerModel,
+    MarkerObservation, OnlineCalibrator,
 };
 use crate::distance::{
     DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
@@ -47,7 +54,7 @@ use crate::ekf::{
     EkfError, TargetEkf, TargetEkfConfig, TargetEstimate, TargetMeasurement, TrackStatus,
     UpdateReport,
 };
-use crate::human::{HumanError, HumanModel, MAX_SEGMENTS};
+use crate::human::{HumanError, HumanModel, MAX_SEGMENTS, PersonTrack};
 use crate::ik::{IkError, IkSettings, IkSolver, IkStatus, StepReport};
 use crate::impedance::{Forces, ImpedanceConfig, ImpedanceError, RobotState, VirtualMass};
 use crate::kinematics::Kinematics;
@@ -149,7 +156,9 @@ pub struct ControllerConfig {
     pub static_boxes: Vec<(Isometry3<f64>, Vector3<f64>)>,
     /// Skeleton layout and body radii.
     pub human: HumanModel,
-    /// Most people tracked at once. Default 2 (a Kinect tracks two skeletons fully).
+    /// Most people tracked at once. Default 2 (a Kinect tracks two skeletons fully). A frame
+    /// with more people than this cannot be watched whole: the arm stops (mode `Stopped`) while
+    /// it lasts.
     pub max_people: usize,
     /// A person closer than this to any robot link stops the arm (m). Default 0.10.
     pub protective_distance_m: f64,
@@ -168,7 +177,8 @@ pub struct ControllerConfig {
     pub target_corners: [Vector3<f64>; 4],
     /// Online calibration.
     pub calibrator: CalibratorConfig,
-    /// The end-effector marker on the flange.
+    /// The end-effector marker on the flange: its corners in the flange frame. Default: a marker
+    /// cube ([`default_ee_marker`]).
     pub ee_marker: MarkerModel,
     /// Exploratory motion while (re)calibrating.
     pub exploration: ExplorationConfig,
@@ -204,10 +214,20 @@ fn square_corners(side_m: f64) -> [Vector3<f64>; 4] {
     ]
 }
 
+/// The default end-effector marker: a 90 mm block on the flange, its centre 50 mm along the
+/// flange z axis (5 mm clear of the flange), with 80 mm ArUco markers on its five free faces
+/// (front, ±x, ±y; see [`MarkerModel::cube`]). Some face is in view of a rig from any direction
+/// but from behind the flange. (60 mm markers on a 70 mm block, 1.5–2 m from the rig, were
+/// too small for the detector at 640 × 480 in the simulator's rendered mode: seen in too few
+/// poses for the pairs to spread, no calibration in 20 s.)
+pub fn default_ee_marker() -> MarkerModel {
+    #[allow(clippy::expect_used)]
+    MarkerModel::cube(0.09, 0.08, &Isometry3::translation(0.0, 0.0, 0.05))
+        .expect("a 60 mm marker on a 70 mm block at a finite pose is a valid marker")
+}
+
 impl Default for ControllerConfig {
     fn default() -> Self {
-        // A 60 mm ArUco marker 30 mm in front of the flange, facing along the flange z axis.
-        let marker = Isometry3::translation(0.0, 0.0, 0.03);
         Self {
             dt_s: 0.001,
             impedance: ImpedanceConfig::default(),
@@ -245,9 +265,7 @@ impl Default for ControllerConfig {
             ekf: TargetEkfConfig::default(),
             target_corners: square_corners(0.08),
             calibrator: CalibratorConfig::default(),
-            #[allow(clippy::expect_used)]
-            ee_marker: MarkerModel::aruco_square(0.06, &marker)
-                .expect("a 60 mm square at a finite pose is a valid marker"),
+            ee_marker: default_ee_marker(),
             exploration: ExplorationConfig::default(),
             waypoint_timeout_s: 3.0,
             verify_timeout_s: 10.0,
@@ -401,7 +419,9 @@ pub enum Fault {
     BadJointState,
     /// The tick time is not finite or went backwards.
     BadTime,
-    /// A skeleton had the wrong joint count or a non-finite joint (it was ignored).
+    /// A skeleton had the wrong joint count for the layout: that person cannot be placed (the
+    /// arm stops for them, see [`Diagnostics::unplaced_people`]). Untracked (non-finite) joints
+    /// are not a fault.
     BadSkeleton,
     /// The distance query failed.
     Distances,
@@ -413,7 +433,7 @@ pub enum Fault {
 
 /// One camera frame: pixels of the target marker's and the end-effector marker's corners in
 /// each image (`None`: not detected there), raw (distorted), with the capture time.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CameraFrame {
     /// Capture time (s), on the controller's clock.
     pub t_capture_s: f64,
@@ -421,10 +441,24 @@ pub struct CameraFrame {
     pub target_left: [Option<Vector2<f64>>; 4],
     /// Target marker corners in the right image.
     pub target_right: [Option<Vector2<f64>>; 4],
-    /// End-effector marker corners in the left image (the order of `ee_marker`).
-    pub marker_left: [Option<Vector2<f64>>; 4],
+    /// End-effector marker corners in the left image, in the order of `ee_marker`'s points
+    /// (for a marker cube: face `k`'s corners at `4k..4k + 4`); slots past the model's points
+    /// are ignored.
+    pub marker_left: [Option<Vector2<f64>>; MAX_MARKER_POINTS],
     /// End-effector marker corners in the right image.
-    pub marker_right: [Option<Vector2<f64>>; 4],
+    pub marker_right: [Option<Vector2<f64>>; MAX_MARKER_POINTS],
+}
+
+impl Default for CameraFrame {
+    fn default() -> Self {
+        Self {
+            t_capture_s: 0.0,
+            target_left: [None; 4],
+            target_right: [None; 4],
+            marker_left: [None; MAX_MARKER_POINTS],
+            marker_right: [None; MAX_MARKER_POINTS],
+        }
+    }
 }
 
 /// One skeleton frame: the joints (base frame, m) of every tracked person.
@@ -491,7 +525,15 @@ pub struct Diagnostics {
     pub tracking_error_rad: f64,
     /// Distance pairs reported this tick.
     pub pairs: usize,
-    /// A fault, if the tick fell back to the safe stop.
+    /// Joints the latest skeleton frame did not track, over every person in it (their capsules
+    /// are bridged or bounded, see [`crate::human`]).
+    pub untracked_joints: usize,
+    /// People of the latest skeleton frame who could not be placed at all (every joint lost
+    /// for too long, a skeleton of the wrong layout, more people than `max_people`): the arm
+    /// stops while there are any.
+    pub unplaced_people: usize,
+    /// A fault, if the tick fell back to the safe stop (or, before the first valid joint
+    /// reading, gave no command).
     pub fault: Option<Fault>,
 }
 
@@ -537,6 +579,8 @@ pub struct Controller {
     kinds: Vec<ObstacleKind>,
     /// Human capsules of the last skeleton frame, and their endpoint velocities.
     people: Vec<Capsule>,
+    /// Each tracked person's last tracked joints (by their index in the frame).
+    people_tracks: Vec<PersonTrack>,
     people_previous: Vec<Capsule>,
     people_velocity: Vec<Vector3<f64>>,
     people_t_s: f64,
@@ -548,6 +592,8 @@ pub struct Controller {
     qdot_prev: Vec<f64>,
     qdot_ik: Vec<f64>,
     last_t_s: Option<f64>,
+    /// `q_cmd` holds a command: set from the first valid joint reading.
+    has_command: bool,
     stopped: bool,
     mode: Mode,
     diagnostics: Diagnostics,
@@ -556,12 +602,21 @@ pub struct Controller {
 /// The output of a tick: borrowed from the controller until the next one.
 #[derive(Debug, Clone, Copy)]
 pub struct Tick<'a> {
-    /// Joint position command (rad), within the limits, never NaN.
-    pub q_cmd: &'a [f64],
-    /// Joint velocity command (rad/s), within the velocity limits, never NaN.
-    pub qdot_cmd: &'a [f64],
+    /// The joint command. `None` until the controller has had a valid joint reading: before
+    /// that there is nothing to command from (the arm's pose is unknown), and no link or
+    /// simulator may act on the tick; `diagnostics.fault` says why.
+    pub command: Option<JointCommand<'a>>,
     /// What happened.
     pub diagnostics: &'a Diagnostics,
+}
+
+/// A joint command, within the limits and never NaN.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointCommand<'a> {
+    /// Joint position command (rad), within the position limits.
+    pub q_cmd: &'a [f64],
+    /// Joint velocity command (rad/s), within the velocity limits.
+    pub qdot_cmd: &'a [f64],
 }
 
 fn empty_filter_report() -> FilterReport {
@@ -656,6 +711,8 @@ impl Controller {
             min_self_distance_m: f64::INFINITY,
             tracking_error_rad: 0.0,
             pairs: 0,
+            untracked_joints: 0,
+            unplaced_people: 0,
             fault: None,
         };
         let mut obstacles = Vec::with_capacity(max_obstacles);
@@ -691,6 +748,7 @@ impl Controller {
             ),
             kinds,
             people: Vec::with_capacity(people_cap),
+            people_tracks: vec![PersonTrack::default(); config.max_people],
             people_previous: Vec::with_capacity(people_cap),
             people_velocity: vec![Vector3::zeros(); people_cap],
             people_centre: vec![Vector3::zeros(); people_cap],
@@ -701,6 +759,7 @@ impl Controller {
             qdot_prev: vec![0.0; n],
             qdot_ik: vec![0.0; n],
             last_t_s: None,
+            has_command: false,
             stopped: false,
             mode: Mode::Uncalibrated,
             diagnostics,
@@ -786,15 +845,21 @@ impl Controller {
 
     fn tick_output(&self) -> Tick<'_> {
         Tick {
-            q_cmd: &self.q_cmd,
-            qdot_cmd: &self.qdot_cmd,
+            command: self.has_command.then_some(JointCommand {
+                q_cmd: &self.q_cmd,
+                qdot_cmd: &self.qdot_cmd,
+            }),
             diagnostics: &self.diagnostics,
         }
     }
 
+    /// The safe stop: decelerate from the last command. Before the first valid reading there
+    /// is no command to decelerate from, and the tick gives none.
     fn fault(&mut self, fault: Fault, dt: f64) -> Tick<'_> {
-        self.safe_stop(dt);
-        self.integrate(dt);
+        if self.has_command {
+            self.safe_stop(dt);
+            self.integrate(dt);
+        }
         self.diagnostics.fault = Some(fault);
         self.tick_output()
     }
@@ -808,18 +873,17 @@ impl Controller {
         self.diagnostics.target_update = None;
         self.diagnostics.t_s = input.t_s;
         let q_ok = input.q.len() == self.q_cmd.len() && input.q.iter().all(|v| v.is_finite());
-        if self.last_t_s.is_none() {
-            if !q_ok {
-                return self.fault(Fault::BadJointState, dt);
-            }
-            self.q_cmd.copy_from_slice(input.q);
-            self.model.clamp_to_limits(&mut self.q_cmd);
-        }
         if !q_ok {
             return self.fault(Fault::BadJointState, dt);
         }
         if !input.t_s.is_finite() || self.last_t_s.is_some_and(|t| input.t_s < t) {
             return self.fault(Fault::BadTime, dt);
+        }
+        if !self.has_command {
+            // The first valid reading: the command starts where the arm is.
+            self.q_cmd.copy_from_slice(input.q);
+            self.model.clamp_to_limits(&mut self.q_cmd);
+            self.has_command = true;
         }
         self.last_t_s = Some(input.t_s);
         let _ = self.history.push(input.t_s, input.q);
@@ -899,8 +963,9 @@ impl Controller {
         self.diagnostics.pairs = pairs.len();
 
         // Supervisor.
+        // A person who cannot be placed may be anywhere, inside the protective distance too.
         let limit = self.config.protective_distance_m;
-        if human_d < limit {
+        if human_d < limit || self.diagnostics.unplaced_people > 0 {
             self.stopped = true;
         } else if human_d > limit + self.config.resume_hysteresis_m {
             self.stopped = false;
@@ -1214,8 +1279,9 @@ impl Controller {
     fn camera(&mut self, frame: &CameraFrame) {
         // End-effector marker → calibration (only corners seen in both images).
         if self.config.fixed_base_T_cam.is_none() {
-            let mut pixels = [None; 4];
-            for (k, slot) in pixels.iter_mut().enumerate() {
+            let mut pixels = [None; MAX_MARKER_POINTS];
+            let points = self.config.ee_marker.len();
+            for (k, slot) in pixels.iter_mut().enumerate().take(points) {
                 if let (Some(left), Some(right)) = (frame.marker_left[k], frame.marker_right[k]) {
                     *slot = Some(StereoPixels { left, right });
                 }
@@ -1225,7 +1291,7 @@ impl Controller {
                 && let Ok(observation) = MarkerObservation::from_pixels(
                     &self.rig,
                     frame.t_capture_s,
-                    &pixels,
+                    &pixels[..points],
                     self.config.pixel_sigma_px,
                 )
             {
@@ -1273,21 +1339,46 @@ impl Controller {
     }
 
     /// Replace the people's capsules with a new skeleton frame (velocities of the capsule
-    /// centres by an α-β filter over the frames).
+    /// centres by an α-β filter over the frames). Untracked joints are bridged or bounded
+    /// ([`HumanModel::place`]); a person who cannot be placed is counted in
+    /// `unplaced_people` (the supervisor stops for them), never dropped silently.
     fn skeleton(&mut self, frame: &SkeletonFrame<'_>) -> Result<(), HumanError> {
         std::mem::swap(&mut self.people, &mut self.people_previous);
         self.people.clear();
         let mut result = Ok(());
-        for joints in frame.people.iter().take(self.config.max_people) {
-            match self
-                .config
-                .human
-                .capsules(joints, &mut self.capsule_scratch)
-            {
-                Ok(n) => self.people.extend_from_slice(&self.capsule_scratch[..n]),
-                Err(e) => result = Err(e),
+        let (mut untracked, mut unplaced) = (0, 0);
+        for (k, joints) in frame.people.iter().enumerate() {
+            let Some(track) = self.people_tracks.get_mut(k) else {
+                // More people than the controller watches.
+                unplaced += 1;
+                continue;
+            };
+            match self.config.human.place(
+                joints,
+                frame.t_capture_s,
+                track,
+                &mut self.capsule_scratch,
+            ) {
+                Ok(p) => {
+                    self.people
+                        .extend_from_slice(&self.capsule_scratch[..p.capsules]);
+                    untracked += p.untracked;
+                    unplaced += usize::from(!p.placed);
+                }
+                Err(e) => {
+                    track.reset();
+                    unplaced += 1;
+                    result = Err(e);
+                }
             }
         }
+        // The tracker's people beyond this frame's count are gone; whoever takes their index
+        // next is someone else.
+        for track in self.people_tracks.iter_mut().skip(frame.people.len()) {
+            track.reset();
+        }
+        self.diagnostics.untracked_joints = untracked;
+        self.diagnostics.unplaced_people = unplaced;
         // Velocities by an α-β filter on each capsule's centre: a plain difference of two
         // frames turns 3 cm of skeleton noise into about 0.9 m/s at 30 Hz, which the filter's
         // dampers read as a person lunging at the arm and held it 0.3 m back (tracking RMS

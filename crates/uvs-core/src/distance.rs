@@ -140,6 +140,12 @@ pub struct DistanceSettings {
     /// and forearm around the elbow), while every pair three or more joints apart is free at
     /// most configurations. At least 1.
     pub self_min_joint_gap: usize,
+    /// Check a tool's capsules (the ones [`RobotModel::with_tip_capsules`] added) against the
+    /// arm's other links. Default false for the controller: the default marker block reaches
+    /// the TX90's forearm only with the wrist bent beyond about 115°, and its pairs, within
+    /// influence at every exploration tilt, drove the filtered arm round its base (joint 1
+    /// through 180° in 2 s) instead of letting it tilt.
+    pub tool_self_collision: bool,
 }
 
 impl Default for DistanceSettings {
@@ -148,6 +154,7 @@ impl Default for DistanceSettings {
             influence_m: 0.3,
             self_collision: true,
             self_min_joint_gap: 3,
+            tool_self_collision: false,
         }
     }
 }
@@ -208,6 +215,34 @@ fn sphere(c: &Capsule) -> (Vector3<f64>, f64) {
 /// One pair's answer: (signed distance, point on the robot, point on the other, normal from the
 /// other towards the robot).
 type Closest = (f64, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+
+/// The closest approach of two capsules.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CapsuleDistance {
+    /// Signed distance (m): the surfaces' gap, negative when they overlap (the depth along
+    /// the axes' closest points).
+    pub distance_m: f64,
+    /// Closest point on the first capsule's surface.
+    pub point_a: Vector3<f64>,
+    /// Closest point on the second capsule's surface.
+    pub point_b: Vector3<f64>,
+    /// Unit normal from the second capsule towards the first (when the axes cross: normal to
+    /// both axes; when they are also parallel: +z).
+    pub normal: Vector3<f64>,
+}
+
+/// The distance of capsule `a` to capsule `b`, exactly as the distance query computes every
+/// capsule pair (robot–person, link–link): parry's segment–segment closest points, minus the
+/// radii. The inputs must be finite (the query checks its obstacles; NaN in gives NaN out).
+pub fn capsule_distance(a: &Capsule, b: &Capsule) -> CapsuleDistance {
+    let (distance_m, point_a, point_b, normal) = capsule_capsule(a, b);
+    CapsuleDistance {
+        distance_m,
+        point_a,
+        point_b,
+        normal,
+    }
+}
 
 /// Capsule–capsule by parry's segment–segment closest points; `robot` is the first.
 fn capsule_capsule(robot: &Capsule, other: &Capsule) -> Closest {
@@ -279,11 +314,23 @@ impl DistanceQuery {
             .enumerate()
             .flat_map(|(i, l)| l.capsules.iter().map(move |c| (i, *c)))
             .collect();
+        // Which capsules are a tool's (the last ones of their link).
+        let tool: Vec<bool> = model
+            .links()
+            .iter()
+            .flat_map(|l| {
+                let own = l.capsules.len().saturating_sub(l.tool_capsules);
+                (0..l.capsules.len()).map(move |k| k >= own)
+            })
+            .collect();
         let mut self_pairs = Vec::new();
         if settings.self_collision {
             for i in 0..local.len() {
                 for j in i + 1..local.len() {
-                    if local[j].0.abs_diff(local[i].0) >= settings.self_min_joint_gap {
+                    let with_tool = tool[i] || tool[j];
+                    if local[j].0.abs_diff(local[i].0) >= settings.self_min_joint_gap
+                        && (settings.tool_self_collision || !with_tool)
+                    {
                         self_pairs.push((i, j));
                     }
                 }

@@ -115,6 +115,18 @@ pub enum RobotError {
         /// Its type.
         kind: String,
     },
+    /// A link's collision geometry is not usable: a negative, zero-size or non-finite
+    /// dimension, or a non-finite placement. Refused rather than skipped: a link left out of the
+    /// distance checks is a link uvs could not keep away from anything.
+    #[error("{source_name}: link '{link}' has invalid collision geometry: {reason}")]
+    BadGeometry {
+        /// Source the text came from.
+        source_name: String,
+        /// Offending link.
+        link: String,
+        /// What is wrong, with the value (e.g. "cylinder radius -0.05 m: must be positive and finite").
+        reason: String,
+    },
     /// The chain from base to tip has no moving joint.
     #[error("{source_name}: the chain from '{base}' to '{tip}' has no moving joint")]
     NoMovingJoint {
@@ -198,6 +210,9 @@ pub struct Link {
     pub capsules: Vec<Capsule>,
     /// Number of collision meshes that were not turned into capsules.
     pub skipped_meshes: usize,
+    /// The last this many of `capsules` are a tool mounted on the link
+    /// ([`RobotModel::with_tip_capsules`]); 0 for the URDF's own.
+    pub tool_capsules: usize,
 }
 
 /// An immutable serial-chain robot model.
@@ -234,19 +249,56 @@ fn finite_pose(origin: &urdf_rs::Pose) -> bool {
         .all(|v| v.is_finite())
 }
 
-fn capsules_of(link: &urdf_rs::Link) -> (Vec<Capsule>, usize) {
+/// The capsules of a link's collision elements and the number of meshes skipped.
+///
+/// # Errors
+/// A dimension that is negative, non-finite, or a zero radius (a `<box>` may be flat in one
+/// direction, not in two), or a non-finite placement: the reason names the element and value.
+fn capsules_of(link: &urdf_rs::Link) -> Result<(Vec<Capsule>, usize), String> {
     let mut capsules = Vec::new();
     let mut skipped = 0;
-    for c in &link.collision {
+    let dimension = |what: &str, value: f64, zero_ok: bool| {
+        if value.is_finite() && (value > 0.0 || (zero_ok && value == 0.0)) {
+            Ok(())
+        } else {
+            let expected = if zero_ok { ">= 0" } else { "> 0" };
+            Err(format!("{what} {value} m: must be finite and {expected}"))
+        }
+    };
+    for (k, c) in link.collision.iter().enumerate() {
+        if !finite_pose(&c.origin) {
+            return Err(format!("collision {k}: non-finite origin"));
+        }
         let placement = pose_of(&c.origin);
+        let element = |name: &str| format!("collision {k} {name}");
         // (half length along the local axis, radius, axis in the geometry's frame)
         let (half, radius, axis) = match &c.geometry {
             urdf_rs::Geometry::Capsule { radius, length }
             | urdf_rs::Geometry::Cylinder { radius, length } => {
+                let kind = if matches!(c.geometry, urdf_rs::Geometry::Capsule { .. }) {
+                    "capsule"
+                } else {
+                    "cylinder"
+                };
+                dimension(&element(&format!("{kind} radius")), *radius, false)?;
+                dimension(&element(&format!("{kind} length")), *length, true)?;
                 (0.5 * length, *radius, Vector3::z())
             }
-            urdf_rs::Geometry::Sphere { radius } => (0.0, *radius, Vector3::z()),
+            urdf_rs::Geometry::Sphere { radius } => {
+                dimension(&element("sphere radius"), *radius, false)?;
+                (0.0, *radius, Vector3::z())
+            }
             urdf_rs::Geometry::Box { size } => {
+                for (axis, v) in ["x", "y", "z"].iter().zip(size.0) {
+                    dimension(&element(&format!("box size {axis}")), v, true)?;
+                }
+                if size.0.iter().filter(|v| **v > 0.0).count() < 2 {
+                    return Err(format!(
+                        "{}: {:?} m has no extent in two directions",
+                        element("box size"),
+                        size.0
+                    ));
+                }
                 let h = [0.5 * size.0[0], 0.5 * size.0[1], 0.5 * size.0[2]];
                 let longest = (0..3).max_by(|&i, &j| h[i].total_cmp(&h[j])).unwrap_or(2);
                 let others: f64 = (0..3).filter(|&i| i != longest).map(|i| h[i] * h[i]).sum();
@@ -259,20 +311,16 @@ fn capsules_of(link: &urdf_rs::Link) -> (Vec<Capsule>, usize) {
                 continue;
             }
         };
-        if !(half.is_finite() && radius.is_finite() && half >= 0.0 && radius >= 0.0) {
-            skipped += 1;
-            continue;
-        }
         capsules.push(Capsule {
             a: (placement * nalgebra::Point3::from(-axis * half)).coords,
             b: (placement * nalgebra::Point3::from(axis * half)).coords,
             radius,
         });
     }
-    (capsules, skipped)
+    Ok((capsules, skipped))
 }
 
-fn link_of(link: &urdf_rs::Link) -> Link {
+fn link_of(link: &urdf_rs::Link, source_name: &str) -> Result<Link, RobotError> {
     let inertial = &link.inertial;
     let placement = pose_of(&inertial.origin);
     let i = &inertial.inertia;
@@ -282,15 +330,21 @@ fn link_of(link: &urdf_rs::Link) -> Link {
         i.ixz, i.iyz, i.izz,
     );
     let r = placement.rotation.to_rotation_matrix();
-    let (capsules, skipped_meshes) = capsules_of(link);
-    Link {
+    let (capsules, skipped_meshes) =
+        capsules_of(link).map_err(|reason| RobotError::BadGeometry {
+            source_name: source_name.to_string(),
+            link: link.name.clone(),
+            reason,
+        })?;
+    Ok(Link {
         name: link.name.clone(),
         mass: inertial.mass.value,
         com: placement.translation.vector,
         inertia: r.matrix() * local * r.matrix().transpose(),
         capsules,
         skipped_meshes,
-    }
+        tool_capsules: 0,
+    })
 }
 
 impl RobotModel {
@@ -474,7 +528,7 @@ impl RobotModel {
         }
         let tip_name = chain.last().map_or(base_name, |j| j.child.link.as_str());
 
-        let mut links = vec![link_of(link_by_name[base_name])];
+        let mut links = vec![link_of(link_by_name[base_name], source_name)?];
         let mut joints = Vec::with_capacity(chain.len());
         let mut moving = Vec::new();
         let (mut lower, mut upper, mut velocity) = (Vec::new(), Vec::new(), Vec::new());
@@ -586,7 +640,7 @@ impl RobotModel {
                 q_index,
                 limits,
             });
-            links.push(link_of(link_by_name[j.child.link.as_str()]));
+            links.push(link_of(link_by_name[j.child.link.as_str()], source_name)?);
         }
         if moving.is_empty() {
             return Err(RobotError::NoMovingJoint {
@@ -619,6 +673,33 @@ impl RobotModel {
     /// Links of the chain, base first, tip last.
     pub fn links(&self) -> &[Link] {
         &self.links
+    }
+
+    /// The same model with `capsules` (in the tip link's frame) added to the tip link's
+    /// collision geometry: what is mounted on the flange (a tool, a marker block) is part of the
+    /// arm that must keep clear of people, the table and itself.
+    ///
+    /// # Errors
+    /// [`RobotError::BadGeometry`] for a capsule with a non-finite point or a radius that is not
+    /// positive and finite.
+    pub fn with_tip_capsules(&self, capsules: &[Capsule]) -> Result<Self, RobotError> {
+        let mut model = self.clone();
+        let Some(tip) = model.links.last_mut() else {
+            return Ok(model);
+        };
+        for (k, c) in capsules.iter().enumerate() {
+            let finite = c.a.iter().chain(c.b.iter()).all(|v| v.is_finite());
+            if !(finite && c.radius.is_finite() && c.radius > 0.0) {
+                return Err(RobotError::BadGeometry {
+                    source_name: model.name.clone(),
+                    link: tip.name.clone(),
+                    reason: format!("tool capsule {k}: {c:?} (finite ends, radius > 0)"),
+                });
+            }
+            tip.capsules.push(*c);
+            tip.tool_capsules += 1;
+        }
+        Ok(model)
     }
 
     /// Joints of the chain (fixed ones included); joint `i` moves `links[i + 1]`.

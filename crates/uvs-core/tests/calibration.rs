@@ -307,7 +307,16 @@ fn observation_triangulates_corners_and_rejects_bad_pixels() {
     };
     let obs = MarkerObservation::from_pixels(&rig, 0.0, &[Some(behind)], 0.3).expect("finite");
     assert_eq!((obs.corner_count(), obs.rejected_corners()), (0, 1));
-    assert!(MarkerObservation::from_pixels(&rig, 0.0, &[None; 5], 0.3).is_err());
+    // More corners than a marker model can have (five faces of four).
+    assert!(
+        MarkerObservation::from_pixels(
+            &rig,
+            0.0,
+            &[None; uvs_core::calibration::MAX_MARKER_POINTS + 1],
+            0.3
+        )
+        .is_err()
+    );
     assert!(MarkerModel::from_points_flange(&[]).is_err());
 }
 
@@ -740,6 +749,14 @@ fn monte_carlo_accuracy_svd_versus_maximum_likelihood() {
     println!("  mean NEES (6 dof, ideal 6): ML {nees_ml:.2}, SVD {nees_svd:.2}");
     assert!(mr <= 0.1, "refined rotation {mr} deg");
     assert!(mw <= 1.0, "refined workspace error {mw} mm");
+    // Estimating a marker offset that is not there costs variance (three more unknowns, which
+    // these pairs' orientations pin down only loosely): measured 1.05 mm against 0.37 mm. The
+    // requirement is the 1.5 mm the online calibration is held to; the factor of 4 is a
+    // regression guard. (With a real offset, not estimating it costs more: see
+    // `batch_estimates_the_marker_offset_when_orientations_vary`.)
+    assert!(or <= 0.1, "with the offset: rotation {or} deg");
+    assert!(ow <= 1.5, "with the offset: workspace error {ow} mm");
+    assert!(ow <= 4.0 * mw, "with the offset {ow} mm vs without {mw} mm");
     assert!(
         sr >= 3.0 * mr && sw >= 3.0 * mw,
         "SVD {sr} deg / {sw} mm vs ML {mr} deg / {mw} mm"
@@ -1372,6 +1389,14 @@ fn time_aligned_pairing_removes_the_latency_bias() {
     let (sn, en) = run(&naive);
     println!("  online, aligned: {sa} (workspace {ea:?} mm); naive: {sn} (workspace {en:?} mm)");
     assert_eq!(sa, CalibrationState::Calibrated);
+    assert!(ea.is_some_and(|e| e <= 1.0), "aligned: {ea:?} mm");
+    // The latency bias makes the naive pairs inconsistent with any rigid transform: the
+    // calibrator's consistency check never accepts them (measured: still collecting).
+    assert_ne!(
+        sn,
+        CalibrationState::Calibrated,
+        "the naive pairs were accepted (workspace {en:?} mm)"
+    );
 }
 
 #[test]
@@ -1435,17 +1460,21 @@ fn online_calibrator_refuses_bad_input_and_bad_config() {
     assert!(cal.transitions().next().is_none());
 }
 
-/// Accuracy of the online calibration from scratch over many seeds (slow; run with
-/// `--ignored --nocapture` to tune the exploration and conditioning defaults).
+/// Accuracy of the online calibration from scratch over 40 seeds (about a second): every seed
+/// calibrates (none is skipped), and the workspace error over the seeds is what the scenario
+/// bounds rest on. Measured: rotation median 0.036° / p90 0.071°, workspace median 0.63 mm /
+/// p90 1.17 mm, calibrated after 8.4 s (median) on 70 pairs. Asserted: every seed within 60 s;
+/// median ≤ 1 mm and p90 ≤ 1.5 mm (the requirement the simulated recalibrations are held to,
+/// `uvs-sim/tests/episode.rs`).
 #[test]
-#[ignore]
 fn online_calibration_accuracy_over_seeds() {
     let (mut rot, mut ws, mut times, mut pairs) = (vec![], vec![], vec![], vec![]);
+    let mut failed = Vec::new();
     for seed in 0..40 {
         let mut cell = Cell::new(100 + seed);
         let mut sup = Supervisor::new(&mut cell);
         if !sup.run(&mut cell, 60.0, |_| None, calibrated) {
-            println!("seed {seed}: not calibrated");
+            failed.push(seed);
             continue;
         }
         let (r, w) = accuracy(&sup.cal, &mut cell);
@@ -1454,21 +1483,27 @@ fn online_calibration_accuracy_over_seeds() {
         times.push(cell.t());
         pairs.push(sup.cal.estimate().map_or(0.0, |e| e.pairs_used as f64));
     }
-    let n = rot.len();
+    assert!(
+        failed.is_empty(),
+        "seeds not calibrated within 60 s: {failed:?}"
+    );
     let q90 = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[(v.len() * 9) / 10]
     };
+    let (ws_median, ws_p90) = (median(&mut ws.clone()), q90(&mut ws));
     println!(
-        "{n} runs: rotation median {:.4} / p90 {:.4} deg; workspace median {:.3} / p90 {:.3} mm; \
-         time median {:.1} s; pairs median {:.0}",
+        "{} runs: rotation median {:.4} / p90 {:.4} deg; workspace median {ws_median:.3} / p90 \
+         {ws_p90:.3} mm (max {:.3}); time median {:.1} s; pairs median {:.0}",
+        rot.len(),
         median(&mut rot.clone()),
         q90(&mut rot),
-        median(&mut ws.clone()),
-        q90(&mut ws),
+        ws.last().copied().unwrap_or(f64::NAN),
         median(&mut times),
         median(&mut pairs)
     );
+    assert!(ws_median <= 1.0, "workspace error median {ws_median} mm");
+    assert!(ws_p90 <= 1.5, "workspace error p90 {ws_p90} mm");
 }
 
 #[test]

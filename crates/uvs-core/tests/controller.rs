@@ -3,6 +3,11 @@
 //! dips below the table, runs out of reach, comes to the base; a person's arm sweeps through
 //! the robot; a target circles at 0.25 m/s; and the whole uncalibrated start. Each with the QP
 //! filter and, where the comparison is the point, without it.
+//!
+//! Graded by an independent computation: the distances of the arm at its (exactly followed)
+//! configuration to the true person capsules, the table and itself come from the tests' own
+//! oracle (`common::oracle`: closed form for the table, convex search for capsule pairs), not
+//! from the controller's diagnostics or uvs-core's distance query.
 
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector2, Vector3};
 use rand::{SeedableRng, rngs::StdRng};
@@ -16,12 +21,12 @@ use uvs_core::safety::SafetyFilterKind;
 use uvs_core::stereo::StereoRig;
 
 mod common;
-use common::{base_T_cam, person, rig};
+use common::{base_T_cam, oracle, person, rig};
 
 const DT: f64 = 0.001;
 const FRAME_TICKS: usize = 33;
 
-/// What a run measured.
+/// What a run measured (distances and the flange from the oracle, at the arm's true q).
 #[derive(Debug, Default)]
 struct Record {
     min_table_m: f64,
@@ -160,6 +165,31 @@ impl Sim {
             };
             let skeletons = people(t);
             let refs: Vec<&[Vector3<f64>]> = skeletons.iter().map(|s| s.as_slice()).collect();
+            // The truth of this tick, before the step: the arm where it is, the person where
+            // they are.
+            let mut bodies = Vec::new();
+            for s in &skeletons {
+                let mut out = [uvs_core::robot::Capsule {
+                    a: Vector3::zeros(),
+                    b: Vector3::zeros(),
+                    radius: 0.0,
+                }; uvs_core::human::MAX_SEGMENTS];
+                let n = uvs_core::human::HumanModel::default()
+                    .capsules(s, &mut out)
+                    .expect("a whole skeleton");
+                bodies.extend_from_slice(&out[..n]);
+            }
+            let config = self.ctrl.config();
+            let truth = oracle::truth(
+                &self.model,
+                &self.q,
+                config.table_height_m,
+                config.table_ignored_links,
+                config.distance.self_min_joint_gap,
+                &bodies,
+            );
+            kin.forward(&self.model, &self.q).expect("valid");
+            let flange_true = kin.tip_pose().translation.vector;
             let skeleton = (k % FRAME_TICKS == 0).then_some(SkeletonFrame {
                 t_capture_s: t,
                 people: &refs,
@@ -171,19 +201,20 @@ impl Sim {
                 skeleton,
             });
             let d = *tick.diagnostics;
-            let q_cmd = tick.q_cmd.to_vec();
-            let qdot = tick.qdot_cmd.to_vec();
+            let command = tick.command.expect("a command after a valid reading");
+            let q_cmd = command.q_cmd.to_vec();
+            let qdot = command.qdot_cmd.to_vec();
             assert!(
                 q_cmd.iter().chain(&qdot).all(|v| v.is_finite()),
                 "NaN command at {t}"
             );
             rec.faults += d.fault.is_some() as usize;
             rec.modes.push(d.mode);
-            rec.min_table_m = rec.min_table_m.min(d.min_table_distance_m);
-            rec.min_human_m = rec.min_human_m.min(d.min_human_distance_m);
-            rec.min_self_m = rec.min_self_m.min(d.min_self_distance_m);
-            rec.min_abs_q3 = rec.min_abs_q3.min(q_cmd[2].abs());
-            let flange = d.flange.translation.vector;
+            rec.min_table_m = rec.min_table_m.min(truth.table_m);
+            rec.min_human_m = rec.min_human_m.min(truth.human_m);
+            rec.min_self_m = rec.min_self_m.min(truth.self_m);
+            rec.min_abs_q3 = rec.min_abs_q3.min(self.q[2].abs());
+            let flange = flange_true;
             rec.flange_min_radius_m = rec.flange_min_radius_m.min(flange.xy().norm());
             for j in 0..6 {
                 let ratio = qdot[j].abs() / self.model.velocity_limits()[j];
@@ -279,6 +310,14 @@ fn table_dip_keeps_clear_of_the_table_with_the_qp() {
     assert!(qp.min_table_m >= ds - 1e-4, "{}", qp.min_table_m);
     assert_limits(&qp, accel);
     assert!(qp.modes.iter().skip(100).all(|m| *m == Mode::Tracking));
+    // The README's comparison: here the table's potential field alone (the paper's controller,
+    // no filter) holds the arm above the table's security distance too; the QP's row is the
+    // guarantee for harder cases (the `stress` scenario), not what acts here.
+    assert!(
+        none.min_table_m >= ds - 1e-4,
+        "without the filter: {}",
+        none.min_table_m
+    );
 }
 
 /// A person 0.9 m in front of the robot raises the right arm through the arm's space while
@@ -326,51 +365,133 @@ fn a_sweeping_arm_is_avoided_with_the_qp_and_hit_without() {
     assert_limits(&qp, accel);
 }
 
+fn idle(t_s: f64, q: &[f64]) -> TickInput<'_> {
+    TickInput {
+        t_s,
+        q,
+        camera: None,
+        skeleton: None,
+    }
+}
+
+/// Before the first valid joint reading there is nothing to command from: every kind of bad
+/// first input gives no command (and a fault naming it), and the first valid reading starts
+/// the command at the arm's pose — not at the all-zero, singular pose the integrator held
+/// before (up to 1.8 rad from this arm).
 #[test]
-fn bad_joint_state_gives_a_safe_stop_never_nan() {
-    let mut ctrl = Controller::new(RobotModel::tx90(), rig(), calibrated(SafetyFilterKind::Qp))
-        .expect("valid");
+fn bad_input_on_the_first_tick_gives_no_command() {
+    use uvs_core::controller::Fault;
     let q = start_q();
-    let tick = ctrl.step(&TickInput {
-        t_s: 0.0,
-        q: &q,
-        camera: None,
-        skeleton: None,
-    });
-    assert!(tick.diagnostics.fault.is_none());
-    let mut bad = q.clone();
-    bad[1] = f64::NAN;
-    let tick = ctrl.step(&TickInput {
-        t_s: 0.001,
-        q: &bad,
-        camera: None,
-        skeleton: None,
-    });
-    assert!(tick.diagnostics.fault.is_some());
-    assert!(
-        tick.q_cmd
-            .iter()
-            .chain(tick.qdot_cmd)
-            .all(|v| v.is_finite())
-    );
-    let tick = ctrl.step(&TickInput {
-        t_s: -1.0,
-        q: &q,
-        camera: None,
-        skeleton: None,
-    });
-    assert!(
-        tick.diagnostics.fault.is_some(),
-        "time going backwards is a fault"
-    );
+    let mut nan = q.clone();
+    nan[1] = f64::NAN;
+    let mut inf = q.clone();
+    inf[4] = f64::INFINITY;
+    let short = [0.2; 5];
+    let cases: [(&str, f64, &[f64], Fault); 5] = [
+        ("NaN joint", 0.0, &nan, Fault::BadJointState),
+        ("infinite joint", 0.0, &inf, Fault::BadJointState),
+        ("five joints", 0.0, &short, Fault::BadJointState),
+        ("NaN time", f64::NAN, &q, Fault::BadTime),
+        ("infinite time", f64::INFINITY, &q, Fault::BadTime),
+    ];
+    for (what, t, bad, fault) in cases {
+        let mut ctrl = Controller::new(RobotModel::tx90(), rig(), calibrated(SafetyFilterKind::Qp))
+            .expect("valid");
+        for k in 0..3 {
+            let tick = ctrl.step(&idle(t + k as f64 * DT, bad));
+            assert!(tick.command.is_none(), "{what}: a command at tick {k}");
+            assert_eq!(tick.diagnostics.fault, Some(fault), "{what}");
+        }
+        let tick = ctrl.step(&idle(0.01, &q));
+        let command = tick.command.expect("a command once the reading is valid");
+        assert_eq!(tick.diagnostics.fault, None, "{what}");
+        for (c, m) in command.q_cmd.iter().zip(&q) {
+            assert!(
+                (c - m).abs() < 1e-9,
+                "{what}: first command {c} at the arm's {m}"
+            );
+        }
+        assert!(command.qdot_cmd.iter().all(|v| *v == 0.0), "{what}");
+    }
+}
+
+/// After a valid reading, every bad input is a safe stop from the last command: finite, within
+/// the limits, decelerating at the acceleration limit; the fault names the input.
+#[test]
+fn bad_input_after_a_valid_one_gives_a_safe_stop_never_nan() {
+    use uvs_core::controller::Fault;
+    let model = RobotModel::tx90();
+    let accel = ControllerConfig::default()
+        .safety
+        .joint_acceleration_limit_radps2;
+    let q = start_q();
+    let mut nan = q.clone();
+    nan[1] = f64::NAN;
     let short = [0.0; 5];
-    let tick = ctrl.step(&TickInput {
-        t_s: 0.002,
-        q: &short,
-        camera: None,
-        skeleton: None,
-    });
-    assert!(tick.diagnostics.fault.is_some());
+    for (what, t, bad, fault) in [
+        ("NaN joint", 1.0, &nan[..], Fault::BadJointState),
+        ("five joints", 1.0, &short[..], Fault::BadJointState),
+        ("time going backwards", 0.5, &q[..], Fault::BadTime),
+        ("NaN time", f64::NAN, &q[..], Fault::BadTime),
+    ] {
+        let mut ctrl =
+            Controller::new(model.clone(), rig(), calibrated(SafetyFilterKind::Qp)).expect("valid");
+        // Moving: a target to chase for a second.
+        let mut qk = q.clone();
+        let mut qdot = vec![0.0; 6];
+        let target = Vector3::new(0.4, 0.5, 0.9);
+        let corners = ControllerConfig::default().target_corners;
+        let truth = base_T_cam();
+        let rig = rig();
+        for k in 0..1000 {
+            let t = k as f64 * DT;
+            let mut frame = CameraFrame {
+                t_capture_s: t,
+                ..CameraFrame::default()
+            };
+            for (i, c) in corners.iter().enumerate() {
+                let p_cam = truth.inverse() * Point3::from(target + c);
+                if let Some(px) = rig.project(&p_cam.coords) {
+                    frame.target_left[i] = Some(px.left);
+                    frame.target_right[i] = Some(px.right);
+                }
+            }
+            let tick = ctrl.step(&TickInput {
+                t_s: t,
+                q: &qk,
+                camera: (k % FRAME_TICKS == 0).then_some(&frame),
+                skeleton: None,
+            });
+            let c = tick.command.expect("a command");
+            qk.copy_from_slice(c.q_cmd);
+            qdot.copy_from_slice(c.qdot_cmd);
+        }
+        let speed = qdot.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        assert!(
+            speed > 0.05,
+            "{what}: the arm moves before the fault ({speed} rad/s)"
+        );
+        for k in 0..200 {
+            let tick = ctrl.step(&idle(t + k as f64 * DT, bad));
+            assert_eq!(tick.diagnostics.fault, Some(fault), "{what}");
+            let c = tick.command.expect("the safe stop is a command");
+            let limits = model.lower_limits().iter().zip(model.upper_limits());
+            for (((q, v), before), (lo, hi)) in
+                c.q_cmd.iter().zip(c.qdot_cmd).zip(&qdot).zip(limits)
+            {
+                assert!(q.is_finite() && v.is_finite(), "{what}");
+                assert!((lo..=hi).contains(&q), "{what}");
+                let decel = (v - before).abs() / DT;
+                assert!(decel <= accel * (1.0 + 1e-9), "{what}: {decel} rad/s²");
+                assert!(v.abs() <= before.abs() + 1e-12, "{what}: speeds up");
+            }
+            qdot.copy_from_slice(c.qdot_cmd);
+        }
+        assert!(
+            qdot.iter().all(|v| *v == 0.0),
+            "{what}: at rest after 0.2 s: {qdot:?}"
+        );
+    }
     let cfg = ControllerConfig {
         dt_s: -1.0,
         ..ControllerConfig::default()
@@ -465,13 +586,24 @@ fn target_out_of_reach_keeps_the_elbow_bent() {
          {threshold} rad)",
         rec.min_abs_q3, none.min_abs_q3
     );
+    // The README's comparison: without the filter (the paper's soft field alone) the
+    // attraction stretches the elbow into the singularity; the filter's margin row holds it at
+    // its security distance.
     assert!(
-        none.min_abs_q3 <= rec.min_abs_q3,
-        "the margin row is what holds the elbow"
+        none.min_abs_q3 < 0.01,
+        "without the filter the elbow reaches the singularity: {}",
+        none.min_abs_q3
     );
-    // The field is soft: it balances the attraction inside its threshold, but never lets the
-    // elbow reach the singularity.
-    assert!(rec.min_abs_q3 > 0.1, "{}", rec.min_abs_q3);
+    let margin = ControllerConfig::default()
+        .safety
+        .elbow_margin
+        .expect("the TX90's elbow margin")
+        .security_rad;
+    assert!(
+        rec.min_abs_q3 >= margin - 1e-3,
+        "{} vs {margin}",
+        rec.min_abs_q3
+    );
     assert_limits(&rec, accel);
 }
 
@@ -498,6 +630,18 @@ fn target_at_the_base_keeps_the_arm_off_its_own_column() {
         rec.min_self_m
     );
     assert_limits(&rec, accel);
+    // The README's comparison: the base-column and self-collision fields alone keep the flange
+    // off the column and the links apart here too (within a millimetre of the filtered run).
+    assert!(
+        none.flange_min_radius_m > cfg.impedance.base_radius_m,
+        "without the filter: {}",
+        none.flange_min_radius_m
+    );
+    assert!(
+        none.min_self_m > 0.0,
+        "without the filter: {}",
+        none.min_self_m
+    );
 }
 
 #[test]
@@ -644,7 +788,7 @@ fn holding_keeps_the_flange_orientation() {
             skeleton: None,
         });
         assert_eq!(tick.diagnostics.mode, Mode::Holding);
-        q = tick.q_cmd.to_vec();
+        q = tick.command.expect("a command").q_cmd.to_vec();
     }
     kin.forward(&model, &q).expect("valid q");
     let end = *kin.tip_pose();
@@ -652,4 +796,109 @@ fn holding_keeps_the_flange_orientation() {
     let moved = (end.translation.vector - start.translation.vector).norm();
     assert!(turned < 1e-3, "turned by {turned} rad while holding");
     assert!(moved < 1e-3, "moved by {moved} m while holding");
+}
+
+/// Regression (fail-safe review): a person 1 cm into the arm stopped it; the next frame lost
+/// one joint and the person vanished (mode `holding`, no human distance). Now a lost joint is
+/// bridged or bounded and the person stays; a person who cannot be placed at all keeps the arm
+/// stopped; only a frame that places everyone beyond the protective distance and its
+/// hysteresis lets it resume.
+#[test]
+fn a_person_with_lost_joints_is_never_forgotten() {
+    let model = RobotModel::tx90();
+    let mut ctrl =
+        Controller::new(model.clone(), rig(), calibrated(SafetyFilterKind::Qp)).expect("valid");
+    let q = start_q();
+    let mut kin = uvs_core::kinematics::Kinematics::new(&model);
+    kin.forward(&model, &q).expect("valid q");
+    let flange = kin.tip_pose().translation.vector;
+    // The person's right hand 1 cm into the flange's capsule: shift the standing person so the
+    // hand capsule (radius 0.10 m) reaches there.
+    let standing = person(0.9, 0.0, 1.0);
+    let shift = flange + Vector3::new(0.12, 0.0, 0.0) - standing[11];
+    let body: Vec<Vector3<f64>> = standing.iter().map(|p| p + shift).collect();
+    let mut t = 0.0;
+    let step = |ctrl: &mut Controller, joints: Option<&[Vector3<f64>]>, t: &mut f64| {
+        let people: Vec<&[Vector3<f64>]> = joints.into_iter().collect();
+        let frame = SkeletonFrame {
+            t_capture_s: *t,
+            people: &people,
+        };
+        let tick = ctrl.step(&TickInput {
+            t_s: *t,
+            q: &q,
+            camera: None,
+            skeleton: Some(frame),
+        });
+        *t += FRAME_TICKS as f64 * DT;
+        *tick.diagnostics
+    };
+    let protective = ControllerConfig::default().protective_distance_m;
+    let d = step(&mut ctrl, Some(&body), &mut t);
+    assert_eq!(d.mode, Mode::Stopped);
+    assert!(
+        d.min_human_distance_m < protective,
+        "{}",
+        d.min_human_distance_m
+    );
+    // One joint lost, then the hand itself, then all but the pelvis: still there, still stopped.
+    for lost in [
+        &[9usize][..],
+        &[11],
+        &[4, 5, 6, 7, 8, 9, 10, 11, 21, 22, 23, 24],
+        &(1..25).collect::<Vec<_>>(),
+    ] {
+        let mut partial = body.clone();
+        for &j in lost {
+            partial[j] = Vector3::repeat(f64::NAN);
+        }
+        let d = step(&mut ctrl, Some(&partial), &mut t);
+        assert_eq!(d.mode, Mode::Stopped, "lost {lost:?}");
+        assert_eq!(d.untracked_joints, lost.len());
+        assert_eq!(d.unplaced_people, 0);
+        assert!(
+            d.min_human_distance_m < protective,
+            "lost {lost:?}: min human distance {}",
+            d.min_human_distance_m
+        );
+    }
+    // Nothing tracked for longer than the bridge: the person cannot be placed; the arm stays
+    // stopped and says why.
+    let nothing = vec![Vector3::repeat(f64::NAN); 25];
+    let bridge = ControllerConfig::default().human.gaps().max_bridge_s;
+    let frames = (bridge / (FRAME_TICKS as f64 * DT)).ceil() as usize + 2;
+    let mut last = None;
+    for _ in 0..frames {
+        last = Some(step(&mut ctrl, Some(&nothing), &mut t));
+    }
+    let d = last.expect("frames");
+    assert_eq!(d.mode, Mode::Stopped);
+    assert_eq!(d.unplaced_people, 1);
+    // A wrong layout and a third person are no better than a lost one.
+    let d = step(&mut ctrl, Some(&body[..20]), &mut t);
+    assert_eq!((d.mode, d.unplaced_people), (Mode::Stopped, 1));
+    assert_eq!(d.fault, Some(uvs_core::controller::Fault::BadSkeleton));
+    // The person placed well away: the arm resumes (holding, no target shown).
+    let away: Vec<Vector3<f64>> = standing
+        .iter()
+        .map(|p| p + Vector3::new(2.0, 0.0, 0.0))
+        .collect();
+    let d = step(&mut ctrl, Some(&away), &mut t);
+    assert_eq!(d.unplaced_people, 0);
+    assert_eq!(d.mode, Mode::Holding, "{}", d.min_human_distance_m);
+    let crowd = [&away[..], &away[..], &away[..]];
+    let tick = ctrl.step(&TickInput {
+        t_s: t,
+        q: &q,
+        camera: None,
+        skeleton: Some(SkeletonFrame {
+            t_capture_s: t,
+            people: &crowd,
+        }),
+    });
+    assert_eq!(
+        tick.diagnostics.unplaced_people, 1,
+        "a third person cannot be watched"
+    );
+    assert_eq!(tick.diagnostics.mode, Mode::Stopped);
 }

@@ -883,6 +883,7 @@ fn outliers_are_gated() {
     let mut total_outliers = 0;
     let mut total_gated = 0;
     let mut clean_gated = 0;
+    let mut clean_frames = 0;
     let mut worst_deviation: f64 = 0.0;
     for run_index in 0..4 {
         let mut rng = StdRng::seed_from_u64(90_000 + run_index);
@@ -956,8 +957,9 @@ fn outliers_are_gated() {
                     let gated = d.report.status == UpdateStatus::Gated;
                     if outliers[d.frame].is_some() {
                         gated_outliers += usize::from(gated);
-                    } else if gated {
-                        clean_gated += 1;
+                    } else {
+                        clean_frames += 1;
+                        clean_gated += usize::from(gated);
                     }
                 }
                 if let (Some(est), Some(Some(p_ref))) = (filter.estimate(), reference.get(tick)) {
@@ -973,12 +975,20 @@ fn outliers_are_gated() {
     }
     eprintln!(
         "outliers (30 px jumps in one or both images, reflections 20 cm away; 5 % of 4 × 303 \
-         frames): {total_gated}/{total_outliers} gated, {clean_gated} clean frames gated, worst \
-         deviation from the outlier-free run {:.3} mm",
+         frames): {total_gated}/{total_outliers} gated, {clean_gated}/{clean_frames} clean \
+         frames gated, worst deviation from the outlier-free run {:.3} mm",
         1e3 * worst_deviation
     );
     assert!(total_gated * 100 >= total_outliers * 95);
     assert!(worst_deviation < 0.005);
+    // The gate is the 0.999 quantile: about 1 clean frame in 1000 is gated by chance. At most
+    // 1 % (a miscalibrated covariance or a gate that catches innovations of honest frames
+    // after an outlier would exceed it).
+    assert!(clean_frames > 1000, "{clean_frames} clean frames");
+    assert!(
+        clean_gated * 100 <= clean_frames,
+        "{clean_gated} of {clean_frames} clean frames gated"
+    );
 }
 
 #[test]

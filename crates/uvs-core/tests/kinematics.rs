@@ -73,36 +73,101 @@ fn tx90_model_carries_the_published_limits_masses_and_capsules() {
     }
 }
 
+/// Whether `p` (base frame) lies inside one of `links`' capsules at the poses of `kin`.
+fn covered(
+    model: &RobotModel,
+    kin: &Kinematics,
+    links: &[usize],
+    p: &nalgebra::Point3<f64>,
+) -> bool {
+    links.iter().any(|&l| {
+        model.links()[l].capsules.iter().any(|c| {
+            let pose = &kin.link_poses()[l];
+            let a = pose * nalgebra::Point3::from(c.a);
+            let b = pose * nalgebra::Point3::from(c.b);
+            let ab = b - a;
+            let t = ((p - a).dot(&ab) / ab.norm_squared().max(1e-18)).clamp(0.0, 1.0);
+            (a + ab * t - p).norm() <= c.radius
+        })
+    })
+}
+
 #[test]
 fn tx90_capsules_cover_the_kinematic_skeleton() {
-    // Every joint origin lies inside the union of the capsules of the links next to it, at any
-    // configuration: the capsules leave no gap along the arm.
+    // The arm's skeleton is the polyline through the joint origins, base to flange: every point
+    // along it (not only the origins, which are fixed in both links next to them) lies inside
+    // the capsules of the link it is rigid in (the segment from origin i to origin i+1 belongs
+    // to link i) or of the links next to it, at any configuration: the capsules leave no gap
+    // along the arm.
     let model = RobotModel::tx90();
     let mut kin = Kinematics::new(&model);
     let mut rng = StdRng::seed_from_u64(7);
+    let last = model.links().len() - 1;
     for _ in 0..200 {
         let q = random_q(&model, &mut rng);
         kin.forward(&model, &q).expect("valid q");
-        for i in 1..7 {
-            let p = kin.link_poses()[i].translation.vector;
-            let inside = [i - 1, i].iter().any(|&l| {
-                model.links()[l].capsules.iter().any(|c| {
-                    let pose = &kin.link_poses()[l];
-                    let a = pose * nalgebra::Point3::from(c.a);
-                    let b = pose * nalgebra::Point3::from(c.b);
-                    let ab = b - a;
-                    let t = ((nalgebra::Point3::from(p) - a).dot(&ab)
-                        / ab.norm_squared().max(1e-18))
-                    .clamp(0.0, 1.0);
-                    (a + ab * t - nalgebra::Point3::from(p)).norm() <= c.radius
-                })
-            });
-            assert!(
-                inside,
-                "joint origin of link {} not covered",
-                model.links()[i].name
-            );
+        for i in 0..last {
+            let a = nalgebra::Point3::from(kin.link_poses()[i].translation.vector);
+            let b = nalgebra::Point3::from(kin.link_poses()[i + 1].translation.vector);
+            for k in 0..=20 {
+                let p = a + (b - a) * (k as f64 / 20.0);
+                assert!(
+                    covered(&model, &kin, &[i.saturating_sub(1), i, i + 1], &p),
+                    "a point {k}/20 of the way from the origin of {} to that of {} is not covered",
+                    model.links()[i].name,
+                    model.links()[i + 1].name
+                );
+            }
         }
+    }
+}
+
+/// A collision element with an unusable size is refused with the link and the value, instead
+/// of being skipped (a skipped link would be left out of every distance check).
+#[test]
+fn invalid_collision_geometry_is_an_error_naming_the_link() {
+    let with_geometry = |geometry: &str| {
+        MIXED.replace(
+            r#"<link name="arm"/>"#,
+            &format!(
+                r#"<link name="arm"><collision><geometry>{geometry}</geometry></collision></link>"#
+            ),
+        )
+    };
+    assert!(
+        RobotModel::from_urdf_str(
+            &with_geometry(r#"<cylinder radius="0.05" length="0.3"/>"#),
+            "cell.urdf",
+            None,
+            None
+        )
+        .is_ok()
+    );
+    for (geometry, says) in [
+        (
+            r#"<cylinder radius="-0.05" length="0.3"/>"#,
+            "cylinder radius -0.05",
+        ),
+        (
+            r#"<cylinder radius="NaN" length="0.3"/>"#,
+            "cylinder radius NaN",
+        ),
+        (
+            r#"<cylinder radius="0.05" length="-1"/>"#,
+            "cylinder length -1",
+        ),
+        (r#"<sphere radius="0"/>"#, "sphere radius 0"),
+        (r#"<sphere radius="inf"/>"#, "sphere radius inf"),
+        (r#"<box size="0.1 -0.2 0.3"/>"#, "box size y -0.2"),
+        (r#"<box size="0.1 0 0"/>"#, "no extent in two directions"),
+    ] {
+        let e = load_err(&with_geometry(geometry), None, None);
+        assert!(
+            matches!(&e, RobotError::BadGeometry { link, .. } if link == "arm"),
+            "{geometry}: {e}"
+        );
+        assert!(e.to_string().contains(says), "{geometry}: {e}");
+        assert!(e.to_string().starts_with("cell.urdf: "), "{e}");
     }
 }
 

@@ -308,7 +308,7 @@ fn record(
             }),
         });
         assert!(tick.diagnostics.fault.is_none(), "fault at {t}");
-        rec.q.push(tick.q_cmd.to_vec());
+        rec.q.push(tick.command.expect("a command").q_cmd.to_vec());
         rec.camera.push(camera);
         rec.people.push(skeletons);
     }
@@ -368,7 +368,8 @@ fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
                     people: &refs[k],
                 }),
             });
-            out.diverged += usize::from(tick.q_cmd != rec.q[k + 1].as_slice());
+            out.diverged +=
+                usize::from(tick.command.map(|c| c.q_cmd) != Some(rec.q[k + 1].as_slice()));
             let d = tick.diagnostics;
             out.counted_ticks += 1;
             out.solver_ticks += usize::from(d.filter.iterations > 0);

@@ -485,17 +485,38 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
         // No random feasible point does better.
         let f = |p: &DVector<f64>| 0.5 * (p - &x_des).norm_squared();
         let best = f(&x);
+        // Uniform samples of the box, and points near the solution in every feasible direction
+        // (where a better point would be, if there were one): the feasible set is convex, so
+        // the segment from the solution to q̇ = 0 or to a feasible sample stays in it.
         let mut feasible = 0;
+        let mut anchors = vec![DVector::zeros(6)];
         for _ in 0..2000 {
             let p = DVector::from_fn(6, |j, _| rng.random_range(lo[j]..hi[j]));
             if dampers.iter().all(|(a, b)| a.dot(&p) >= *b) {
                 feasible += 1;
                 assert!(best <= f(&p) + 1e-9, "case {case}");
+                anchors.push(p);
+            }
+        }
+        for _ in 0..500 {
+            let q = &anchors[rng.random_range(0..anchors.len())];
+            let step = 10f64.powf(rng.random_range(-5.0..0.0));
+            let p = &x + (q - &x) * step;
+            // Feasible up to the solver's tolerance (x itself may sit 1e-9 outside).
+            if dampers.iter().all(|(a, b)| a.dot(&p) >= *b - 1e-7) {
+                feasible += 1;
+                assert!(
+                    best <= f(&p) + 1e-9,
+                    "case {case}: a better point {step} of the way"
+                );
             }
         }
         // q̇ = 0 is feasible by construction.
         assert!(best <= f(&DVector::zeros(6)) + 1e-9);
-        let _ = feasible;
+        assert!(
+            feasible >= 100,
+            "case {case}: only {feasible} feasible points to compare against"
+        );
     }
     println!("random QPs: {solved} solved, {polished} polished, {binding_total} binding");
     assert!(solved > 150, "only {solved} of 200 QPs needed the solver");

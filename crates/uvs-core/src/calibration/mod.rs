@@ -66,7 +66,9 @@ pub mod stats;
 pub use batch::{CalibrationReport, calibrate_extrinsics, calibrate_extrinsics_from_pairs};
 pub use explore::{Exploration, ExplorationConfig, ExplorationStatus, KeepOutBox};
 pub use history::JointHistory;
-pub use marker::{CornerObservation, MAX_MARKER_POINTS, MarkerModel, MarkerObservation};
+pub use marker::{
+    CornerObservation, MAX_MARKER_FACES, MAX_MARKER_POINTS, MarkerModel, MarkerObservation,
+};
 pub use online::{
     CalibrationState, CalibrationUpdate, CalibratorConfig, FrameTest, OnlineCalibrator,
     ReestimationOutcome, Transition,

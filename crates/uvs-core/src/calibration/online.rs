@@ -76,6 +76,10 @@ use crate::kinematics::Kinematics;
 use crate::robot::RobotModel;
 use crate::stereo::StereoRig;
 
+/// Most corners of a frame the residual test uses (the first ones seen): two faces of a marker
+/// cube. More add little power to a test of a 6-dof pose and cost a larger factorisation.
+const FRAME_TEST_CORNERS: usize = 8;
+
 /// Settings of the [`OnlineCalibrator`]; defaults in [`Default`], checked by
 /// [`CalibratorConfig::validate`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -277,7 +281,7 @@ pub struct OnlineCalibrator {
     failures: usize,
     pairs_since_estimate: usize,
     /// Frame-test thresholds by number of corners (index 0 unused).
-    frame_thresholds: [f64; MAX_MARKER_POINTS + 1],
+    frame_thresholds: [f64; FRAME_TEST_CORNERS + 1],
     stability_threshold: f64,
     log: Vec<Transition>,
     log_head: usize,
@@ -304,7 +308,7 @@ impl OnlineCalibrator {
                 requirement: "a probability with a finite chi-square quantile",
             })
         };
-        let mut frame_thresholds = [f64::INFINITY; MAX_MARKER_POINTS + 1];
+        let mut frame_thresholds = [f64::INFINITY; FRAME_TEST_CORNERS + 1];
         for (n, t) in frame_thresholds.iter_mut().enumerate().skip(1) {
             *t = quantile(config.false_alarm_probability, 4 * n)?;
         }
@@ -649,7 +653,7 @@ impl OnlineCalibrator {
 
     /// The residual test of a frame against an estimate (see the module docs).
     fn frame_test(&self, estimate: &CalibrationEstimate, pair: &CalibrationPair) -> FrameTest {
-        const N: usize = 4 * MAX_MARKER_POINTS;
+        const N: usize = 4 * FRAME_TEST_CORNERS;
         let mut r = SVector::<f64, N>::zeros();
         let mut jac = SMatrix::<f64, N, 9>::zeros();
         let mut n = 0usize;
@@ -669,12 +673,15 @@ impl OnlineCalibrator {
                 &estimate.offset_flange,
                 &corner,
             ) {
-                Some((rk, jk)) if n < MAX_MARKER_POINTS => {
+                Some((rk, jk)) => {
                     r.fixed_rows_mut::<4>(4 * n).copy_from(&rk);
                     jac.fixed_view_mut::<4, 9>(4 * n, 0).copy_from(&jk);
                     n += 1;
+                    if n == FRAME_TEST_CORNERS {
+                        break;
+                    }
                 }
-                _ => behind = true,
+                None => behind = true,
             }
         }
         let threshold = self
