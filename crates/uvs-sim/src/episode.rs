@@ -34,10 +34,11 @@ use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::{Capsule, RobotError, RobotModel};
 
 use crate::metrics::{Metrics, MetricsConfig, Sample, Summary};
-use crate::scenario::{Camera, KINECT_V2_JOINTS, Scenario, TargetSpec};
+use crate::rendered::{PrintedMarker, RenderedRig, Scene};
+use crate::scenario::{Camera, CameraMode, KINECT_V2_JOINTS, Scenario, TargetSpec};
 use crate::sensor::{
-    CameraSensor, CameraSettings, CaptureReport, JointSensor, MarkerInView, SensorError,
-    SkeletonReading, SkeletonSensor, SkeletonSettings,
+    CameraSensor, CameraSettings, CaptureReport, CornerFate, JointSensor, MarkerInView,
+    SensorError, SkeletonReading, SkeletonSensor, SkeletonSettings,
 };
 use crate::world::{ContactEvent, TICK_S, World, WorldConfig, WorldError};
 
@@ -70,6 +71,9 @@ pub enum EpisodeError {
     /// The body model.
     #[error(transparent)]
     Human(#[from] HumanError),
+    /// The rendered cameras (dictionary, ids, OpenCV).
+    #[error("rendered cameras: {0}")]
+    Vision(#[from] uvs_vision::VisionError),
     /// An option out of range.
     #[error("episode option `{key}` = {value}: expected {expected}")]
     BadOption {
@@ -101,7 +105,20 @@ pub struct EpisodeOptions {
     pub marker_error_m: Vector3<f64>,
     /// Largest angle between the target marker's face normal and a camera (rad). Default 80°.
     pub max_view_angle_rad: f64,
+    /// How the cameras see; `None`: the scenario's `rig.camera`.
+    pub camera: Option<CameraMode>,
 }
+
+/// The corner noise the controller is told in rendered mode (px): the detector's error on the
+/// simulator's rendered frames, measured against the truth on the default scenario, is 0.36 px
+/// RMS with a 95th percentile of 0.48 px (`cargo run --release -p uvs-sim --example run --
+/// default 1 20 rendered`), and it is not independent from corner to corner (a slight pull
+/// towards the marker's centre), which a σ a little above the RMS absorbs.
+pub const RENDERED_CORNER_SIGMA_PX: f64 = 0.45;
+
+/// How far the end-effector marker's block reaches beyond its printed squares (m): the
+/// default block is 90 mm on a side with 80 mm markers.
+pub const MARKER_BLOCK_MARGIN_M: f64 = 0.005;
 
 /// Rapier steps per 1 ms tick in an episode. With [`EPISODE_SOLVER_ITERATIONS`], measured
 /// against 16 steps × 4 iterations (`tests/world.rs`): a 0.3 rad, 0.8 Hz sinusoid on every
@@ -128,6 +145,7 @@ impl Default for EpisodeOptions {
             },
             marker_error_m: Vector3::new(0.004, -0.003, 0.005),
             max_view_angle_rad: CameraSettings::default().max_view_angle_rad,
+            camera: None,
         }
     }
 }
@@ -189,10 +207,11 @@ pub struct TickRecord<'a> {
     pub qd: &'a [f64],
     /// What the encoders reported.
     pub q_measured: &'a [f64],
-    /// The controller's joint command.
-    pub q_cmd: &'a [f64],
+    /// The controller's joint command (`None`: the tick gave none, see
+    /// [`uvs_core::controller::Tick::command`]).
+    pub q_cmd: Option<&'a [f64]>,
     /// The controller's joint speed command.
-    pub qdot_cmd: &'a [f64],
+    pub qdot_cmd: Option<&'a [f64]>,
     /// Everything else the controller did.
     pub diagnostics: &'a Diagnostics,
     /// True link poses in base.
@@ -215,6 +234,8 @@ pub struct TickRecord<'a> {
     pub robot_capsules: &'a [(usize, Capsule)],
     /// A camera frame captured this tick, with what each corner met.
     pub capture: Option<&'a CaptureReport>,
+    /// Rendered mode, on a capture tick: the two images and what the detector found in them.
+    pub rendered: Option<&'a RenderedRig>,
     /// The camera frame delivered to the controller this tick.
     pub camera: Option<&'a CameraFrame>,
     /// The skeleton frame delivered to the controller this tick.
@@ -275,6 +296,17 @@ pub struct Episode {
     world: World,
     controller: Controller,
     camera: CameraSensor,
+    /// The rendered cameras (rendered mode only).
+    rendered: Option<RenderedRig>,
+    /// The true end-effector marker's faces (flange frame, with the marker's error) and their
+    /// sides, for rendering; and their ids.
+    face_poses: Vec<(Isometry3<f64>, f64)>,
+    printed_faces: Vec<PrintedMarker>,
+    /// Rendered mode: detected corner errors against the truth (left image, px).
+    corner_errors_px: Vec<f32>,
+    /// FK scratch for the marker's pose at the ends of an exposure.
+    kin_exposure: Kinematics,
+    q_exposure: Vec<f64>,
     skeleton: SkeletonSensor,
     joints: JointSensor,
     human: HumanModel,
@@ -283,8 +315,15 @@ pub struct Episode {
     truth_obstacles: Vec<Obstacle>,
     table_ignored_links: usize,
     kin: Kinematics,
-    marker_points: [Vector3<f64>; 4],
+    /// The true end-effector marker: its points (flange frame) and each face's normal.
+    marker_points: Vec<Vector3<f64>>,
+    marker_normals: Vec<Vector3<f64>>,
+    /// Scratch of a capture: the markers' corners and normals in base.
+    view_corners: Vec<Vector3<f64>>,
+    view_normals: Vec<Vector3<f64>>,
     target_corners: [Vector3<f64>; 4],
+    /// Side of the target marker's black square (m).
+    target_side_m: f64,
     // Per-tick buffers, sized once.
     person_capsules: Vec<Capsule>,
     robot_capsules: Vec<(usize, Capsule)>,
@@ -372,7 +411,20 @@ impl Episode {
             });
         }
         let model = scenario_robot(scenario)?;
-        let config = scenario.controller_config(options.controller.clone());
+        let mut config = scenario.controller_config(options.controller.clone());
+        let mode = options.camera.unwrap_or(scenario.rig.camera);
+        if mode == CameraMode::Rendered {
+            // The detector's corners are the noise now: tell the controller what it measures.
+            let sigma = RENDERED_CORNER_SIGMA_PX;
+            config.pixel_sigma_px = config.pixel_sigma_px.max(sigma);
+            config.calibrator.solver.pixel_sigma_px =
+                config.calibrator.solver.pixel_sigma_px.max(sigma);
+            config.ekf.pixel_sigma_px = config.ekf.pixel_sigma_px.max(sigma);
+        }
+        // The end-effector marker's block is part of the arm: in the controller's distances, the
+        // truth's and the world's colliders.
+        let model =
+            model.with_tip_capsules(&[config.ee_marker.body_capsule(MARKER_BLOCK_MARGIN_M)])?;
         let dt = config.dt_s;
         if (dt - TICK_S).abs() > 1e-12 {
             return Err(EpisodeError::BadOption {
@@ -403,10 +455,12 @@ impl Episode {
         let world = World::new(&model, world_config)?;
 
         let nominal = config.ee_marker.points_flange();
-        let mut marker_points = [Vector3::zeros(); 4];
-        for (dst, p) in marker_points.iter_mut().zip(nominal) {
-            *dst = p + options.marker_error_m;
-        }
+        let marker_points: Vec<Vector3<f64>> =
+            nominal.iter().map(|p| p + options.marker_error_m).collect();
+        // A model that is not whole squares (points alone) is seen from every side.
+        let marker_normals: Vec<Vector3<f64>> = (0..config.ee_marker.faces())
+            .filter_map(|k| config.ee_marker.face_normal_flange(k))
+            .collect();
         let target_corners = config.target_corners;
         let table_ignored_links = config.table_ignored_links;
 
@@ -430,6 +484,7 @@ impl Episode {
                 latency_s: s.latency_s,
                 noise_m: s.noise_m,
                 dropout_probability: s.dropout_probability,
+                untracked_probability: s.untracked_probability,
             },
             stream_seed(seed, 2),
         )?;
@@ -459,6 +514,8 @@ impl Episode {
                 influence_m: 1e3,
                 self_collision: true,
                 self_min_joint_gap: config.distance.self_min_joint_gap,
+                // The marker block against people and the table, as the controller sees it.
+                tool_self_collision: false,
             },
         )?;
         let robot_capsules: Vec<(usize, Capsule)> =
@@ -482,6 +539,38 @@ impl Episode {
             },
             ticks_total,
         );
+        // The marker block's faces as printed squares (rendered mode), with the marker's error.
+        let face_poses: Vec<(Isometry3<f64>, f64)> = (0..config.ee_marker.faces())
+            .filter_map(|k| config.ee_marker.face_pose_flange(k))
+            .map(|(pose, side)| {
+                (
+                    Isometry3::from_parts(
+                        (pose.translation.vector + options.marker_error_m).into(),
+                        pose.rotation,
+                    ),
+                    side,
+                )
+            })
+            .collect();
+        let rendered = match mode {
+            CameraMode::Projected => None,
+            CameraMode::Rendered => {
+                if face_poses.len() != scenario.markers.ee_face_ids.len() {
+                    return Err(EpisodeError::BadOption {
+                        key: "markers.ee_face_ids",
+                        value: scenario.markers.ee_face_ids.len() as f64,
+                        expected: "one id per face of the controller's end-effector marker",
+                    });
+                }
+                Some(RenderedRig::new(
+                    &r.rig,
+                    &scenario.markers,
+                    &r.render,
+                    stream_seed(seed, 4),
+                )?)
+            }
+        };
+        let target_side_m = (target_corners[1] - target_corners[0]).norm();
         let controller = Controller::new(model.clone(), r.rig, config)?;
         let dof = model.dof();
         let kin = Kinematics::new(&model);
@@ -493,6 +582,13 @@ impl Episode {
             world,
             controller,
             camera,
+            rendered,
+            printed_faces: Vec::with_capacity(face_poses.len()),
+            corner_errors_px: Vec::new(),
+            face_poses,
+            target_side_m,
+            kin_exposure: Kinematics::new(&model),
+            q_exposure: vec![0.0; dof],
             skeleton,
             joints,
             human,
@@ -501,7 +597,10 @@ impl Episode {
             truth_obstacles,
             table_ignored_links,
             kin,
+            view_corners: Vec::with_capacity(marker_points.len()),
+            view_normals: Vec::with_capacity(marker_normals.len()),
             marker_points,
+            marker_normals,
             target_corners,
             person_capsules: vec![
                 Capsule {
@@ -588,7 +687,7 @@ impl Episode {
     }
 
     /// The true end-effector marker corners in the flange frame (the simulator's secret).
-    pub fn true_marker_points(&self) -> &[Vector3<f64>; 4] {
+    pub fn true_marker_points(&self) -> &[Vector3<f64>] {
         &self.marker_points
     }
 
@@ -685,29 +784,46 @@ impl Episode {
                     self.occluders_target.push(*c);
                 }
             }
+            // The target's one face, then the end-effector marker's faces, in base.
+            self.view_corners.clear();
+            self.view_normals.clear();
+            self.view_corners.extend(
+                self.target_corners
+                    .iter()
+                    .map(|c| (target * Point3::from(*c)).coords),
+            );
+            self.view_normals.push(target.rotation * Vector3::z());
+            self.view_corners.extend(
+                self.marker_points
+                    .iter()
+                    .map(|c| (flange * Point3::from(*c)).coords),
+            );
+            self.view_normals
+                .extend(self.marker_normals.iter().map(|n| flange.rotation * n));
             let target_view = MarkerInView {
-                corners: self
-                    .target_corners
-                    .map(|c| (target * Point3::from(c)).coords),
-                normal: Some(target.rotation * Vector3::z()),
+                corners: &self.view_corners[..4],
+                normals: &self.view_normals[..1],
                 occluders: &self.occluders_target,
             };
             let marker_view = MarkerInView {
-                corners: self
-                    .marker_points
-                    .map(|c| (flange * Point3::from(c)).coords),
-                normal: None,
+                corners: &self.view_corners[4..],
+                normals: &self.view_normals[1..],
                 occluders: &self.occluders_marker,
             };
             let blind = [
                 self.scenario.occluded(t, Camera::Left),
                 self.scenario.occluded(t, Camera::Right),
             ];
-            capture = Some(
-                *self
-                    .camera
-                    .capture(t, &rig, Some(&target_view), &marker_view, blind),
-            );
+            if self.rendered.is_some() {
+                capture = Some(self.render_capture(t, &rig, &flange, blind));
+            } else {
+                capture =
+                    Some(
+                        *self
+                            .camera
+                            .capture(t, &rig, Some(&target_view), &marker_view, blind),
+                    );
+            }
         }
         let frame = self.camera.deliver(t);
         if let Some(f) = &frame {
@@ -738,11 +854,20 @@ impl Episode {
         let controller_s = seconds(clock);
         self.profile.controller_s += controller_s;
         let diagnostics = *tick.diagnostics;
-        self.q_cmd.copy_from_slice(tick.q_cmd);
-        self.qdot_cmd.copy_from_slice(tick.qdot_cmd);
-        // The world refuses a non-finite command and keeps the last one; the controller never
-        // gives one (its own tests), and the motors never see one either way.
-        self.world.set_command(&self.q_cmd);
+        let commanded = match tick.command {
+            Some(c) => {
+                self.q_cmd.copy_from_slice(c.q_cmd);
+                self.qdot_cmd.copy_from_slice(c.qdot_cmd);
+                true
+            }
+            None => false,
+        };
+        // No command (before the controller's first valid joint reading): the motors hold
+        // what they had. The world refuses a non-finite command and keeps the last one; the
+        // controller never gives one (its own tests), and the motors never see one either way.
+        if commanded {
+            self.world.set_command(&self.q_cmd);
+        }
 
         // Truth: distances, events, metrics.
         let clock = Instant::now();
@@ -813,8 +938,8 @@ impl Episode {
             q: &self.q_true,
             qd: &self.qd,
             q_measured: &self.q_measured,
-            q_cmd: &self.q_cmd,
-            qdot_cmd: &self.qdot_cmd,
+            q_cmd: commanded.then_some(&self.q_cmd[..]),
+            qdot_cmd: commanded.then_some(&self.qdot_cmd[..]),
             diagnostics: &diagnostics,
             link_poses: self.kin.link_poses(),
             flange,
@@ -826,6 +951,11 @@ impl Episode {
             person_capsules: &self.person_capsules[..n],
             robot_capsules: &self.robot_capsules,
             capture: capture.as_ref(),
+            rendered: if capture.is_some() {
+                self.rendered.as_ref()
+            } else {
+                None
+            },
             camera: frame.as_ref(),
             skeleton: skeleton.as_ref(),
             truth,
@@ -837,6 +967,129 @@ impl Episode {
         self.profile.recorder_s += seconds(clock);
         self.tick += 1;
         result
+    }
+
+    /// A rendered capture at `t`: both images drawn from the truth (the markers at the start
+    /// and the end of the exposure), searched by the detector, queued like a projected frame.
+    fn render_capture(
+        &mut self,
+        t: f64,
+        base_T_cam: &Isometry3<f64>,
+        flange: &Isometry3<f64>,
+        blind: [bool; 2],
+    ) -> CaptureReport {
+        let Some(rendered) = self.rendered.as_mut() else {
+            return CaptureReport::default();
+        };
+        let half = 0.5 * self.scenario.rig.render.exposure_s;
+        let target = PrintedMarker {
+            id: self.scenario.markers.target_id,
+            side_m: self.target_side_m,
+            start: self.scenario.target_pose(t - half),
+            end: self.scenario.target_pose(t + half),
+        };
+        // The flange at the ends of the exposure, from the arm's velocity now.
+        let mut flange_at = |dt: f64| -> Isometry3<f64> {
+            for ((dst, q), qd) in self.q_exposure.iter_mut().zip(&self.q_true).zip(&self.qd) {
+                *dst = q + qd * dt;
+            }
+            match self.kin_exposure.forward(&self.model, &self.q_exposure) {
+                Ok(()) => *self.kin_exposure.tip_pose(),
+                Err(_) => *flange,
+            }
+        };
+        let (flange_start, flange_end) = (flange_at(-half), flange_at(half));
+        self.printed_faces.clear();
+        for ((pose, side), id) in self
+            .face_poses
+            .iter()
+            .zip(&self.scenario.markers.ee_face_ids)
+        {
+            self.printed_faces.push(PrintedMarker {
+                id: *id,
+                side_m: *side,
+                start: flange_start * pose,
+                end: flange_end * pose,
+            });
+        }
+        let n = self.person_capsules.len().min(self.holding_segments.len());
+        let scene = Scene {
+            base_T_cam: *base_T_cam,
+            target: Some(target),
+            ee_faces: &self.printed_faces,
+            robot: &self.robot_capsules,
+            tip_link: self.model.links().len().saturating_sub(1),
+            person: &self.person_capsules[..n],
+            holding: &self.holding_segments[..n],
+            blind,
+        };
+        let frame = rendered.capture(t, &scene).unwrap_or(CameraFrame {
+            t_capture_s: t,
+            ..CameraFrame::default()
+        });
+        // The detector against the truth (for the record only: the controller never sees it):
+        // each detected corner against the projection of the true corner at mid-exposure.
+        let cam_T_base = base_T_cam.inverse();
+        let rig = self.scenario.rig.rig;
+        let mut record = |detected: &[Option<nalgebra::Vector2<f64>>], truth: &[Vector3<f64>]| {
+            for (d, p) in detected.iter().zip(truth) {
+                let (Some(d), Some(px)) = (d, rig.project(&(cam_T_base * Point3::from(*p)).coords))
+                else {
+                    continue;
+                };
+                let _ = &px;
+                self.corner_errors_px.push((d - px.left).norm() as f32);
+            }
+        };
+        let target_truth: Vec<Vector3<f64>> = self
+            .target_corners
+            .iter()
+            .map(|c| (self.scenario.target_pose(t) * Point3::from(*c)).coords)
+            .collect();
+        record(&frame.target_left, &target_truth);
+        let marker_truth: Vec<Vector3<f64>> = self
+            .marker_points
+            .iter()
+            .map(|c| (flange * Point3::from(*c)).coords)
+            .collect();
+        record(&frame.marker_left, &marker_truth);
+        let mut report = CaptureReport {
+            t_capture_s: t,
+            ..CaptureReport::default()
+        };
+        let fate = |seen: bool, cam: usize| {
+            if blind[cam] {
+                CornerFate::Blinded
+            } else if seen {
+                CornerFate::Seen
+            } else {
+                CornerFate::Missed
+            }
+        };
+        for k in 0..4 {
+            report.target[k] = [
+                fate(frame.target_left[k].is_some(), 0),
+                fate(frame.target_right[k].is_some(), 1),
+            ];
+        }
+        for k in 0..self.marker_points.len().min(report.marker.len()) {
+            report.marker[k] = [
+                fate(frame.marker_left[k].is_some(), 0),
+                fate(frame.marker_right[k].is_some(), 1),
+            ];
+        }
+        *self.camera.queue(frame, report)
+    }
+
+    /// The rendered images and detections of the last capture (rendered mode).
+    pub fn rendered(&self) -> Option<&RenderedRig> {
+        self.rendered.as_ref()
+    }
+
+    /// Rendered mode: the error of every corner the detector delivered in the left image so
+    /// far, against the projection of the true corner (px).
+    pub fn rendered_corner_errors_px(&self) -> &[f32] {
+        &self.corner_errors_px
     }
 
     fn true_distances(&mut self, n_person: usize) -> TrueDistances {

@@ -3,12 +3,14 @@
 //! The simulated world uvs is tested against, and the main job's embedded default: no hardware
 //! needed. [`world`] is the rapier cell (the arm as a motor-driven multibody, table, column, the
 //! person as kinematic capsules, contacts); [`scenario`] the typed scenario files and their
-//! script; [`sensor`] the stereo rig, skeleton tracker and encoders; [`episode`] plays a scenario
+//! script; [`sensor`] the stereo rig, skeleton tracker and encoders ([`rendered`]: the rig's
+//! cameras as rendered images and the real detector); [`episode`] plays a scenario
 //! against the controller at 1 kHz and hands every tick to a recorder; [`metrics`] turns the
 //! ticks into the run's [`metrics::Summary`].
 
 pub mod episode;
 pub mod metrics;
+pub mod rendered;
 pub mod scenario;
 pub mod sensor;
 pub mod world;

@@ -268,8 +268,12 @@ fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
     sorted.get(i.min(sorted.len() - 1)).copied()
 }
 
+/// Most ticks [`Metrics::new`] reserves room for up front (two minutes at 1 kHz).
+const PREALLOCATED_TICKS: usize = 120_000;
+
 impl Metrics {
-    /// Metrics for a run with `config`; `expected_ticks` sizes the buffers.
+    /// Metrics for a run with `config`; `expected_ticks` sizes the buffers (up to two minutes'
+    /// worth; they grow past that with the ticks observed).
     pub fn new(config: MetricsConfig, expected_ticks: usize) -> Self {
         let moves = config
             .rig_move_times_s
@@ -280,6 +284,9 @@ impl Metrics {
                 recalibrated: None,
             })
             .collect();
+        // Reserve for the run asked for, up to a few minutes: past that the buffers grow with
+        // the ticks actually run (16 bytes a tick), not with the duration asked for.
+        let reserve = expected_ticks.min(PREALLOCATED_TICKS);
         Self {
             config,
             ticks: 0,
@@ -290,7 +297,7 @@ impl Metrics {
             calibrations: 0,
             last_rig: None,
             moves,
-            tracking_mm: Vec::with_capacity(expected_ticks),
+            tracking_mm: Vec::with_capacity(reserve),
             orientation_sq_deg: 0.0,
             min_human: f64::INFINITY,
             min_table: f64::INFINITY,
@@ -300,7 +307,7 @@ impl Metrics {
             limit_violations: 0,
             max_speed_ratio: 0.0,
             contacts: 0,
-            tick_us: Vec::with_capacity(expected_ticks),
+            tick_us: Vec::with_capacity(reserve),
             mode_s: [0.0; 7],
         }
     }

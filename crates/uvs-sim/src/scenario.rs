@@ -162,6 +162,9 @@ struct ScenarioFile {
     person: PersonFile,
     /// The target marker.
     target: TargetFile,
+    /// Marker dictionary and ids.
+    #[serde(default)]
+    markers: MarkersFile,
     /// Windows in which a camera sees nothing.
     #[serde(default)]
     occlusions: Vec<OcclusionFile>,
@@ -242,7 +245,8 @@ struct BoxFile {
     rpy_deg: [f64; 3],
 }
 
-/// `[rig]`: two identical webcams side by side.
+/// `[rig]`: two webcams on a tripod: identical ideal ones (`width_px`, `height_px`,
+/// `hfov_deg`, `baseline_m`) or a calibrated pair from a rig file (`file`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RigFile {
@@ -250,19 +254,37 @@ struct RigFile {
     position_m: [f64; 3],
     /// A point in base the left camera looks at (m); the image's y axis points down.
     look_at_m: [f64; 3],
+    /// A `RIG.toml` (`uvs-cli calibrate-rig`), relative to the scenario's directory: the
+    /// cameras' intrinsics, distortion and stereo extrinsics, instead of the four keys below.
+    #[serde(default)]
+    file: Option<String>,
     /// Image width (px, > 0). Default 640.
-    #[serde(default = "default_width")]
-    width_px: u32,
+    #[serde(default)]
+    width_px: Option<u32>,
     /// Image height (px, > 0). Default 480.
-    #[serde(default = "default_height")]
-    height_px: u32,
+    #[serde(default)]
+    height_px: Option<u32>,
     /// Horizontal field of view (deg, in (0, 180)). Default 60.
-    #[serde(default = "default_hfov")]
-    hfov_deg: f64,
+    #[serde(default)]
+    hfov_deg: Option<f64>,
     /// Distance between the camera centres (m, > 0); the right camera is to the left camera's
     /// +x. Default 0.2.
-    #[serde(default = "default_baseline")]
-    baseline_m: f64,
+    #[serde(default)]
+    baseline_m: Option<f64>,
+    /// How the cameras see: `"projected"` (the markers' true corners projected, with Gaussian
+    /// pixel noise; the default) or `"rendered"` (images drawn and searched by the real ArUco
+    /// detector).
+    #[serde(default)]
+    camera: Option<String>,
+    /// Rendered mode: blur of the optics, σ (px, ≥ 0). Default 0.7.
+    #[serde(default)]
+    blur_px: Option<f64>,
+    /// Rendered mode: sensor noise, σ (grey levels, ≥ 0). Default 2.
+    #[serde(default)]
+    image_noise: Option<f64>,
+    /// Rendered mode: exposure time (s, ≥ 0; motion blur). Default 0.008.
+    #[serde(default)]
+    exposure_s: Option<f64>,
     /// Frame rate (Hz, > 0). Default 30.
     #[serde(default = "default_rate")]
     rate_hz: f64,
@@ -277,17 +299,36 @@ struct RigFile {
     detection_probability: f64,
 }
 
-fn default_width() -> u32 {
-    640
+/// `[markers]`: the ArUco markers of the cell (rendered cameras and real ones).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MarkersFile {
+    /// ArUco dictionary by OpenCV name. Default `DICT_4X4_50`.
+    #[serde(default = "default_dictionary")]
+    dictionary: String,
+    /// The target marker's id. Default 0.
+    #[serde(default)]
+    target_id: i32,
+    /// The ids of the end-effector marker cube's faces: front, +x, −x, +y, −y. Default 1–5.
+    #[serde(default = "default_face_ids")]
+    ee_face_ids: Vec<i32>,
 }
-fn default_height() -> u32 {
-    480
+
+impl Default for MarkersFile {
+    fn default() -> Self {
+        Self {
+            dictionary: default_dictionary(),
+            target_id: 0,
+            ee_face_ids: default_face_ids(),
+        }
+    }
 }
-fn default_hfov() -> f64 {
-    60.0
+
+fn default_dictionary() -> String {
+    "DICT_4X4_50".to_string()
 }
-fn default_baseline() -> f64 {
-    0.2
+fn default_face_ids() -> Vec<i32> {
+    vec![1, 2, 3, 4, 5]
 }
 fn default_rate() -> f64 {
     30.0
@@ -334,6 +375,10 @@ struct SkeletonFile {
     /// Probability that a frame is dropped (in [0, 1]). Default 0.
     #[serde(default)]
     dropout_probability: f64,
+    /// Probability that a joint of a frame is reported untracked (NaN), each joint on its own
+    /// (in [0, 1]). Default 0.
+    #[serde(default)]
+    untracked_probability: f64,
 }
 
 impl Default for SkeletonFile {
@@ -343,6 +388,7 @@ impl Default for SkeletonFile {
             latency_s: None,
             noise_m: default_joint_noise(),
             dropout_probability: 0.0,
+            untracked_probability: 0.0,
         }
     }
 }
@@ -541,8 +587,12 @@ pub struct CellBox {
 /// The stereo rig and its camera timing and noise, validated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RigSpec {
-    /// The rig model (identical undistorted cameras, right camera at +x of the left).
+    /// The rig model (the controller's: intrinsics, distortion, stereo extrinsics).
     pub rig: StereoRig,
+    /// How the cameras see.
+    pub camera: CameraMode,
+    /// Rendered mode: how the images look.
+    pub render: RenderSpec,
     /// True initial pose of the left camera in base.
     pub base_T_cam: Isometry3<f64>,
     /// Frame rate (Hz).
@@ -553,6 +603,57 @@ pub struct RigSpec {
     pub pixel_noise_px: f64,
     /// Detection probability of a visible marker.
     pub detection_probability: f64,
+}
+
+/// How the simulated cameras see the markers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CameraMode {
+    /// The true corners projected through the camera model, with Gaussian pixel noise.
+    #[default]
+    Projected,
+    /// Images rendered from the true scene and searched by the real ArUco detector.
+    Rendered,
+}
+
+impl CameraMode {
+    /// The mode of a name (`projected`, `rendered`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "projected" => Some(Self::Projected),
+            "rendered" => Some(Self::Rendered),
+            _ => None,
+        }
+    }
+
+    /// Its name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Projected => "projected",
+            Self::Rendered => "rendered",
+        }
+    }
+}
+
+/// Rendered mode: the look of the images.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderSpec {
+    /// Blur of the optics, σ (px).
+    pub blur_px: f64,
+    /// Sensor noise, σ (grey levels).
+    pub image_noise: f64,
+    /// Exposure (s).
+    pub exposure_s: f64,
+}
+
+/// The cell's ArUco markers, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarkerSpec {
+    /// Dictionary (OpenCV name, known to OpenCV).
+    pub dictionary: String,
+    /// The target's id.
+    pub target_id: i32,
+    /// The end-effector marker's face ids, in its model's face order.
+    pub ee_face_ids: Vec<i32>,
 }
 
 /// A move of the rig, validated.
@@ -590,6 +691,8 @@ pub struct SkeletonSpec {
     pub noise_m: f64,
     /// Probability a frame is dropped.
     pub dropout_probability: f64,
+    /// Probability a joint of a frame is untracked.
+    pub untracked_probability: f64,
 }
 
 /// A person keyframe, in SI.
@@ -682,6 +785,8 @@ pub struct Scenario {
     pub boxes: Vec<CellBox>,
     /// Stereo rig.
     pub rig: RigSpec,
+    /// The ArUco markers.
+    pub markers: MarkerSpec,
     /// Rig moves, in time order, not overlapping.
     pub rig_events: Vec<RigEvent>,
     /// Skeleton sensor.
@@ -770,7 +875,11 @@ pub fn builtin_names() -> impl ExactSizeIterator<Item = (&'static str, &'static 
 /// Key path of the span of a TOML error: the key on that line, prefixed by the table header
 /// above it (`[[rig_events]]` counts its entries). Best effort; `None` when unclear.
 fn key_at(text: &str, offset: usize) -> Option<String> {
-    let offset = offset.min(text.len());
+    // Byte offsets: every one used to slice lies on a character boundary (any UTF-8 is safe).
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
     let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
     let line_end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
     let line = text.get(line_start..line_end)?.trim();
@@ -786,7 +895,11 @@ fn key_at(text: &str, offset: usize) -> Option<String> {
         let before = &text[line_start..offset];
         before.rfind('=').map(|eq| {
             let head = before[..eq].trim_end();
-            let start = head.rfind(|c: char| !is_key_char(c)).map_or(0, |i| i + 1);
+            let start = head
+                .char_indices()
+                .rev()
+                .find(|(_, c)| !is_key_char(*c))
+                .map_or(0, |(i, c)| i + c.len_utf8());
             head[start..].to_string()
         })
     }
@@ -830,6 +943,8 @@ fn key_at(text: &str, offset: usize) -> Option<String> {
 
 struct Validator<'a> {
     source: &'a str,
+    /// The scenario file's directory (relative paths in it start there).
+    dir: Option<&'a Path>,
 }
 
 impl Validator<'_> {
@@ -854,6 +969,24 @@ impl Validator<'_> {
             Ok(v)
         } else {
             Err(self.err(key, format!("{v} must be positive and finite")))
+        }
+    }
+
+    /// A sensor rate: at most one frame per 1 kHz tick.
+    fn rate(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
+        if v.is_finite() && v > 0.0 && v <= crate::sensor::MAX_RATE_HZ {
+            Ok(v)
+        } else {
+            Err(self.err(key, format!("{v} must be a rate in (0, 1000] Hz")))
+        }
+    }
+
+    /// A sensor latency, in [0, 10] s.
+    fn latency(&self, key: &str, v: f64) -> Result<f64, ScenarioError> {
+        if (0.0..=crate::sensor::MAX_LATENCY_S).contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.err(key, format!("{v} must be a latency in [0, 10] s")))
         }
     }
 
@@ -922,12 +1055,16 @@ impl Scenario {
     /// Parse and validate a scenario from TOML `text`; `source` (a file name, or
     /// `builtin:<name>`) is named in every error.
     pub fn from_toml_str(text: &str, source: &str) -> Result<Self, ScenarioError> {
+        Self::parse(text, source, None)
+    }
+
+    fn parse(text: &str, source: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
         let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
             source_name: source.to_string(),
             key: e.span().and_then(|s| key_at(text, s.start)),
             message: e.to_string().trim_end().to_string(),
         })?;
-        Self::validate(file, &Validator { source })
+        Self::validate(file, &Validator { source, dir })
     }
 
     /// Read, parse and validate the scenario file at `path`; a relative `robot.urdf` is
@@ -939,7 +1076,8 @@ impl Scenario {
             source_name: source.clone(),
             error,
         })?;
-        let mut scenario = Self::from_toml_str(&text, &source)?;
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+        let mut scenario = Self::parse(&text, &source, dir)?;
         // A relative URDF path is relative to the scenario file's directory.
         if let (Some(urdf), Some(dir)) = (&scenario.urdf, path.parent()) {
             if Path::new(urdf).is_relative() && !dir.as_os_str().is_empty() {
@@ -1031,45 +1169,120 @@ impl Scenario {
                 "the rig may not look straight up or down (its image y axis would be undefined)",
             ));
         }
-        if r.width_px == 0 {
-            return Err(v.err("rig.width_px", "must be positive"));
-        }
-        if r.height_px == 0 {
-            return Err(v.err("rig.height_px", "must be positive"));
-        }
-        let hfov = v.finite("rig.hfov_deg", r.hfov_deg)?;
-        if !(hfov > 0.0 && hfov < 180.0) {
-            return Err(v.err("rig.hfov_deg", format!("{hfov} deg must be in (0, 180)")));
-        }
-        let baseline = v.positive("rig.baseline_m", r.baseline_m)?;
-        let rate = v.positive("rig.rate_hz", r.rate_hz)?;
+        let stereo = match &r.file {
+            Some(file) => {
+                for (key, given) in [
+                    ("rig.width_px", r.width_px.is_some()),
+                    ("rig.height_px", r.height_px.is_some()),
+                    ("rig.hfov_deg", r.hfov_deg.is_some()),
+                    ("rig.baseline_m", r.baseline_m.is_some()),
+                ] {
+                    if given {
+                        return Err(v.err(key, "the rig file gives the cameras; drop this key"));
+                    }
+                }
+                let path = match v.dir {
+                    Some(dir) if Path::new(file).is_relative() => dir.join(file),
+                    _ => Path::new(file).to_path_buf(),
+                };
+                let rig_file = uvs_vision::rig_file::RigFile::load(&path)
+                    .map_err(|e| v.err("rig.file", e.to_string()))?;
+                rig_file
+                    .rig(&path.display().to_string())
+                    .map_err(|e| v.err("rig.file", e.to_string()))?
+            }
+            None => {
+                let (width, height) = (r.width_px.unwrap_or(640), r.height_px.unwrap_or(480));
+                if width == 0 {
+                    return Err(v.err("rig.width_px", "must be positive"));
+                }
+                if height == 0 {
+                    return Err(v.err("rig.height_px", "must be positive"));
+                }
+                let hfov = v.finite("rig.hfov_deg", r.hfov_deg.unwrap_or(60.0))?;
+                if !(hfov > 0.0 && hfov < 180.0) {
+                    return Err(v.err("rig.hfov_deg", format!("{hfov} deg must be in (0, 180)")));
+                }
+                let baseline = v.positive("rig.baseline_m", r.baseline_m.unwrap_or(0.2))?;
+                let cam = PinholeCamera::from_hfov(width, height, hfov.to_radians())
+                    .map_err(|e| v.err("rig.hfov_deg", e.to_string()))?;
+                // Right camera at +x of the left: p_right = p_left - (b, 0, 0).
+                StereoRig::new(
+                    cam,
+                    cam,
+                    Matrix3::identity(),
+                    Vector3::new(-baseline, 0.0, 0.0),
+                )
+                .map_err(|e| v.err("rig.baseline_m", e.to_string()))?
+            }
+        };
+        let camera = match r.camera.as_deref() {
+            None => CameraMode::Projected,
+            Some(name) => CameraMode::from_name(name).ok_or_else(|| {
+                v.err(
+                    "rig.camera",
+                    format!("{name:?}: expected \"projected\" or \"rendered\""),
+                )
+            })?,
+        };
+        let defaults = uvs_vision::render::RenderSettings::default();
+        let render = RenderSpec {
+            blur_px: v.non_negative("rig.blur_px", r.blur_px.unwrap_or(defaults.blur_sigma_px))?,
+            image_noise: v.non_negative(
+                "rig.image_noise",
+                r.image_noise.unwrap_or(defaults.noise_sigma),
+            )?,
+            exposure_s: v.non_negative(
+                "rig.exposure_s",
+                r.exposure_s.unwrap_or(defaults.exposure_s),
+            )?,
+        };
+        let rate = v.rate("rig.rate_hz", r.rate_hz)?;
         let latency = match r.latency_s {
-            Some(l) => v.non_negative("rig.latency_s", l)?,
+            Some(l) => v.latency("rig.latency_s", l)?,
             None => 1.0 / rate,
         };
         let pixel_noise = v.non_negative("rig.pixel_noise_px", r.pixel_noise_px)?;
         let detection = v.probability("rig.detection_probability", r.detection_probability)?;
-        let cam = PinholeCamera::from_hfov(r.width_px, r.height_px, hfov.to_radians())
-            .map_err(|e| v.err("rig.hfov_deg", e.to_string()))?;
-        // Right camera at +x of the left: p_right = p_left - (b, 0, 0).
-        let stereo = StereoRig::new(
-            cam,
-            cam,
-            Matrix3::identity(),
-            Vector3::new(-baseline, 0.0, 0.0),
-        )
-        .map_err(|e| v.err("rig.baseline_m", e.to_string()))?;
         let base_T_cam = Isometry3::from_parts(
             position.into(),
             UnitQuaternion::face_towards(&dir, &-Vector3::z()),
         );
         let rig = RigSpec {
             rig: stereo,
+            camera,
+            render,
             base_T_cam,
             rate_hz: rate,
             latency_s: latency,
             pixel_noise_px: pixel_noise,
             detection_probability: detection,
+        };
+
+        // Markers.
+        let m = &f.markers;
+        let dictionary = uvs_vision::Dictionary::by_name(&m.dictionary)
+            .map_err(|e| v.err("markers.dictionary", e.to_string()))?;
+        uvs_vision::MarkerIds::new(m.target_id, &m.ee_face_ids)
+            .map_err(|e| v.err("markers", e.to_string()))?;
+        for (key, id) in std::iter::once(("markers.target_id", &m.target_id))
+            .chain(m.ee_face_ids.iter().map(|id| ("markers.ee_face_ids", id)))
+        {
+            if !dictionary.contains(*id) {
+                return Err(v.err(
+                    key,
+                    format!(
+                        "id {id} is not in {} (ids 0 to {})",
+                        dictionary.name(),
+                        dictionary.len().saturating_sub(1)
+                    ),
+                ));
+            }
+        }
+        let markers = MarkerSpec {
+            dictionary: m.dictionary.clone(),
+            target_id: m.target_id,
+            ee_face_ids: m.ee_face_ids.clone(),
         };
 
         // Rig events.
@@ -1107,16 +1320,18 @@ impl Scenario {
 
         // Skeleton sensor.
         let s = &f.skeleton;
-        let s_rate = v.positive("skeleton.rate_hz", s.rate_hz)?;
+        let s_rate = v.rate("skeleton.rate_hz", s.rate_hz)?;
         let skeleton = SkeletonSpec {
             rate_hz: s_rate,
             latency_s: match s.latency_s {
-                Some(l) => v.non_negative("skeleton.latency_s", l)?,
+                Some(l) => v.latency("skeleton.latency_s", l)?,
                 None => 1.0 / s_rate,
             },
             noise_m: v.non_negative("skeleton.noise_m", s.noise_m)?,
             dropout_probability: v
                 .probability("skeleton.dropout_probability", s.dropout_probability)?,
+            untracked_probability: v
+                .probability("skeleton.untracked_probability", s.untracked_probability)?,
         };
 
         // Person.
@@ -1250,6 +1465,7 @@ impl Scenario {
             floor_height_m,
             boxes,
             rig,
+            markers,
             rig_events,
             skeleton,
             person_height_m: h,

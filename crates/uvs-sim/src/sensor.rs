@@ -17,6 +17,7 @@ use rand_distr::{Distribution, Normal};
 use rapier3d_f64::math::Vector as PVector;
 use rapier3d_f64::parry::query::details::closest_points_segment_segment_with_locations_nD;
 use rapier3d_f64::parry::shape::Segment;
+use uvs_core::calibration::MAX_MARKER_POINTS;
 use uvs_core::controller::CameraFrame;
 use uvs_core::robot::Capsule;
 use uvs_core::stereo::StereoRig;
@@ -108,6 +109,12 @@ pub enum SensorError {
     },
 }
 
+/// The fastest sensor (Hz): one frame per tick of the 1 kHz episode.
+pub const MAX_RATE_HZ: f64 = 1000.0;
+/// The longest capture-to-delivery latency (s) a sensor takes: the frames in flight are
+/// preallocated, `latency · rate` of them.
+pub const MAX_LATENCY_S: f64 = 10.0;
+
 fn check(
     key: &'static str,
     value: f64,
@@ -183,10 +190,15 @@ impl CameraSettings {
         check(
             "rate_hz",
             self.rate_hz,
-            self.rate_hz > 0.0,
-            "a positive rate",
+            self.rate_hz > 0.0 && self.rate_hz <= MAX_RATE_HZ,
+            "a rate in (0, 1000] Hz",
         )?;
-        check("latency_s", self.latency_s, self.latency_s >= 0.0, "≥ 0")?;
+        check(
+            "latency_s",
+            self.latency_s,
+            (0.0..=MAX_LATENCY_S).contains(&self.latency_s),
+            "a latency in [0, 10] s",
+        )?;
         check(
             "pixel_noise_px",
             self.pixel_noise_px,
@@ -214,15 +226,16 @@ impl CameraSettings {
     }
 }
 
-/// One marker as the world holds it at a capture.
+/// One marker as the world holds it at a capture: one or more printed square faces (the target
+/// has one; a marker cube five).
 #[derive(Debug, Clone, Copy)]
 pub struct MarkerInView<'a> {
-    /// Corner positions in base (m), in the marker model's order.
-    pub corners: [Vector3<f64>; 4],
-    /// Face normal in base for a flat printed marker, which is seen only from the front and not
-    /// edge-on ([`CameraSettings::max_view_angle_rad`]); `None` for a marker seen from every
-    /// side.
-    pub normal: Option<Vector3<f64>>,
+    /// Corner positions in base (m), four per face, in the marker model's order.
+    pub corners: &'a [Vector3<f64>],
+    /// Each face's outward normal in base: a printed face is seen only from the front and not
+    /// edge-on ([`CameraSettings::max_view_angle_rad`]), and it is detected (or missed) as a
+    /// whole.
+    pub normals: &'a [Vector3<f64>],
     /// Capsules that may hide it (base frame): everything except what the marker is mounted on.
     pub occluders: &'a [Capsule],
 }
@@ -241,7 +254,8 @@ pub enum CornerFate {
     FacingAway,
     /// A capsule lies on the ray from the camera to the corner.
     Occluded,
-    /// The detector missed the marker (random dropout).
+    /// The detector missed the marker (random dropout; in rendered mode: not detected, for
+    /// whatever reason the image gives).
     Missed,
 }
 
@@ -253,8 +267,8 @@ pub struct CaptureReport {
     pub t_capture_s: f64,
     /// Fates of the target's corners in the left and right image.
     pub target: [[CornerFate; 2]; 4],
-    /// Fates of the end-effector marker's corners.
-    pub marker: [[CornerFate; 2]; 4],
+    /// Fates of the end-effector marker's corners (its model's points; the rest unused).
+    pub marker: [[CornerFate; 2]; MAX_MARKER_POINTS],
 }
 
 /// The stereo rig as a sensor: captures the two markers' corners at its rate from the true rig
@@ -352,6 +366,7 @@ impl CameraSensor {
             ),
             None => report.target = [[CornerFate::OutOfView; 2]; 4],
         }
+        report.marker = [[CornerFate::OutOfView; 2]; MAX_MARKER_POINTS];
         self.see(
             ee_marker,
             &cam_T_base,
@@ -369,6 +384,19 @@ impl CameraSensor {
         &self.last_report
     }
 
+    /// The corners of `m`'s faces in both cameras: pixels with noise where seen, and each
+    /// corner's fate.
+    /// Queue a frame captured elsewhere (the rendered cameras' detections) for delivery at
+    /// `frame.t_capture_s + latency`, with its report.
+    pub fn queue(&mut self, frame: CameraFrame, report: CaptureReport) -> &CaptureReport {
+        if self.pending.len() == self.pending.capacity() {
+            self.pending.pop_front();
+        }
+        self.pending.push_back(frame);
+        self.last_report = report;
+        &self.last_report
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn see(
         &mut self,
@@ -376,59 +404,63 @@ impl CameraSensor {
         cam_T_base: &Isometry3<f64>,
         centres: &[Vector3<f64>; 2],
         blind: [bool; 2],
-        left: &mut [Option<Vector2<f64>>; 4],
-        right: &mut [Option<Vector2<f64>>; 4],
-        fates: &mut [[CornerFate; 2]; 4],
+        left: &mut [Option<Vector2<f64>>],
+        right: &mut [Option<Vector2<f64>>],
+        fates: &mut [[CornerFate; 2]],
     ) {
-        let centre = m.corners.iter().sum::<Vector3<f64>>() / 4.0;
         let cos_max = self.settings.max_view_angle_rad.cos();
-        // The detector finds a marker in an image or not (one draw per marker and image).
-        let detected = [
-            self.rng.random::<f64>() < self.settings.detection_probability,
-            self.rng.random::<f64>() < self.settings.detection_probability,
-        ];
-        for (i, c) in m.corners.iter().enumerate() {
-            let ideal = self.rig.project(&(cam_T_base * Point3::from(*c)).coords);
-            for cam in 0..2 {
-                let to_cam = centres[cam] - centre;
-                let fate = if blind[cam] {
-                    CornerFate::Blinded
-                } else if ideal.is_none() {
-                    CornerFate::OutOfView
-                } else if m
-                    .normal
-                    .is_some_and(|n| n.dot(&to_cam) <= cos_max * n.norm() * to_cam.norm())
-                {
-                    CornerFate::FacingAway
-                } else if self.ray_blocked(&centres[cam], c, m.occluders) {
-                    CornerFate::Occluded
-                } else if !detected[cam] {
-                    CornerFate::Missed
-                } else {
-                    CornerFate::Seen
-                };
-                let mut px = None;
-                if let (CornerFate::Seen, Some(ideal)) = (fate, ideal) {
-                    let x = if cam == 0 { ideal.left } else { ideal.right };
-                    let noisy = x + Vector2::new(
-                        self.noise.sample(&mut self.rng),
-                        self.noise.sample(&mut self.rng),
-                    );
-                    let camera = if cam == 0 {
-                        self.rig.left()
-                    } else {
-                        self.rig.right()
-                    };
-                    px = camera.contains(&noisy).then_some(noisy);
+        let slots = left.len().min(right.len()).min(fates.len());
+        for (face, (corners, n)) in m.corners.chunks_exact(4).zip(m.normals).enumerate() {
+            let centre = corners.iter().sum::<Vector3<f64>>() / 4.0;
+            // The detector finds a face in an image or not (one draw per face and image).
+            let detected = [
+                self.rng.random::<f64>() < self.settings.detection_probability,
+                self.rng.random::<f64>() < self.settings.detection_probability,
+            ];
+            for (k, c) in corners.iter().enumerate() {
+                let i = 4 * face + k;
+                if i >= slots {
+                    return;
                 }
-                fates[i][cam] = match (fate, px) {
-                    (CornerFate::Seen, None) => CornerFate::OutOfView,
-                    (f, _) => f,
-                };
-                if cam == 0 {
-                    left[i] = px;
-                } else {
-                    right[i] = px;
+                let ideal = self.rig.project(&(cam_T_base * Point3::from(*c)).coords);
+                for cam in 0..2 {
+                    let to_cam = centres[cam] - centre;
+                    let fate = if blind[cam] {
+                        CornerFate::Blinded
+                    } else if ideal.is_none() {
+                        CornerFate::OutOfView
+                    } else if n.dot(&to_cam) <= cos_max * n.norm() * to_cam.norm() {
+                        CornerFate::FacingAway
+                    } else if self.ray_blocked(&centres[cam], c, m.occluders) {
+                        CornerFate::Occluded
+                    } else if !detected[cam] {
+                        CornerFate::Missed
+                    } else {
+                        CornerFate::Seen
+                    };
+                    let mut px = None;
+                    if let (CornerFate::Seen, Some(ideal)) = (fate, ideal) {
+                        let x = if cam == 0 { ideal.left } else { ideal.right };
+                        let noisy = x + Vector2::new(
+                            self.noise.sample(&mut self.rng),
+                            self.noise.sample(&mut self.rng),
+                        );
+                        let camera = if cam == 0 {
+                            self.rig.left()
+                        } else {
+                            self.rig.right()
+                        };
+                        px = camera.contains(&noisy).then_some(noisy);
+                    }
+                    fates[i][cam] = match (fate, px) {
+                        (CornerFate::Seen, None) => CornerFate::OutOfView,
+                        (f, _) => f,
+                    };
+                    if cam == 0 {
+                        left[i] = px;
+                    } else {
+                        right[i] = px;
+                    }
                 }
             }
         }
@@ -484,6 +516,9 @@ pub struct SkeletonSettings {
     pub noise_m: f64,
     /// Probability that a frame is dropped (in [0, 1]).
     pub dropout_probability: f64,
+    /// Probability that a joint of a frame is reported untracked, as NaN (in [0, 1]): real
+    /// trackers lose joints all the time (Kinect: `NotTracked`).
+    pub untracked_probability: f64,
 }
 
 impl Default for SkeletonSettings {
@@ -493,6 +528,7 @@ impl Default for SkeletonSettings {
             latency_s: 1.0 / 30.0,
             noise_m: 0.03,
             dropout_probability: 0.0,
+            untracked_probability: 0.0,
         }
     }
 }
@@ -515,6 +551,9 @@ pub struct SkeletonSensor {
     clock: Clock,
     noise: Normal<f64>,
     rng: StdRng,
+    /// The untracked-joint draws, a stream of their own (the noise stays the same when their
+    /// probability changes).
+    untracked_rng: StdRng,
     pending: VecDeque<SkeletonReading>,
 }
 
@@ -528,15 +567,26 @@ impl SkeletonSensor {
         check(
             "skeleton rate_hz",
             s.rate_hz,
-            s.rate_hz > 0.0,
-            "a positive rate",
+            s.rate_hz > 0.0 && s.rate_hz <= MAX_RATE_HZ,
+            "a rate in (0, 1000] Hz",
         )?;
-        check("skeleton latency_s", s.latency_s, s.latency_s >= 0.0, "≥ 0")?;
+        check(
+            "skeleton latency_s",
+            s.latency_s,
+            (0.0..=MAX_LATENCY_S).contains(&s.latency_s),
+            "a latency in [0, 10] s",
+        )?;
         check("skeleton noise_m", s.noise_m, s.noise_m >= 0.0, "≥ 0")?;
         check(
             "skeleton dropout_probability",
             s.dropout_probability,
             (0.0..=1.0).contains(&s.dropout_probability),
+            "a probability in [0, 1]",
+        )?;
+        check(
+            "skeleton untracked_probability",
+            s.untracked_probability,
+            (0.0..=1.0).contains(&s.untracked_probability),
             "a probability in [0, 1]",
         )?;
         let noise = Normal::new(0.0, s.noise_m).map_err(|_| SensorError::BadSetting {
@@ -553,6 +603,7 @@ impl SkeletonSensor {
             },
             noise,
             rng: StdRng::seed_from_u64(seed),
+            untracked_rng: StdRng::seed_from_u64(seed ^ 0x9E37_79B9_7F4A_7C15),
             pending: VecDeque::with_capacity(in_flight),
         })
     }
@@ -577,6 +628,11 @@ impl SkeletonSensor {
         for j in &mut reading.joints {
             for x in j.iter_mut() {
                 *x += self.noise.sample(&mut self.rng);
+            }
+            if self.settings.untracked_probability > 0.0
+                && self.untracked_rng.random::<f64>() < self.settings.untracked_probability
+            {
+                *j = Vector3::repeat(f64::NAN);
             }
         }
         if self.pending.len() == self.pending.capacity() {
@@ -708,8 +764,8 @@ mod tests {
         let (mut cam, pose) = camera_sensor(30.0, 0.05);
         let corners = square(Vector3::new(0.3, 0.0, 0.8), Vector3::x());
         let view = MarkerInView {
-            corners,
-            normal: Some(Vector3::x()),
+            corners: &corners,
+            normals: &[Vector3::x()],
             occluders: &[],
         };
         let (mut captures, mut delivered) = (Vec::new(), Vec::new());
@@ -754,9 +810,10 @@ mod tests {
             radius: 0.12,
         }];
         let fates = |cam: &mut CameraSensor, normal, occluders: &[Capsule], blind| {
+            let normals = [normal];
             let view = MarkerInView {
-                corners,
-                normal: Some(normal),
+                corners: &corners,
+                normals: &normals,
                 occluders,
             };
             cam.capture(0.0, &pose, Some(&view), &view, blind).target

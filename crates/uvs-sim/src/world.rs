@@ -496,13 +496,25 @@ impl World {
                     .transform_by(&pose(&body_T_link));
                 bodies[bi].2 += mp;
             }
-            for c in &link.capsules {
+            let own = link.capsules.len().saturating_sub(link.tool_capsules);
+            for (k, c) in link.capsules.iter().enumerate() {
                 let a = body_T_link * nalgebra::Point3::from(c.a);
                 let b = body_T_link * nalgebra::Point3::from(c.b);
+                // A tool (the marker block) meets the table and people, not the arm itself
+                // (`DistanceSettings::tool_self_collision`).
+                let groups = if k >= own {
+                    InteractionGroups::new(
+                        Group::from_bits_retain(1 << li),
+                        Group::from_bits_retain(TABLE_BIT | HUMAN_BIT),
+                        InteractionTestMode::And,
+                    )
+                } else {
+                    link_groups(li)
+                };
                 let collider =
                     ColliderBuilder::capsule_from_endpoints(v(&a.coords), v(&b.coords), c.radius)
                         .density(0.0)
-                        .collision_groups(link_groups(li))
+                        .collision_groups(groups)
                         .user_data(encode(Tag::Link(li)));
                 physics.insert_collider(collider, Some(handle));
             }

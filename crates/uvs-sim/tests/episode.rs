@@ -3,14 +3,17 @@
 //! recorder seeing every tick.
 //!
 //! Each behaviour scenario asserts what it is there to show. The bounds are explained where
-//! they are set; the ones that describe today's controller rather than a requirement say so.
+//! they are set. Two kinds: requirements (the safety contract: no contact, the protective
+//! distance, joint limits and speeds, table and self clearance, the elbow margin; calibration
+//! and recalibration accuracy and time), asserted as stated; and regression guards of today's
+//! controller (tracking errors, "today's value + 25 %"), which say so where they are set.
 
 use std::collections::BTreeSet;
 
 use uvs_core::controller::{ControllerConfig, Mode};
 use uvs_sim::episode::{Episode, EpisodeOptions, Event, Recorder, TickRecord};
 use uvs_sim::metrics::Summary;
-use uvs_sim::scenario::Scenario;
+use uvs_sim::scenario::{CameraMode, Scenario};
 
 fn run(name: &str, seed: Option<u64>, duration_s: Option<f64>) -> Summary {
     let scenario = Scenario::builtin(name).expect("built-in scenario");
@@ -116,18 +119,61 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     // The script puts the target where the goal cannot be reached on purpose (below the table,
     // out of reach, at the base) and makes the approach after calibration and after the
     // recalibration; in between the flange follows within centimetres. Measured 200 mm RMS
-    // (273 mm with the former 0.30 m person field); the bound is that plus 25 %.
+    // (273 mm with the former 0.30 m person field); the bound is that plus 25 %: a regression
+    // guard of today's controller, not a requirement (the tracking aims are open work).
     let rms = s.tracking.rms_mm.expect("tracked");
     assert!(rms < 256.0, "tracking RMS {rms} mm");
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
+}
+
+/// The default scenario's first 16 s through rendered cameras: images drawn and searched by
+/// the ArUco detector, nothing of the truth's corners read. The calibration (marker cube faces
+/// as the detector finds them) and the tracking start must meet the projected mode's bounds.
+/// The whole 70 s (rig move included) is a study run from the command line (README, Camera
+/// commands): in rendered mode the episode runs at about 1.5 × real time.
+#[test]
+fn default_scenario_through_rendered_cameras_calibrates_and_stays_safe() {
+    let scenario = Scenario::builtin("default").expect("built-in scenario");
+    let mut episode = Episode::new(
+        &scenario,
+        EpisodeOptions {
+            duration_s: Some(16.0),
+            camera: Some(CameraMode::Rendered),
+            ..EpisodeOptions::default()
+        },
+    )
+    .expect("episode");
+    let s = match episode.run(&mut ()) {
+        Ok(s) => s,
+        Err(never) => match never {},
+    };
+    eprintln!("rendered: {}", serde_json::to_string(&s).expect("serialises"));
+    assert_safe(&s);
+    // Measured: first calibration at 5.9 s, 1.80 mm over the workspace at 16 s (it refines as
+    // pairs accumulate). The bound is the projected mode's 15 s, and 2.5 mm: the detector's
+    // corners are correlated where the projected mode's noise is not.
+    assert_calibrated(&s, 15.0, 2.5);
+    let human = s.safety.min_human_distance_m.expect("a person");
+    assert!(human >= protective_m(), "min human distance {human}");
+    assert!(s.modes["tracking"] >= 3.0, "{:?}", s.modes);
+    // The detector's corners against the projected truth: RMS and 95th percentile (px).
+    let mut e: Vec<f32> = episode.rendered_corner_errors_px().to_vec();
+    assert!(e.len() > 1000, "{} corners detected", e.len());
+    e.sort_by(f32::total_cmp);
+    let rms = (e.iter().map(|x| x * x).sum::<f32>() / e.len() as f32).sqrt();
+    let p95 = e[e.len() * 95 / 100];
+    eprintln!("rendered corner error: {} corners, RMS {rms:.3} px, p95 {p95:.3} px", e.len());
+    assert!(rms < 0.6 && p95 < 0.9, "RMS {rms} px, p95 {p95} px");
 }
 
 #[test]
 fn track_calibrates_then_follows_the_person_safely() {
     let s = run("track", None, None);
     assert_safe(&s);
-    // The online calibrator's 40-seed study (uvs-core) puts the workspace error at 0.5 mm
-    // median and 0.95 mm at the 90th percentile.
+    // The online calibrator's 40-seed study (`uvs-core/tests/calibration.rs`,
+    // `online_calibration_accuracy_over_seeds`) measures the workspace error at 0.63 mm median
+    // and 1.17 mm at the 90th percentile; 1 mm on this scenario's seed is a regression guard
+    // (measured 0.6 mm), the study's p90 ≤ 1.5 mm the requirement.
     assert_calibrated(&s, 15.0, 1.0);
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
@@ -137,7 +183,8 @@ fn track_calibrates_then_follows_the_person_safely() {
     // calibration left it, and it closes in at up to 1 m/s. Once there, the flange stays within
     // a few centimetres of the goal but where the person's field (0.25 m from their hand and
     // arm) holds it back. Measured 113 mm RMS, p95 130 mm (127 mm with the former 0.30 m field,
-    // 353 mm with raw skeleton velocities); the bound is that plus 25 %.
+    // 353 mm with raw skeleton velocities); the bound is that plus 25 %: a regression guard,
+    // not a requirement (the aims, ≤ 15 mm steady, are open work).
     let rms = s.tracking.rms_mm.expect("tracked");
     assert!(rms < 140.0, "tracking RMS {rms} mm");
 }
@@ -150,7 +197,7 @@ fn the_free_arm_sweeping_through_is_kept_at_the_protective_distance() {
     assert!(human >= protective_m(), "min human distance {human}");
     // The arm gives way to the sweep and comes back: measured 117 mm RMS (297 mm with the
     // former 0.30 m person field, which held it off the goal while the free arm was near);
-    // the bound is that plus 25 %.
+    // the bound is that plus 25 %: a regression guard, not a requirement.
     let rms = s.tracking.rms_mm.expect("tracked");
     assert!(rms < 145.0, "tracking RMS {rms} mm");
 }
@@ -159,12 +206,17 @@ fn the_free_arm_sweeping_through_is_kept_at_the_protective_distance() {
 fn a_target_out_of_reach_never_stretches_the_elbow_through_the_singularity() {
     let s = run("singularity", None, None);
     assert_safe(&s);
+    // The contract, not a relaxed copy of it: the elbow margin of the filter (on the arm
+    // itself), and the protective distance to the person who comes close to the stretched arm.
+    let margin = ControllerConfig::default()
+        .safety
+        .elbow_margin
+        .expect("the TX90's elbow margin")
+        .security_rad;
     let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
-    assert!(q3 >= 0.1, "min |q3| {q3}");
-    // The person comes close to the stretched arm here; it backs off (no contact, see
-    // `assert_safe`) but not always by the full protective distance: measured 0.099 m.
+    assert!(q3 >= margin, "min |q3| {q3} below the margin {margin}");
     let human = s.safety.min_human_distance_m.expect("a person");
-    assert!(human > 0.05, "min human distance {human}");
+    assert!(human >= protective_m(), "min human distance {human}");
 }
 
 #[test]
@@ -237,7 +289,7 @@ fn same_seed_same_episode_other_seed_other_noise() {
                     self.0.push(p.x);
                 }
             }
-            self.0.extend_from_slice(tick.q_cmd);
+            self.0.extend(tick.q_cmd.into_iter().flatten());
             Ok(())
         }
     }
