@@ -86,8 +86,24 @@ def test_summary_table_marks_every_bound(run):
     for bound in ("min human distance", "min table clearance", "contacts = 0",
                   "joint limit violations = 0", "max joint speed / limit <= 1"):
         line = next(l for l in table.splitlines() if bound in l)
-        assert line.rstrip().endswith(("met", "NOT MET")), line
+        # This run keeps every bound (its summary.json says so, value by value, in
+        # test_summary_agrees_with_the_table): the table must say "met", not merely mark it.
+        assert line.rstrip().endswith("met") and not line.rstrip().endswith("NOT MET"), line
+    assert table_line(table, "all safety bounds").rstrip().endswith(" met")
     assert "results in" in table
+
+
+def table_line(table, label):
+    return next(l for l in table.splitlines() if l.strip().startswith(label))
+
+
+def test_summary_agrees_with_the_table(run):
+    """The verdicts follow from summary.json's numbers against the bounds."""
+    s, table = run["json"]["safety"], run["stdout"]
+    assert s["min_human_distance_m"] >= 0.1 and s["contacts"] == 0
+    assert s["min_table_clearance_m"] >= 0 and s["min_self_distance_m"] >= 0
+    assert s["joint_limit_violations"] == 0 and s["max_joint_speed_ratio"] <= 1
+    assert f'{s["min_human_distance_m"]:.3f} m' in table_line(table, "min human distance")
 
 
 def test_channels_schemas_and_counts(run):
@@ -229,6 +245,15 @@ def write(tmp_path, name, text):
     return p
 
 
+def write_bytes(tmp_path, name, data):
+    p = tmp_path / name
+    p.write_bytes(data)
+    return p
+
+
+TX90 = (ROOT / "data" / "robots" / "tx90.urdf").read_text()
+
+
 def with_urdf(urdf):
     head, rest = TRACK.split("\n[rig]", 1)
     return f'{head}\n[robot]\nurdf = "{urdf}"\n\n[rig]{rest}'
@@ -249,6 +274,19 @@ BAD = {
     "broken urdf": (lambda d: [
         "--scenario", write(d, "b.toml", with_urdf(str(write(d, "x.urdf", "<robot name=")))),
     ], "robot.urdf"),
+    # Regressions of the fail-safe review: a multi-byte character next to a bad value panicked
+    # in the error's formatting (exit 101); invalid UTF-8 is an error too.
+    "non-ASCII key": (lambda d: ["--scenario", write(d, "a.toml", TRACK.replace(
+        "[rig]", "[rig]\ncamer𝄞 = 3"))], "a.toml"),
+    "non-ASCII value": (lambda d: ["--scenario", write(d, "v.toml", TRACK.replace(
+        "duration_s = 30.0", "duration_s = é30"))], "duration_s"),
+    "invalid UTF-8": (lambda d: ["--scenario", write_bytes(d, "i.toml", TRACK.encode().replace(
+        b"seed_default", b"seed\xff_default"))], "i.toml"),
+    # A negative collision radius removed the link from every distance check.
+    "negative collision radius": (lambda d: [
+        "--scenario", write(d, "g.toml", with_urdf(str(write(d, "g.urdf", TX90.replace(
+            '<cylinder radius="0.075" length="0.24"/>',
+            '<cylinder radius="-0.075" length="0.24"/>')))))], "link_4"),
     "bad duration": (lambda d: ["--scenario", "track", "--duration", -1], "--duration"),
     "unwritable out": (lambda d: ["--scenario", "track", "--out", "/proc/uvs-e2e/run"],
                        "--out /proc/uvs-e2e/run"),
@@ -293,3 +331,53 @@ def test_demo_still_runs():
     p = cli("demo", "--duration", 1, "--pairs", 20)
     assert p.returncode == 0, p.stderr
     assert "rotation error" in p.stdout
+
+
+@pytest.mark.parametrize("flag,value", [("--pairs", 10_001), ("--pairs", 2),
+                                        ("--duration", 3601), ("--duration", "nan")])
+def test_demo_sizes_are_bounded(flag, value):
+    p = cli("demo", flag, value)
+    assert p.returncode == 2 and flag in p.stderr, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and "panicked" not in p.stderr
+
+
+def mcap_records(data):
+    """(opcode, offset) of the top-level records after the magic."""
+    out, pos = [], 8
+    while pos + 9 <= len(data):
+        out.append((data[pos], pos))
+        pos += 9 + int.from_bytes(data[pos + 1:pos + 9], "little")
+    return out
+
+
+def test_report_survives_damaged_logs(run, tmp_path):
+    """Damaged logs: a length of 2^64 - 1 in the first chunk (nothing readable: an error in one
+    line, exit 2, nothing written); the same in the message index after it (the review's crash:
+    the MCAP reader panicked, exit 101; now the ticks before the damage are reported, with a
+    warning); and a log cut in half (a run killed mid-write)."""
+    good = (run["out"] / "run.mcap").read_bytes()
+    records = mcap_records(good)
+
+    def with_length(opcode, value):
+        data = bytearray(good)
+        pos = next(p for op, p in records if op == opcode)
+        data[pos + 1:pos + 9] = value.to_bytes(8, "little")
+        return bytes(data)
+
+    huge = write_bytes(tmp_path, "huge.mcap", with_length(0x06, (1 << 64) - 1))
+    p = cli("report", huge, "--out", tmp_path / "rep", "--quiet")
+    assert p.returncode == 2, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and "damaged" in p.stderr, p.stderr
+    assert "panicked" not in p.stderr
+    assert not (tmp_path / "rep").exists()
+    index = write_bytes(tmp_path, "index.mcap", with_length(0x07, (1 << 64) - 1))
+    cut = write_bytes(tmp_path, "cut.mcap", good[:len(good) // 2])
+    for log in (index, cut):
+        out = tmp_path / log.stem
+        p = cli("report", log, "--out", out, "--quiet")
+        assert p.returncode == 0, p.stderr
+        lines = p.stderr.strip().splitlines()
+        assert lines[0].startswith("warning: ") and "damaged" in lines[0], p.stderr
+        assert "panicked" not in p.stderr
+        s = json.loads((out / "summary.json").read_text())
+        assert 0 < s["ticks"] < TICKS, s["ticks"]

@@ -26,7 +26,7 @@ use std::thread::JoinHandle;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
-use uvs_core::calibration::CalibrationState;
+use uvs_core::calibration::{CalibrationState, MAX_MARKER_POINTS};
 use uvs_core::controller::Diagnostics;
 use uvs_core::robot::Capsule;
 use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
@@ -51,6 +51,9 @@ pub enum RecordError {
     /// The writer thread stopped (its error is reported by `finish`).
     #[error("the log writer stopped")]
     WriterStopped,
+    /// A camera image could not be encoded.
+    #[error("encoding a camera image: {0}")]
+    Image(String),
 }
 
 /// A pose as Foxglove writes it.
@@ -262,8 +265,8 @@ struct TickOut {
     q: Vec<f64>,
     qd: Vec<f64>,
     q_measured: Vec<f64>,
-    q_cmd: Vec<f64>,
-    qdot_cmd: Vec<f64>,
+    q_cmd: Option<Vec<f64>>,
+    qdot_cmd: Option<Vec<f64>>,
     flange: Pose,
     target: Pose,
     target_seen: bool,
@@ -369,6 +372,8 @@ struct ControllerOut {
     min_self_distance_m: Option<f32>,
     tracking_error_rad: Option<f32>,
     pairs: usize,
+    untracked_joints: usize,
+    unplaced_people: usize,
     fault: Option<String>,
     target_cam: Option<TargetCamOut>,
     target_base: Option<TargetBaseOut>,
@@ -408,6 +413,8 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
         min_self_distance_m: f(d.min_self_distance_m),
         tracking_error_rad: f(d.tracking_error_rad),
         pairs: d.pairs,
+        untracked_joints: d.untracked_joints,
+        unplaced_people: d.unplaced_people,
         fault: d.fault.map(|x| format!("{x:?}")),
         target_cam: d.target_cam.map(|t| TargetCamOut {
             t_s: fin(t.t_s),
@@ -535,12 +542,12 @@ pub fn parse_calibration(name: &str) -> Option<CalibrationState> {
 
 /// Foxglove time.
 #[derive(Serialize, Clone, Copy)]
-struct Stamp {
+pub(crate) struct Stamp {
     sec: u64,
     nsec: u64,
 }
 
-fn stamp(t_s: f64) -> Stamp {
+pub(crate) fn stamp(t_s: f64) -> Stamp {
     let ns = (t_s.max(0.0) * 1e9).round() as u64;
     Stamp {
         sec: ns / 1_000_000_000,
@@ -594,6 +601,90 @@ enum Payload {
     Scene(Box<SceneUpdate>),
     Value(Value),
     Summary(Box<Summary>),
+    /// A grey camera image, encoded (JPEG, base64) by the writer thread.
+    #[serde(skip)]
+    Image(Box<RawImage>),
+}
+
+/// A camera image as the episode hands it over: 8-bit grey pixels, row by row.
+struct RawImage {
+    t_capture_s: f64,
+    frame_id: &'static str,
+    width: i32,
+    height: i32,
+    pixels: Vec<u8>,
+}
+
+/// JPEG quality of the logged camera images (OpenCV's 0–100).
+const JPEG_QUALITY: i32 = 85;
+
+/// `foxglove.CompressedImage` of a raw image.
+fn compressed_image(image: &RawImage) -> Result<Value, RecordError> {
+    use uvs_vision::opencv::core;
+    let mat = core::Mat::new_rows_cols_with_data(image.height, image.width, &image.pixels)
+        .map_err(|e| RecordError::Image(e.to_string()))?;
+    compressed_image_of(&mat, image.t_capture_s, image.frame_id)
+}
+
+/// `foxglove.CompressedImage` (JPEG) of an 8-bit image captured at `t_s`, in `frame_id`.
+///
+/// # Errors
+/// The image cannot be encoded.
+pub fn compressed_image_of(
+    image: &impl uvs_vision::opencv::core::ToInputArray,
+    t_s: f64,
+    frame_id: &str,
+) -> Result<Value, RecordError> {
+    use base64::Engine;
+    use uvs_vision::opencv::{core, imgcodecs};
+    let mut jpeg = core::Vector::<u8>::new();
+    let params = core::Vector::<i32>::from_slice(&[imgcodecs::IMWRITE_JPEG_QUALITY, JPEG_QUALITY]);
+    imgcodecs::imencode(".jpg", image, &mut jpeg, &params)
+        .map_err(|e| RecordError::Image(e.to_string()))?;
+    Ok(json!({
+        "timestamp": stamp(t_s),
+        "frame_id": frame_id,
+        "data": base64::engine::general_purpose::STANDARD.encode(jpeg.as_slice()),
+        "format": "jpeg",
+    }))
+}
+
+/// `foxglove.ImageAnnotations` of detections at `t_s`: each marker's outline (the target's
+/// orange, the others green) and its id.
+pub fn image_annotations(t_s: f64, detections: &[uvs_vision::Detection], target_id: i32) -> Value {
+    let points: Vec<Value> = detections
+        .iter()
+        .map(|d| {
+            let colour = if d.id == target_id {
+                color(1.0, 0.55, 0.1, 1.0)
+            } else {
+                color(0.2, 0.8, 0.3, 1.0)
+            };
+            json!({
+                "timestamp": stamp(t_s),
+                "type": 2,
+                "points": d.corners.iter().map(|c| json!({"x": c.x, "y": c.y})).collect::<Vec<_>>(),
+                "outline_color": colour,
+                "outline_colors": [],
+                "fill_color": color(0.0, 0.0, 0.0, 0.0),
+                "thickness": 2.0,
+            })
+        })
+        .collect();
+    let texts: Vec<Value> = detections
+        .iter()
+        .map(|d| {
+            json!({
+                "timestamp": stamp(t_s),
+                "position": {"x": d.corners[0].x, "y": d.corners[0].y - 4.0},
+                "text": d.id.to_string(),
+                "font_size": 14.0,
+                "text_color": color(1.0, 1.0, 0.2, 1.0),
+                "background_color": color(0.0, 0.0, 0.0, 0.5),
+            })
+        })
+        .collect();
+    json!({"circles": [], "points": points, "texts": texts})
 }
 
 type Queued = (u16, f64, Payload);
@@ -636,9 +727,12 @@ fn writer_thread(
     let mut result = Ok(());
     for (channel, t_s, payload) in queue {
         buffer.clear();
-        result = serde_json::to_writer(&mut buffer, &payload)
-            .map_err(RecordError::from)
-            .and_then(|()| write_message(&mut w, &mut sequence, channel, t_s, &buffer));
+        let encoded = match &payload {
+            Payload::Image(image) => compressed_image(image)
+                .and_then(|v| serde_json::to_writer(&mut buffer, &v).map_err(RecordError::from)),
+            other => serde_json::to_writer(&mut buffer, other).map_err(RecordError::from),
+        };
+        result = encoded.and_then(|()| write_message(&mut w, &mut sequence, channel, t_s, &buffer));
         if result.is_err() {
             break;
         }
@@ -767,6 +861,8 @@ struct Channels {
     summary: u16,
     tf: u16,
     scene: u16,
+    /// Rendered mode: `[left, right]` images and their detections.
+    images: Option<[(u16, u16); 2]>,
 }
 
 /// The MCAP recorder: one message per tick on `/uvs/tick`, the rest as described in the module.
@@ -779,9 +875,15 @@ pub struct McapRecorder {
     link_names: Vec<String>,
     cell: Cell,
     interrupt: Arc<AtomicBool>,
+    /// Points of the end-effector marker model (the slots of a camera frame that are used).
+    marker_points: usize,
+    /// Rendered mode: camera images logged per second (0: none), and the next one's time.
+    image_rate_hz: f64,
+    next_image_s: f64,
 }
 
-fn schema_of(name: &str) -> Value {
+/// The JSON schema uvs writes for a message type.
+pub fn schema_of(name: &str) -> Value {
     match name {
         "foxglove.FrameTransforms" => frame_transforms_schema(),
         "foxglove.SceneUpdate" => scene_update_schema(),
@@ -789,7 +891,63 @@ fn schema_of(name: &str) -> Value {
     }
 }
 
+/// Camera images logged per second by default (rendered mode).
+pub const DEFAULT_IMAGE_RATE_HZ: f64 = 5.0;
+
 impl McapRecorder {
+    /// Log `rate_hz` camera images a second in rendered mode (0: none; default
+    /// [`DEFAULT_IMAGE_RATE_HZ`]): at 30 Hz the JPEGs would make the log about 10 times larger.
+    pub fn with_image_rate(mut self, rate_hz: f64) -> Self {
+        self.image_rate_hz = rate_hz.max(0.0);
+        self
+    }
+
+    /// The rendered images of a capture tick, and what the detector found in them, when one
+    /// is due.
+    fn images(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
+        let (Some(rendered), Some(channels)) = (tick.rendered, self.channels.images) else {
+            return Ok(());
+        };
+        if self.image_rate_hz <= 0.0 || tick.t_s + 1e-9 < self.next_image_s {
+            return Ok(());
+        }
+        self.next_image_s = tick.t_s + 1.0 / self.image_rate_hz;
+        use uvs_vision::opencv::prelude::*;
+        let frames = ["camera_left", "camera_right"];
+        for (k, ((image, detections), (image_channel, annotation_channel))) in rendered
+            .images()
+            .into_iter()
+            .zip(rendered.detections())
+            .zip(channels)
+            .enumerate()
+        {
+            if image.empty() {
+                continue; // a blinded camera
+            }
+            let pixels = image
+                .data_bytes()
+                .map_err(|e| RecordError::Image(e.to_string()))?
+                .to_vec();
+            self.send(
+                image_channel,
+                tick.t_s,
+                Payload::Image(Box::new(RawImage {
+                    t_capture_s: tick.t_s,
+                    frame_id: frames[k],
+                    width: image.cols(),
+                    height: image.rows(),
+                    pixels,
+                })),
+            )?;
+            self.write_value(
+                annotation_channel,
+                tick.t_s,
+                image_annotations(tick.t_s, detections, rendered.ids().target),
+            )?;
+        }
+        Ok(())
+    }
+
     /// Open `path` (which must be creatable) and write `/uvs/run`.
     ///
     /// # Errors
@@ -820,6 +978,20 @@ impl McapRecorder {
             summary: add("/uvs/summary", "uvs.Summary")?,
             tf: add("/tf", "foxglove.FrameTransforms")?,
             scene: add("/scene", "foxglove.SceneUpdate")?,
+            images: if episode.rendered().is_some() {
+                Some([
+                    (
+                        add("/camera/left/image", "foxglove.CompressedImage")?,
+                        add("/camera/left/annotations", "foxglove.ImageAnnotations")?,
+                    ),
+                    (
+                        add("/camera/right/image", "foxglove.CompressedImage")?,
+                        add("/camera/right/annotations", "foxglove.ImageAnnotations")?,
+                    ),
+                ])
+            } else {
+                None
+            },
         };
         let mut sequence = 0;
         write_message(
@@ -854,6 +1026,9 @@ impl McapRecorder {
                 right_T_left: *s.rig.rig.right_T_left(),
             },
             interrupt,
+            marker_points: episode.true_marker_points().len().min(MAX_MARKER_POINTS),
+            image_rate_hz: DEFAULT_IMAGE_RATE_HZ,
+            next_image_s: 0.0,
         };
         if episode.controller().config().fixed_base_T_cam.is_some() {
             me.calibration = CalibrationState::Calibrated;
@@ -932,7 +1107,8 @@ impl McapRecorder {
         if tick.capture.is_none() && tick.camera.is_none() {
             return Ok(());
         }
-        let px = |c: &[Option<nalgebra::Vector2<f64>>; 4]| -> Vec<Option<[f64; 2]>> {
+        let points = self.marker_points;
+        let px = |c: &[Option<nalgebra::Vector2<f64>>]| -> Vec<Option<[f64; 2]>> {
             c.iter().map(|p| p.map(|p| [p.x, p.y])).collect()
         };
         let delivered = tick.camera.map(|f| {
@@ -940,17 +1116,17 @@ impl McapRecorder {
                 "t_capture_s": f.t_capture_s,
                 "target_left": px(&f.target_left),
                 "target_right": px(&f.target_right),
-                "marker_left": px(&f.marker_left),
-                "marker_right": px(&f.marker_right),
+                "marker_left": px(&f.marker_left[..points]),
+                "marker_right": px(&f.marker_right[..points]),
             })
         });
         let captured = tick.capture.map(|c| {
-            let fates = |x: &[[uvs_sim::sensor::CornerFate; 2]; 4]| -> Vec<[String; 2]> {
+            let fates = |x: &[[uvs_sim::sensor::CornerFate; 2]]| -> Vec<[String; 2]> {
                 x.iter()
                     .map(|p| [format!("{:?}", p[0]), format!("{:?}", p[1])])
                     .collect()
             };
-            json!({"t_capture_s": c.t_capture_s, "target": fates(&c.target), "marker": fates(&c.marker)})
+            json!({"t_capture_s": c.t_capture_s, "target": fates(&c.target), "marker": fates(&c.marker[..points])})
         });
         let v = json!({"t_s": tick.t_s, "delivered": delivered, "captured": captured});
         self.write_value(self.channels.camera, tick.t_s, v)
@@ -1095,6 +1271,7 @@ impl Recorder for McapRecorder {
     fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), RecordError> {
         let contacts_started = self.events(tick)?;
         self.camera(tick)?;
+        self.images(tick)?;
         let point = |i: usize| v3f(&tick.person[i]);
         let msg = TickOut {
             index: tick.index,
@@ -1106,8 +1283,8 @@ impl Recorder for McapRecorder {
             q: tick.q.to_vec(),
             qd: tick.qd.to_vec(),
             q_measured: tick.q_measured.to_vec(),
-            q_cmd: tick.q_cmd.to_vec(),
-            qdot_cmd: tick.qdot_cmd.to_vec(),
+            q_cmd: tick.q_cmd.map(<[f64]>::to_vec),
+            qdot_cmd: tick.qdot_cmd.map(<[f64]>::to_vec),
             flange: Pose::from(&tick.flange),
             target: Pose::from(&tick.target),
             target_seen: tick.target_seen,

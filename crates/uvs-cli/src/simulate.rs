@@ -39,6 +39,13 @@ pub struct SimulateArgs {
     /// Do not write the MCAP log (nor the plots, which are drawn from it); for benchmarks.
     #[arg(long)]
     pub no_log: bool,
+    /// How the cameras see: `projected` (true corners with pixel noise) or `rendered` (images
+    /// drawn and searched by the ArUco detector); default: the scenario's `rig.camera`.
+    #[arg(long, value_parser = ["projected", "rendered"])]
+    pub camera: Option<String>,
+    /// Rendered mode: camera images written into the log per second (0: none).
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
+    pub image_rate: f64,
 }
 
 /// Arguments of `report`.
@@ -77,7 +84,12 @@ pub fn resolve_scenario(arg: &str) -> Result<Scenario> {
     })
 }
 
-fn episode_for(scenario: &Scenario, seed: Option<u64>, duration: Option<f64>) -> Result<Episode> {
+fn episode_for(
+    scenario: &Scenario,
+    seed: Option<u64>,
+    duration: Option<f64>,
+    camera: Option<&str>,
+) -> Result<Episode> {
     if let Some(d) = duration
         && !(d.is_finite() && d > 0.0 && d <= 86_400.0)
     {
@@ -88,6 +100,7 @@ fn episode_for(scenario: &Scenario, seed: Option<u64>, duration: Option<f64>) ->
         EpisodeOptions {
             seed,
             duration_s: duration,
+            camera: camera.and_then(uvs_sim::scenario::CameraMode::from_name),
             ..EpisodeOptions::default()
         },
     )
@@ -224,7 +237,7 @@ impl Progress {
     }
 }
 
-fn interrupt_flag() -> Arc<AtomicBool> {
+pub(crate) fn interrupt_flag() -> Arc<AtomicBool> {
     static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
     FLAG.get_or_init(|| {
         let flag = Arc::new(AtomicBool::new(false));
@@ -252,7 +265,13 @@ fn run_loop<R: Recorder<Error = RecordError>>(
 /// `uvs-cli simulate`.
 pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     let scenario = resolve_scenario(&args.scenario)?;
-    let mut episode = episode_for(&scenario, args.seed, args.duration)?;
+    if !(args.image_rate.is_finite() && (0.0..=1000.0).contains(&args.image_rate)) {
+        bail!(
+            "--image-rate {}: expected images per second in [0, 1000]",
+            args.image_rate
+        );
+    }
+    let mut episode = episode_for(&scenario, args.seed, args.duration, args.camera.as_deref())?;
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-{}", scenario.name, episode.seed()))
     });
@@ -269,7 +288,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
         (run_loop(&mut episode, &mut r, &mut progress), None)
     } else {
         let mut r = match McapRecorder::create(&mcap_path, &episode, &info, interrupt.clone()) {
-            Ok(r) => r,
+            Ok(r) => r.with_image_rate(args.image_rate),
             Err(e) => {
                 created.undo(&out);
                 bail!("--out {}: cannot write the log: {e}", out.display());
@@ -314,7 +333,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
         let dir = out.join("plots");
         std::fs::create_dir_all(&dir)
             .with_context(|| format!("{}: cannot create", dir.display()))?;
-        crate::plots::draw_all(&log, &report::series(&log, 4000), &dir)
+        crate::plots::draw_all(&log, &log.series, &dir)
     };
     if !args.quiet {
         print_table(&summary, &info);
@@ -354,14 +373,17 @@ fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>)
 /// `uvs-cli report`.
 pub fn report_cmd(args: &ReportArgs) -> Result<()> {
     let log = report::read(&args.mcap)?;
-    let summary = report::summarise(&log)?;
+    if let Some(damage) = &log.damage {
+        eprintln!("warning: {damage}; the summary and plots cover the ticks before it");
+    }
+    let summary = log.summary.clone();
     let out = args.out.clone().unwrap_or_else(|| {
         args.mcap
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
     });
-    let plots = report::write_outputs(&log, &summary, &out)?;
+    let plots = report::write_outputs(&log, &out)?;
     if !args.quiet {
         print_table(&summary, &log.info);
         match &log.logged_summary {
@@ -393,7 +415,7 @@ pub fn scenarios() {
 pub fn check(file: &Path) -> Result<()> {
     let scenario = Scenario::load(file).map_err(|e| anyhow!("{e}"))?;
     // Building the episode checks the URDF, the controller overrides and the sensors too.
-    let episode = episode_for(&scenario, None, None)?;
+    let episode = episode_for(&scenario, None, None, None)?;
     println!(
         "{}: ok: scenario `{}`, {:.1} s, seed {}, {} DOF, {} rig move(s): {}",
         file.display(),

@@ -1,0 +1,14 @@
+//! The library behind the `uvs-cli` binary: each command's implementation, so that the binary
+//! stays a thin dispatcher and the tests (fuzzers included) reach the commands in process.
+//!
+//! `simulate` plays a scenario against the controller in the simulator and writes an MCAP log of
+//! every tick ([`log`]), the summary and plots ([`plots`]); [`report`] re-derives the summary and
+//! plots from a log; [`demo`] runs the core end to end on a synthetic cell; [`vision`] holds the
+//! camera commands (`calibrate-rig`, `render-board`, `detect`).
+
+pub mod demo;
+pub mod log;
+pub mod plots;
+pub mod report;
+pub mod simulate;
+pub mod vision;
