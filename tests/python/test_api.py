@@ -1,9 +1,13 @@
 """Shapes, types and errors of the Python API."""
 
+import pathlib
+
 import numpy as np
 import pytest
 
 import uvs
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
 def test_robot_model_properties():
@@ -74,3 +78,13 @@ def test_missing_and_malformed_files(tmp_path):
         uvs.RobotModel.from_urdf(
             __import__("pathlib").Path(__file__).parents[2] / "data/robots/tx90.urdf", tip="hand"
         )
+
+
+def test_invalid_collision_geometry_is_a_value_error_naming_the_link(tmp_path):
+    """A negative radius silently removed the link from every distance check."""
+    urdf = (REPO / "data" / "robots" / "tx90.urdf").read_text().replace(
+        '<cylinder radius="0.075" length="0.24"/>', '<cylinder radius="-0.075" length="0.24"/>')
+    path = tmp_path / "bad.urdf"
+    path.write_text(urdf)
+    with pytest.raises(ValueError, match=r"link_4.*radius -0\.075"):
+        uvs.RobotModel.from_urdf(str(path))

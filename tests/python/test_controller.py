@@ -128,11 +128,11 @@ def test_bad_joint_values_are_a_safe_stop_not_an_exception():
     assert out["fault"] == "bad_joint_state"
     assert np.all(np.isfinite(out["q_cmd"])) and np.all(np.isfinite(out["qdot_cmd"]))
     assert ctrl.step(2 * DT, Q0)["fault"] is None
-    # A skeleton with an untracked (NaN) joint is ignored and reported, the tick goes on.
-    bad = person(3.0, 0.0)
-    bad[7] = np.nan
-    out = ctrl.step(3 * DT, Q0, skeleton=(3 * DT, [bad]))
-    assert out["fault"] == "bad_skeleton"
+    # A skeleton with an untracked (NaN) joint is no fault: the joint is bounded, and counted.
+    partial = person(3.0, 0.0)
+    partial[7] = np.nan
+    out = ctrl.step(3 * DT, Q0, skeleton=(3 * DT, [partial]))
+    assert out["fault"] is None and out["untracked_joints"] == 1
     assert np.all(np.isfinite(out["q_cmd"]))
 
 
@@ -174,7 +174,7 @@ def test_step_rejects_bad_shapes_and_keys():
     with pytest.raises(ValueError, match="missing key \"t_capture\""):
         ctrl.step(0.0, Q0, camera={"target_left": np.zeros((4, 2))})
     with pytest.raises(ValueError, match="infinite pixel"):
-        ctrl.step(0.0, Q0, camera={"t_capture": 0.0, "marker_left": np.full((4, 2), np.inf)})
+        ctrl.step(0.0, Q0, camera={"t_capture": 0.0, "marker_left": np.full((20, 2), np.inf)})
     with pytest.raises(ValueError, match=r"skeleton person 0: expected shape \(25, 3\)"):
         ctrl.step(0.0, Q0, skeleton=(0.0, [np.zeros((24, 3))]))
     with pytest.raises(ValueError, match="at most 2"):
@@ -221,3 +221,35 @@ def test_verify_timeout_must_be_a_positive_time(timeout):
     # Infinity (never) and a positive time are accepted.
     uvs.Controller(uvs.RobotModel.tx90(), rig(), {"verify_timeout": float("inf")})
     uvs.Controller(uvs.RobotModel.tx90(), rig(), {"verify_timeout": 2.5})
+
+
+def test_no_command_before_the_first_valid_reading():
+    """A bad first reading commanded the all-zero (stretched, singular) pose; now there is no
+    command until a valid one arrives, and then it starts at the arm's pose."""
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM})
+    bad = Q0.copy()
+    bad[2] = np.nan
+    for k, (t, q, fault) in enumerate([(0.0, bad, "bad_joint_state"),
+                                       (float("nan"), Q0, "bad_time")]):
+        out = ctrl.step(t, q)
+        assert out["q_cmd"] is None and out["qdot_cmd"] is None, k
+        assert out["fault"] == fault
+    out = ctrl.step(0.01, Q0)
+    assert out["fault"] is None
+    np.testing.assert_allclose(out["q_cmd"], Q0, atol=1e-12)
+
+
+def test_a_person_with_an_untracked_joint_still_stops_the_arm():
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM})
+    flange = robot.fk(Q0)[:3, 3]
+    body = person(flange[0] + 0.15, flange[1])
+    out = ctrl.step(0.0, Q0, skeleton=(0.0, [body]))
+    assert out["mode"] == "stopped" and out["untracked_joints"] == 0
+    lost = body.copy()
+    lost[11] = np.nan  # the right hand
+    out = ctrl.step(0.033, Q0, skeleton=(0.033, [lost]))
+    assert out["mode"] == "stopped"
+    assert out["untracked_joints"] == 1 and out["unplaced_people"] == 0
+    assert out["min_human_distance"] < 0.1

@@ -1,11 +1,12 @@
-"""uvs.capsule_distance against closed-form cases and against coal (an independent library)."""
+"""uvs.capsule_distance (uvs-core's own capsule routine, the one its distance query runs) against
+closed-form cases and against coal (an independent library, a declared test dependency: a missing
+coal is an error, not a skip)."""
 
+import coal
 import numpy as np
 import pytest
 
 import uvs
-
-coal = pytest.importorskip("coal")
 
 
 def coal_capsule_distance(a0, a1, ra, b0, b1, rb):

@@ -124,3 +124,21 @@ def test_out_unwritable_raises(tmp_path) -> None:
     blocker.write_text("")
     with pytest.raises(OSError, match="cannot create directory"):
         uvs.simulate("track", duration=0.01, out=blocker / "sub")
+
+
+def test_path_objects_and_keep_every(tmp_path) -> None:
+    path = REPO / "data" / "scenarios" / "track.toml"
+    r = uvs.simulate(path, duration=0.1, keep_every=10)
+    assert r.summary["ticks"] == 100
+    assert r.t.shape == (10,) and r.q.shape == (10, 6)
+    np.testing.assert_allclose(r.t, np.arange(10) * 0.01)
+    none = uvs.simulate("track", duration=0.1, keep_every=0)
+    assert none.t.shape == (0,) and none.summary["ticks"] == 100
+
+
+@pytest.mark.parametrize("kwargs,name", [
+    ({"seed": -1}, "seed"), ({"seed": 2**64}, "seed"), ({"keep_every": -1}, "keep_every"),
+])
+def test_out_of_range_integers_are_value_errors(kwargs, name) -> None:
+    with pytest.raises(ValueError, match=name):
+        uvs.simulate("track", duration=0.01, **kwargs)

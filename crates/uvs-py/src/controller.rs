@@ -14,6 +14,7 @@ use uvs_core::safety::{FilterStatus, SafetyFilterKind};
 
 use crate::online::{corner_pixels, square_marker, state_name, update_dict, v3};
 use crate::{ArrayIn, RobotModel, StereoRig, array_to_pose, err, pose_to_array, snake};
+use uvs_core::calibration::MAX_MARKER_POINTS;
 
 /// The keys `Controller(config=...)` accepts.
 const CONFIG_KEYS: &str = "dt, fixed_base_T_cam, protective_distance, resume_hysteresis, \
@@ -116,22 +117,29 @@ fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig>
     Ok(c)
 }
 
-/// A camera frame from a dict: `t_capture` and optional (4, 2) corner arrays.
-fn camera_frame(d: &Bound<'_, PyDict>) -> PyResult<CameraFrame> {
+/// A camera frame from a dict: `t_capture` and optional corner arrays, (4, 2) for the target
+/// and (`marker_points`, 2) for the end-effector marker.
+fn camera_frame(d: &Bound<'_, PyDict>, marker_points: usize) -> PyResult<CameraFrame> {
     let mut frame = CameraFrame::default();
     let mut t = None;
     for (k, v) in d.iter() {
         let key: String = k
             .extract()
             .map_err(|_| PyTypeError::new_err("camera: keys must be strings"))?;
-        let corners = |v: &Bound<'_, PyAny>| -> PyResult<[Option<Vector2<f64>>; 4]> {
+        let corners = |v: &Bound<'_, PyAny>,
+                       count: usize|
+         -> PyResult<[Option<Vector2<f64>>; MAX_MARKER_POINTS]> {
             if v.is_none() {
-                return Ok([None; 4]);
+                return Ok([None; MAX_MARKER_POINTS]);
             }
             let a: ArrayIn<'_> = v.extract().map_err(|_| {
-                PyTypeError::new_err(format!("camera[{key:?}]: expected a (4, 2) array"))
+                PyTypeError::new_err(format!("camera[{key:?}]: expected a ({count}, 2) array"))
             })?;
-            corner_pixels(Some(&a), &format!("camera[{key:?}]"), 4)
+            corner_pixels(Some(&a), &format!("camera[{key:?}]"), count)
+        };
+        let four = |v: &Bound<'_, PyAny>| -> PyResult<[Option<Vector2<f64>>; 4]> {
+            let all = corners(v, 4)?;
+            Ok([all[0], all[1], all[2], all[3]])
         };
         match key.as_str() {
             "t_capture" => {
@@ -139,10 +147,10 @@ fn camera_frame(d: &Bound<'_, PyDict>) -> PyResult<CameraFrame> {
                     PyTypeError::new_err("camera[\"t_capture\"]: expected a number")
                 })?)
             }
-            "target_left" => frame.target_left = corners(&v)?,
-            "target_right" => frame.target_right = corners(&v)?,
-            "marker_left" => frame.marker_left = corners(&v)?,
-            "marker_right" => frame.marker_right = corners(&v)?,
+            "target_left" => frame.target_left = four(&v)?,
+            "target_right" => frame.target_right = four(&v)?,
+            "marker_left" => frame.marker_left = corners(&v, marker_points)?,
+            "marker_right" => frame.marker_right = corners(&v, marker_points)?,
             other => {
                 return Err(PyValueError::new_err(format!(
                     "camera: unknown key {other:?} (known: t_capture, target_left, \
@@ -167,13 +175,16 @@ fn filter_status_name(s: FilterStatus) -> &'static str {
 
 fn tick_dict<'py>(
     py: Python<'py>,
-    q_cmd: Vec<f64>,
-    qdot_cmd: Vec<f64>,
+    q_cmd: Option<Vec<f64>>,
+    qdot_cmd: Option<Vec<f64>>,
     d: &Diagnostics,
 ) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
-    out.set_item("q_cmd", Array1::from(q_cmd).into_pyarray(py))?;
-    out.set_item("qdot_cmd", Array1::from(qdot_cmd).into_pyarray(py))?;
+    out.set_item("q_cmd", q_cmd.map(|q| Array1::from(q).into_pyarray(py)))?;
+    out.set_item(
+        "qdot_cmd",
+        qdot_cmd.map(|q| Array1::from(q).into_pyarray(py)),
+    )?;
     out.set_item("t", d.t_s)?;
     out.set_item("mode", d.mode.name())?;
     out.set_item("calibration", state_name(d.calibration))?;
@@ -198,6 +209,8 @@ fn tick_dict<'py>(
     out.set_item("min_human_distance", d.min_human_distance_m)?;
     out.set_item("min_table_distance", d.min_table_distance_m)?;
     out.set_item("min_self_distance", d.min_self_distance_m)?;
+    out.set_item("untracked_joints", d.untracked_joints)?;
+    out.set_item("unplaced_people", d.unplaced_people)?;
     out.set_item("tracking_error", d.tracking_error_rad)?;
     out.set_item("pairs", d.pairs)?;
     out.set_item("filter_status", filter_status_name(d.filter.status))?;
@@ -228,8 +241,9 @@ impl Controller {
     /// online calibration; None: calibrate online), `protective_distance` (m, 0.10),
     /// `resume_hysteresis` (m, 0.10), `safety_filter` ("qp" or "none"), `table_height` (m in
     /// base, 0.0; None: no table), `max_flange_speed` (m/s, 1.0), `pixel_sigma` (px, 0.3),
-    /// `marker_side` (m, 0.06) and `flange_T_marker` (4, 4; default 30 mm along flange z) of
-    /// the end-effector marker, `target_side` (m, 0.08) of the target marker, `max_people` (2),
+    /// `marker_side` (m) and `flange_T_marker` (4, 4; default 30 mm along flange z): an
+    /// end-effector marker of one square instead of the default marker cube (a 90 mm block
+    /// 5 mm off the flange with 80 mm markers on its front and four sides), `target_side` (m, 0.08) of the target marker, `max_people` (2),
     /// `tracking_standoff` (m, 0.45: how far in front of the marker, along its normal, the
     /// flange tracks it), `verify_timeout` (s, 10; `inf`: never: an online calibration that no
     /// marker frame confirmed for this long stops the chase, mode `suspect`, and the arm goes
@@ -257,14 +271,17 @@ impl Controller {
     /// One control tick at time `t` (s) with the measured joints `q` (dof,).
     ///
     /// `camera`: a frame that arrived since the last tick, as a dict with `t_capture` (s) and
-    /// any of `target_left`, `target_right`, `marker_left`, `marker_right`: (4, 2) raw corner
-    /// pixels in OpenCV's order, a NaN row for a corner not detected (a missing key: none
-    /// detected). `skeleton`: `(t_capture, people)` with `people` a list of (25, 3) Kinect v2
+    /// any of `target_left`, `target_right` ((4, 2)), `marker_left`, `marker_right` ((K, 2),
+    /// K the end-effector marker's corners: 20 for the default marker cube, face `k`'s at rows
+    /// `4k..4k + 4`; 4 for a single square set by `marker_side`): raw corner pixels in OpenCV's
+    /// order, a NaN row for a corner not detected (a missing key: none detected). `skeleton`: `(t_capture, people)` with `people` a list of (25, 3) Kinect v2
     /// joint arrays (m, base frame), at most `max_people`.
     ///
     /// Wrong shapes and types raise; non-finite joint values or skeleton joints are the
     /// controller's to handle (a safe stop with `fault` set), as on the robot. Returns a dict:
-    /// `q_cmd`, `qdot_cmd` (dof,), `mode`, `calibration`, `fault` (None or a name), `flange`
+    /// `q_cmd`, `qdot_cmd` (dof,; None before the first valid joint reading, when there is
+    /// nothing to command from and `fault` says why), `mode`, `calibration`, `fault` (None or
+    /// a name), `untracked_joints`, `unplaced_people` (of the latest skeleton frame), `flange`
     /// (4, 4) at the command, `base_T_cam` (4, 4 or None), `target_base`,
     /// `target_velocity_base`, `target_cam` ((3,) or None), `target_status`, `mass_goal`,
     /// `mass_position` (3,), `min_human_distance`, `min_table_distance`, `min_self_distance`
@@ -288,7 +305,8 @@ impl Controller {
             )));
         }
         let q: Vec<f64> = qv.iter().copied().collect();
-        let frame = camera.map(camera_frame).transpose()?;
+        let points = self.ctrl.config().ee_marker.len();
+        let frame = camera.map(|c| camera_frame(c, points)).transpose()?;
         let people: Option<(f64, Vec<Vec<Vector3<f64>>>)> = match skeleton {
             None => None,
             Some((t_capture, people)) => {
@@ -336,8 +354,8 @@ impl Controller {
             };
             let tick = ctrl.step(&input);
             (
-                tick.q_cmd.to_vec(),
-                tick.qdot_cmd.to_vec(),
+                tick.command.map(|c| c.q_cmd.to_vec()),
+                tick.command.map(|c| c.qdot_cmd.to_vec()),
                 *tick.diagnostics,
             )
         });

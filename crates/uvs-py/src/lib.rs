@@ -23,6 +23,7 @@ mod controller;
 mod distance;
 mod online;
 mod simulate;
+mod vision;
 
 type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 /// `(R, t)` as numpy arrays.
@@ -619,6 +620,16 @@ impl StereoRig {
         Ok((l.into_pyarray(py), r.into_pyarray(py)))
     }
 
+    /// The rig of a `RIG.toml` file (what `uvs-cli calibrate-rig` writes): both cameras'
+    /// intrinsics and distortion, and the stereo extrinsics. `path`: str or path-like. Raises
+    /// `OSError` when it cannot be read, `ValueError` naming the key of a bad file.
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
+        Ok(Self {
+            rig: vision::rig_from_file(path)?,
+        })
+    }
+
     /// Distance between the camera centres (m).
     #[getter]
     fn baseline(&self) -> f64 {
@@ -868,6 +879,8 @@ mod _uvs {
     use super::online::OnlineCalibrator;
     #[pymodule_export]
     use super::simulate::{SimulationResult, simulate};
+    #[pymodule_export]
+    use super::vision::detect_markers;
     #[pymodule_export]
     use super::{
         IkResult, RobotModel, StereoRig, TargetEkf, calibrate_extrinsics, rigid_transform,

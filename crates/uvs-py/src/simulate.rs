@@ -12,9 +12,11 @@ use uvs_core::controller::Mode;
 use uvs_sim::episode::{Episode, EpisodeOptions, Recorder, TickRecord};
 use uvs_sim::scenario::{self, Scenario};
 
-/// The per-tick series, in buffers sized for the whole episode before it starts.
+/// The per-tick series: every `keep_every`-th tick (none for 0). The buffers grow with the
+/// ticks kept, not with the duration asked for.
 struct Series {
     dof: usize,
+    keep_every: usize,
     t: Vec<f64>,
     q: Vec<f64>,
     q_cmd: Vec<f64>,
@@ -25,16 +27,17 @@ struct Series {
 }
 
 impl Series {
-    fn new(dof: usize, ticks: usize) -> Self {
+    fn new(dof: usize, keep_every: usize) -> Self {
         Self {
             dof,
-            t: Vec::with_capacity(ticks),
-            q: Vec::with_capacity(ticks * dof),
-            q_cmd: Vec::with_capacity(ticks * dof),
-            flange: Vec::with_capacity(ticks * 3),
-            target: Vec::with_capacity(ticks * 3),
-            mode: Vec::with_capacity(ticks),
-            min_human: Vec::with_capacity(ticks),
+            keep_every,
+            t: Vec::new(),
+            q: Vec::new(),
+            q_cmd: Vec::new(),
+            flange: Vec::new(),
+            target: Vec::new(),
+            mode: Vec::new(),
+            min_human: Vec::new(),
         }
     }
 }
@@ -42,9 +45,15 @@ impl Series {
 impl Recorder for Series {
     type Error = std::convert::Infallible;
     fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+        if self.keep_every == 0 || tick.index % self.keep_every != 0 {
+            return Ok(());
+        }
         self.t.push(tick.t_s);
         self.q.extend_from_slice(tick.q);
-        self.q_cmd.extend_from_slice(tick.q_cmd);
+        match tick.q_cmd {
+            Some(q) => self.q_cmd.extend_from_slice(q),
+            None => self.q_cmd.extend(std::iter::repeat_n(f64::NAN, self.dof)),
+        }
         self.flange
             .extend_from_slice(tick.flange.translation.vector.as_slice());
         self.target
@@ -74,7 +83,12 @@ struct Run {
     series: Series,
 }
 
-fn run(scenario: &str, seed: Option<u64>, duration: Option<f64>) -> Result<Run, String> {
+fn run(
+    scenario: &str,
+    seed: Option<u64>,
+    duration: Option<f64>,
+    keep_every: usize,
+) -> Result<Run, String> {
     let scenario = resolve(scenario)?;
     let mut episode = Episode::new(
         &scenario,
@@ -85,7 +99,7 @@ fn run(scenario: &str, seed: Option<u64>, duration: Option<f64>) -> Result<Run, 
         },
     )
     .map_err(|e| e.to_string())?;
-    let mut series = Series::new(episode.model().dof(), episode.ticks_total());
+    let mut series = Series::new(episode.model().dof(), keep_every);
     let summary = match episode.run(&mut series) {
         Ok(s) => s,
         Err(never) => match never {},
@@ -103,7 +117,8 @@ fn rows(data: Vec<f64>, cols: usize) -> PyResult<Array2<f64>> {
     Array2::from_shape_vec((n, cols), data).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
-/// The outcome of `uvs.simulate`: the summary and the ground truth of every 1 ms tick.
+/// The outcome of `uvs.simulate`: the summary and the ground truth of the ticks kept (every
+/// 1 ms tick by default; see `keep_every`).
 #[pyclass(module = "uvs._uvs", frozen, get_all)]
 pub struct SimulationResult {
     /// The episode's summary (uvs-sim's `Summary`, as in `summary.json`).
@@ -151,25 +166,44 @@ fn write_summary(dir: &Path, json: &str) -> PyResult<()> {
 
 /// Run a simulated episode: uvs-sim's runner plays `scenario` against the controller at 1 kHz.
 ///
-/// `scenario` is a built-in name ("default", "track", …) or the path of a scenario .toml;
-/// `seed` and `duration` (s) override the scenario's `seed_default` and `duration_s`. The
-/// episode runs with the GIL released. Returns a `SimulationResult`: `.summary` (dict) and the
-/// ground truth of every tick as numpy arrays (`t`, `q`, `q_cmd`, `flange`, `target`, `mode`,
-/// `min_human_distance`). `out`, if given, is a directory (created if needed) where only
-/// `summary.json` is written; MCAP logs are the CLI's (`uvs-cli simulate`).
+/// `scenario` is a built-in name ("default", "track", …) or the path of a scenario .toml (a
+/// `str` or any path-like object, `pathlib.Path` included); `seed` (0 to 2^64 − 1) and
+/// `duration` (s) override the scenario's `seed_default` and `duration_s`. The episode runs
+/// with the GIL released. Returns a `SimulationResult`: `.summary` (dict) and the ground truth
+/// of every `keep_every`-th tick (default 1: every tick; 0: none, for the summary alone; the
+/// arrays take about 160 bytes a kept tick) as numpy arrays (`t`, `q`, `q_cmd` (NaN rows on
+/// ticks without a command), `flange`, `target`, `mode`, `min_human_distance`). `out`, if
+/// given, is a directory (created if needed) where only `summary.json` is written; MCAP logs
+/// are the CLI's (`uvs-cli simulate`).
 ///
 /// Raises `ValueError` for an unknown scenario, a scenario file that cannot be read or is
-/// invalid, or an option out of range (the library's message); `OSError` when `out` cannot be
-/// created or written.
+/// invalid, or an option out of range (named); `OSError` when `out` cannot be created or
+/// written.
 #[pyfunction]
-#[pyo3(signature = (scenario="default", seed=None, duration=None, out=None))]
+#[pyo3(signature = (scenario=PathBuf::from("default"), seed=None, duration=None, out=None, keep_every=1))]
 pub fn simulate(
     py: Python<'_>,
-    scenario: &str,
-    seed: Option<u64>,
+    scenario: PathBuf,
+    seed: Option<&Bound<'_, PyAny>>,
     duration: Option<f64>,
     out: Option<PathBuf>,
+    keep_every: i64,
 ) -> PyResult<SimulationResult> {
+    let scenario = scenario.display().to_string();
+    let seed = seed
+        .map(|s| {
+            s.extract::<u64>().map_err(|_| {
+                PyValueError::new_err(format!(
+                    "seed: expected an integer in [0, 2^64 - 1], got {s}"
+                ))
+            })
+        })
+        .transpose()?;
+    let keep_every = usize::try_from(keep_every).map_err(|_| {
+        PyValueError::new_err(format!(
+            "keep_every: expected an integer >= 0, got {keep_every}"
+        ))
+    })?;
     // Fail before the run, not after it, when the output directory cannot be made.
     if let Some(dir) = &out {
         std::fs::create_dir_all(dir).map_err(|e| {
@@ -180,7 +214,7 @@ pub fn simulate(
         summary_json,
         series,
     } = py
-        .detach(|| run(scenario, seed, duration))
+        .detach(|| run(&scenario, seed, duration, keep_every))
         .map_err(PyValueError::new_err)?;
     if let Some(dir) = &out {
         write_summary(dir, &summary_json)?;

@@ -88,6 +88,11 @@ class StereoRig:
         size: tuple[int, int],
         distortion: ArrayLike | None = None,
     ) -> None: ...
+    @staticmethod
+    def from_file(path: str | PathLike[str]) -> StereoRig:
+        """The rig of a ``RIG.toml`` (``uvs-cli calibrate-rig``): intrinsics, distortion and the
+        stereo extrinsics of both cameras. ``OSError`` if unreadable, ``ValueError`` naming the
+        key of a bad file."""
     @property
     def baseline(self) -> float: ...
     def project(self, p_cam: ArrayLike) -> tuple[F64, F64]:
@@ -228,11 +233,15 @@ class Controller:
     ) -> dict[str, object]:
         """One tick at ``t`` (s) with the measured joints ``q`` (dof,).
 
-        ``camera``: ``{"t_capture": float, "target_left"|"target_right"|"marker_left"|
-        "marker_right": (4, 2) raw corner pixels, NaN rows for corners not detected}``.
+        ``camera``: ``{"t_capture": float, "target_left"|"target_right": (4, 2),
+        "marker_left"|"marker_right": (K, 2)}`` raw corner pixels, NaN rows for corners not
+        detected; K is the end-effector marker's corner count (20 for the default marker cube,
+        face k at rows 4k..4k+4; 4 for a single square set by ``marker_side``).
         ``skeleton``: ``(t_capture, [(25, 3) Kinect v2 joints in base, ...])``.
-        Returns ``q_cmd``, ``qdot_cmd`` (dof,), ``mode``, ``calibration``, ``fault``, ``flange``
-        (4, 4), ``base_T_cam``, ``target_base``, ``target_velocity_base``, ``target_cam``,
+        Returns ``q_cmd``, ``qdot_cmd`` (dof,; None before the first valid joint reading: there
+        is nothing to command from, and ``fault`` says why), ``mode``, ``calibration``,
+        ``fault``, ``untracked_joints``, ``unplaced_people`` (of the latest skeleton frame; an
+        unplaced person stops the arm), ``flange`` (4, 4), ``base_T_cam``, ``target_base``, ``target_velocity_base``, ``target_cam``,
         ``target_status``, ``mass_goal``, ``mass_position``, ``min_human_distance``,
         ``min_table_distance``, ``min_self_distance``, ``tracking_error``, ``pairs``,
         ``filter_status``, ``calibration_update``.
@@ -252,9 +261,18 @@ def capsule_distance(
     """Signed distance of capsule A (axis ``a0``-``a1``, radius ``ra``) to capsule B:
     ``(distance, p_a (3,), p_b (3,), normal (3,) from B towards A)``; negative = penetration."""
 
+def detect_markers(
+    image: npt.NDArray[np.uint8], dictionary: str = "DICT_4X4_50"
+) -> tuple[npt.NDArray[np.int64], F64]:
+    """ArUco markers in ``image`` (uint8, (H, W) grey or (H, W, 3) BGR): ``(ids (N,), corners
+    (N, 4, 2))``, sorted by id, corners in raw pixels in OpenCV's order (top-left, top-right,
+    bottom-right, bottom-left; pixel centres at integers), sub-pixel refined. ``dictionary``: an
+    OpenCV name. A wrong dtype or shape, or an unknown dictionary, is a ``ValueError`` naming the
+    argument."""
+
 class SimulationResult:
-    """Outcome of ``simulate``: the episode's summary and the ground truth of every 1 ms tick
-    (N ticks, one row each)."""
+    """Outcome of ``simulate``: the episode's summary and the ground truth of every
+    ``keep_every``-th 1 ms tick (N ticks kept, one row each)."""
 
     summary: dict[str, object]
     """uvs-sim's ``Summary``, exactly as ``summary.json`` holds it: ``scenario``, ``seed``,
@@ -265,7 +283,8 @@ class SimulationResult:
     q: F64
     """True joint angles at the start of each tick (rad), (N, dof)."""
     q_cmd: F64
-    """The controller's joint command of each tick (rad), (N, dof)."""
+    """The controller's joint command of each tick (rad), (N, dof); NaN rows on ticks without
+    a command."""
     flange: F64
     """True flange position in base (m), (N, 3)."""
     target: F64
@@ -276,22 +295,25 @@ class SimulationResult:
     """True smallest arm-person distance (m), (N,); inf when there is no person."""
 
 def simulate(
-    scenario: str = "default",
+    scenario: str | PathLike[str] = "default",
     seed: int | None = None,
     duration: float | None = None,
     out: str | PathLike[str] | None = None,
+    keep_every: int = 1,
 ) -> SimulationResult:
     """Run uvs-sim's episode runner: ``scenario`` played against the controller at 1 kHz.
 
     ``scenario``: a built-in name (``"default"``, ``"track"``, ``"human-avoid"``, ``"table"``,
     ``"self-collision"``, ``"singularity"``, ``"rig-move"``, ``"occlusion"``, ``"stress"``) or
-    the path of a scenario ``.toml``. ``seed`` and ``duration`` (s) override the scenario's
-    ``seed_default`` and ``duration_s``. Runs with the GIL released.
+    the path of a scenario ``.toml`` (``str`` or path-like). ``seed`` (0 to 2^64 - 1) and
+    ``duration`` (s, up to 86400) override the scenario's ``seed_default`` and ``duration_s``.
+    Runs with the GIL released. ``keep_every``: keep the ground truth of every n-th tick
+    (default 1; 0 keeps none, for the summary alone): about 160 bytes a kept tick.
 
     ``out``: a directory (created if needed) where only ``summary.json`` is written; MCAP logs
     are the CLI's job.
 
     Raises ``ValueError`` for an unknown scenario name, a scenario file that cannot be read or
-    is invalid, or an option out of range (with the library's message); ``OSError`` when
+    is invalid, or an option out of range (named); ``OSError`` when
     ``out`` cannot be created or written.
     """
