@@ -3,10 +3,12 @@ SHELL := /bin/bash
 VENV ?= .venv
 PY := $(VENV)/bin/python
 # maturin gets its own target directory so cargo and maturin builds do not invalidate each other.
+# The wheel links Debian's OpenCV (uvs-vision) and is installed here, not shipped: auditwheel's
+# repair (copying the system libraries into it) is skipped.
 PY_TARGET := target/py
 WHEELS := $(PY_TARGET)/wheels
 
-.PHONY: setup simulate demo test lint test-rust test-python test-e2e python bench clean
+.PHONY: setup simulate demo test lint test-rust test-fuzz test-python test-e2e python bench clean
 
 setup:
 	@scripts/setup.sh
@@ -24,9 +26,14 @@ lint: setup
 test-rust: setup
 	cargo test
 
+# The bounded fuzzers (crates/uvs-cli/tests/fuzz.rs): scenario files, URDFs, MCAP logs. Their own
+# step so that --nocapture prints how many cases each ran; UVS_FUZZ_CASES=N runs N times as many.
+test-fuzz: setup
+	cargo test --test fuzz -- --nocapture
+
 python: setup
 	rm -rf $(WHEELS)
-	CARGO_TARGET_DIR=$(PY_TARGET) $(VENV)/bin/maturin build --release -q -m crates/uvs-py/Cargo.toml -o $(WHEELS)
+	CARGO_TARGET_DIR=$(PY_TARGET) $(VENV)/bin/maturin build --release -q --auditwheel skip -m crates/uvs-py/Cargo.toml -o $(WHEELS)
 	$(VENV)/bin/pip install -q --force-reinstall --no-deps $(WHEELS)/*.whl
 
 test-python: python
@@ -37,11 +44,12 @@ test-e2e: setup
 	cargo build -p uvs-cli
 	$(PY) -m pytest -q tests/e2e
 
-test: lint test-rust test-python test-e2e
+test: lint test-rust test-fuzz test-python test-e2e
 
 bench: setup
 	cargo bench -p uvs-core --bench core
 	cargo bench -p uvs-sim --bench episode
+	cargo bench -p uvs-vision --bench vision
 
 clean:
 	cargo clean

@@ -5,9 +5,11 @@
 set -euo pipefail
 
 VENV="${VENV:-.venv}"
-# Debian packages uvs builds against. (OpenCV is optional and stays out of the default build.)
+# Debian packages uvs builds against.
 # fonts-dejavu-core: the TrueType font uvs-cli draws its plot labels with (no fontconfig needed).
-APT_PACKAGES=(pkg-config python3-venv fonts-dejavu-core)
+# libopencv-dev, libopencv-contrib-dev (ArUco), clang, libclang-dev: uvs-vision's OpenCV 4.6 and
+# the opencv crate's binding generator (it needs the clang binary as well as libclang).
+APT_PACKAGES=(pkg-config python3-venv fonts-dejavu-core libopencv-dev libopencv-contrib-dev clang libclang-dev)
 PY_REQUIREMENTS=tests/python/requirements.txt
 
 missing=()
