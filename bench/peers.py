@@ -13,7 +13,9 @@ per-call times) of the same work done by uvs and by a well-known library:
 - coal: capsule-capsule distance (coal's collision objects are built once, outside the timing);
 - numpy: SVD rigid registration (Kabsch) written in numpy;
 - filterpy: one EKF predict + update of a 3-D point from stereo pixels (constant velocity),
-  with the measurement model and its Jacobian written in numpy.
+  with the measurement model and its Jacobian written in numpy;
+- OpenCV's ArUco (PyPI's cv2, another version than the Debian 4.6 uvs links): marker detection
+  on a 640x480 frame with 4 markers, both with sub-pixel corner refinement (window 3).
 
 Both sides pay the Python-call overhead (argument conversion, result allocation), so for the
 small problems here the numbers compare whole calls from Python, not the Rust kernels (those
@@ -278,9 +280,45 @@ def ekf() -> None:
     row("EKF predict + update (stereo px)", "filterpy", uvs_step, filterpy_step, "6-state CV, 4-D measurement")
 
 
+def markers() -> None:
+    import cv2
+
+    rng = np.random.default_rng(5)
+    img = np.full((480, 640), 140, np.uint8)
+    d = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+    for k, marker_id in enumerate((3, 11, 27, 40)):
+        pattern = cv2.aruco.generateImageMarker(d, marker_id, 240, borderBits=1)
+        tex = cv2.copyMakeBorder(pattern, 80, 80, 80, 80, cv2.BORDER_CONSTANT, value=255)
+        side = 50 + 5 * k
+        cx, cy = (k + 0.5) * 160, 240 + rng.uniform(-80, 80)
+        outer = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], np.float32) * side * 400 / 480 + [cx, cy]
+        src = np.array([[0, 0], [399, 0], [399, 399], [0, 399]], np.float32)
+        H = cv2.getPerspectiveTransform(src, outer.astype(np.float32))
+        warped = cv2.warpPerspective(tex, H, (640, 480), borderValue=0)
+        cover = cv2.warpPerspective(np.full_like(tex, 255), H, (640, 480))
+        img = np.where(cover > 0, warped, img).astype(np.uint8)
+    img = cv2.GaussianBlur(img, (0, 0), 0.7)
+    img = np.clip(img + rng.normal(0, 2.0, img.shape), 0, 255).astype(np.uint8)
+    params = cv2.aruco.DetectorParameters()
+    params.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_SUBPIX
+    params.cornerRefinementWinSize = 3
+    params.cornerRefinementMinAccuracy = 0.01
+    detector = cv2.aruco.ArucoDetector(d, params)
+    ids, _ = uvs.detect_markers(img, "DICT_4X4_50")
+    _, cv_ids, _ = detector.detectMarkers(img)
+    assert sorted(ids.tolist()) == sorted(cv_ids.ravel().tolist()) == [3, 11, 27, 40], (ids, cv_ids)
+    row(
+        "ArUco detection 640x480, 4 markers",
+        f"OpenCV {cv2.__version__} aruco",
+        lambda: uvs.detect_markers(img, "DICT_4X4_50"),
+        lambda: detector.detectMarkers(img),
+        "uvs: Debian's OpenCV 4.6",
+    )
+
+
 def main() -> int:
     t0 = time.perf_counter()
-    for part in (kinematics, triangulation, capsules, registration, ekf):
+    for part in (kinematics, triangulation, capsules, registration, ekf, markers):
         try:
             part()
         except ImportError as e:

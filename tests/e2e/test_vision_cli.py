@@ -122,7 +122,7 @@ def test_the_calibrated_rig_file_loads_in_python(calibrated, rendered):
     import uvs  # the module `make test-python` installed
 
     rig = uvs.StereoRig.from_file(str(rendered.parent / "RIG.toml"))
-    assert rig.baseline_m == pytest.approx(0.2, abs=0.005)
+    assert rig.baseline == pytest.approx(0.2, abs=0.005)
 
 
 def test_calibrate_rig_refusals(rendered, tmp_path):

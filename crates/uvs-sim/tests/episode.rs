@@ -118,9 +118,10 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     assert_rig_moves(&s, 1, 20.0, 1.5);
     // The script puts the target where the goal cannot be reached on purpose (below the table,
     // out of reach, at the base) and makes the approach after calibration and after the
-    // recalibration; in between the flange follows within centimetres. Measured 200 mm RMS
-    // (273 mm with the former 0.30 m person field); the bound is that plus 25 %: a regression
-    // guard of today's controller, not a requirement (the tracking aims are open work).
+    // recalibration; in between the flange follows within centimetres. Measured 224 mm RMS
+    // (200 mm while the marker was seen from every side, 273 mm with the former 0.30 m person
+    // field); the bound is 200 mm plus 25 %: a regression guard of today's controller, not a
+    // requirement (the tracking aims are open work).
     let rms = s.tracking.rms_mm.expect("tracked");
     assert!(rms < 256.0, "tracking RMS {rms} mm");
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
@@ -147,7 +148,10 @@ fn default_scenario_through_rendered_cameras_calibrates_and_stays_safe() {
         Ok(s) => s,
         Err(never) => match never {},
     };
-    eprintln!("rendered: {}", serde_json::to_string(&s).expect("serialises"));
+    eprintln!(
+        "rendered: {}",
+        serde_json::to_string(&s).expect("serialises")
+    );
     assert_safe(&s);
     // Measured: first calibration at 5.9 s, 1.80 mm over the workspace at 16 s (it refines as
     // pairs accumulate). The bound is the projected mode's 15 s, and 2.5 mm: the detector's
@@ -162,7 +166,10 @@ fn default_scenario_through_rendered_cameras_calibrates_and_stays_safe() {
     e.sort_by(f32::total_cmp);
     let rms = (e.iter().map(|x| x * x).sum::<f32>() / e.len() as f32).sqrt();
     let p95 = e[e.len() * 95 / 100];
-    eprintln!("rendered corner error: {} corners, RMS {rms:.3} px, p95 {p95:.3} px", e.len());
+    eprintln!(
+        "rendered corner error: {} corners, RMS {rms:.3} px, p95 {p95:.3} px",
+        e.len()
+    );
     assert!(rms < 0.6 && p95 < 0.9, "RMS {rms} px, p95 {p95} px");
 }
 
