@@ -2,11 +2,15 @@
 SHELL := /bin/bash
 VENV ?= .venv
 PY := $(VENV)/bin/python
-# maturin gets its own target directory so cargo and maturin builds do not invalidate each other.
+# The wheel the Python tests use is built with the tests' own profile (dev: opt-level 1, the
+# dependencies at 3) in the shared target directory, so it reuses what `cargo test` built (on a
+# fresh machine a release wheel in a directory of its own cost a third full build, ~15 min);
+# from Python its calls run as fast (measured: the Python suite 4.6 s either way).
+# `make python PY_PROFILE=release` builds a release wheel.
 # The wheel links Debian's OpenCV (uvs-vision) and is installed here, not shipped: auditwheel's
 # repair (copying the system libraries into it) is skipped.
-PY_TARGET := target/py
-WHEELS := $(PY_TARGET)/wheels
+PY_PROFILE ?= dev
+WHEELS := target/wheels
 
 .PHONY: setup simulate demo test lint test-rust test-fuzz test-python test-e2e python bench clean
 
@@ -33,7 +37,7 @@ test-fuzz: setup
 
 python: setup
 	rm -rf $(WHEELS)
-	CARGO_TARGET_DIR=$(PY_TARGET) $(VENV)/bin/maturin build --release -q --auditwheel skip -m crates/uvs-py/Cargo.toml -o $(WHEELS)
+	$(VENV)/bin/maturin build --profile $(PY_PROFILE) -q --auditwheel skip -m crates/uvs-py/Cargo.toml -o $(WHEELS)
 	$(VENV)/bin/pip install -q --force-reinstall --no-deps $(WHEELS)/*.whl
 
 test-python: python
