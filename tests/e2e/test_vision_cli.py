@@ -312,3 +312,17 @@ def test_simulate_rendered_logs_images(tmp_path):
                    if c.topic == "/camera/left/annotations"]
     assert len(annotations) == len(images)
     assert any(a["points"] for a in annotations), "the detector found no marker in 1 s"
+
+
+def test_detect_stopped_by_an_unreadable_image_leaves_no_log(rendered, tmp_path):
+    for side in ("left", "right"):
+        (tmp_path / side).mkdir()
+        for f in sorted((rendered / side).iterdir())[:4]:
+            shutil.copy(f, tmp_path / side / f.name)
+    bad = sorted((tmp_path / "right").iterdir())[2]
+    bad.write_bytes(b"\x89PNG not really")
+    out = tmp_path / "out"
+    p = cli("detect", "--left", tmp_path / "left", "--right", tmp_path / "right", "--out", out)
+    assert p.returncode == 2, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and bad.name in p.stderr, p.stderr
+    assert not (out / "detect.mcap").exists() and not (out / "detect.mcap.partial").exists()

@@ -365,8 +365,10 @@ fn triangulate_markers(
     out
 }
 
+/// `detect.mcap`, written as `detect.mcap.partial` and renamed when finished: an error or a
+/// panic mid-run leaves no file behind (the partial one is removed on drop).
 struct DetectLog {
-    writer: mcap::Writer<BufWriter<File>>,
+    writer: Option<mcap::Writer<BufWriter<File>>>,
     sequence: u32,
     images: [u16; 2],
     annotations: [u16; 2],
@@ -401,7 +403,7 @@ impl DetectLog {
                 add("/camera/right/annotations", "foxglove.ImageAnnotations")?,
             ],
             tf: add("/tf", "foxglove.FrameTransforms")?,
-            writer,
+            writer: Some(writer),
             sequence: 0,
             path,
             partial,
@@ -411,7 +413,10 @@ impl DetectLog {
     fn write(&mut self, channel: u16, t_s: f64, value: &serde_json::Value) -> Result<()> {
         let ns = (t_s.max(0.0) * 1e9).round() as u64;
         self.sequence = self.sequence.wrapping_add(1);
-        self.writer.write_to_known_channel(
+        let Some(writer) = self.writer.as_mut() else {
+            bail!("{}: the log is already finished", self.partial.display());
+        };
+        writer.write_to_known_channel(
             &mcap::records::MessageHeader {
                 channel_id: channel,
                 sequence: self.sequence,
@@ -424,14 +429,25 @@ impl DetectLog {
     }
 
     fn finish(mut self) -> Result<PathBuf> {
-        self.writer.finish()?;
-        self.writer
+        let Some(mut writer) = self.writer.take() else {
+            bail!("{}: the log is already finished", self.partial.display());
+        };
+        writer.finish()?;
+        writer
             .into_inner()
             .flush()
             .with_context(|| format!("{}", self.partial.display()))?;
         std::fs::rename(&self.partial, &self.path)
             .with_context(|| format!("{}", self.path.display()))?;
-        Ok(self.path)
+        Ok(self.path.clone())
+    }
+}
+
+impl Drop for DetectLog {
+    fn drop(&mut self) {
+        if self.writer.take().is_some() {
+            let _ = std::fs::remove_file(&self.partial);
+        }
     }
 }
 
