@@ -689,7 +689,7 @@ pub fn image_annotations(t_s: f64, detections: &[uvs_vision::Detection], target_
 
 type Queued = (u16, f64, Payload);
 
-fn write_message(
+pub(crate) fn write_message(
     w: &mut mcap::Writer<BufWriter<File>>,
     sequence: &mut u32,
     channel: u16,
@@ -710,7 +710,7 @@ fn write_message(
     Ok(())
 }
 
-fn close(mut w: mcap::Writer<BufWriter<File>>) -> Result<(), RecordError> {
+pub(crate) fn close(mut w: mcap::Writer<BufWriter<File>>) -> Result<(), RecordError> {
     w.finish()?;
     w.into_inner().flush().map_err(mcap::McapError::Io)?;
     Ok(())

@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::Ordering;
 use std::time::Instant;
@@ -24,7 +24,9 @@ use uvs_vision::rig_calibration::{self, BoardView};
 use uvs_vision::rig_file::RigFile;
 use uvs_vision::{Detection, DetectorSettings, MarkerDetector};
 
-use crate::log::{Quat, Xyz, compressed_image_of, image_annotations, schema_of, stamp};
+use crate::log::{
+    Quat, Xyz, close, compressed_image_of, image_annotations, schema_of, stamp, write_message,
+};
 
 /// `uvs-cli calibrate-rig`.
 #[derive(Args, Debug)]
@@ -411,32 +413,24 @@ impl DetectLog {
     }
 
     fn write(&mut self, channel: u16, t_s: f64, value: &serde_json::Value) -> Result<()> {
-        let ns = (t_s.max(0.0) * 1e9).round() as u64;
-        self.sequence = self.sequence.wrapping_add(1);
         let Some(writer) = self.writer.as_mut() else {
             bail!("{}: the log is already finished", self.partial.display());
         };
-        writer.write_to_known_channel(
-            &mcap::records::MessageHeader {
-                channel_id: channel,
-                sequence: self.sequence,
-                log_time: ns,
-                publish_time: ns,
-            },
+        write_message(
+            writer,
+            &mut self.sequence,
+            channel,
+            t_s,
             &serde_json::to_vec(value)?,
         )?;
         Ok(())
     }
 
     fn finish(mut self) -> Result<PathBuf> {
-        let Some(mut writer) = self.writer.take() else {
+        let Some(writer) = self.writer.take() else {
             bail!("{}: the log is already finished", self.partial.display());
         };
-        writer.finish()?;
-        writer
-            .into_inner()
-            .flush()
-            .with_context(|| format!("{}", self.partial.display()))?;
+        close(writer).with_context(|| format!("{}", self.partial.display()))?;
         std::fs::rename(&self.partial, &self.path)
             .with_context(|| format!("{}", self.path.display()))?;
         Ok(self.path.clone())

@@ -758,24 +758,18 @@ impl CameraRenderer {
                 .map(|p| Point2f::new((p.x - f64::from(x0)) as f32, (p.y - f64::from(y0)) as f32))
                 .collect();
             let h = imgproc::get_perspective_transform(&src, &dst, core::DECOMP_LU)?;
-            imgproc::warp_perspective(
-                &level.pattern,
-                &mut warped,
-                &h,
-                roi.size(),
-                imgproc::INTER_LINEAR,
-                core::BORDER_CONSTANT,
-                Scalar::all(0.0),
-            )?;
-            imgproc::warp_perspective(
-                &level.ones,
-                &mut cover,
-                &h,
-                roi.size(),
-                imgproc::INTER_LINEAR,
-                core::BORDER_CONSTANT,
-                Scalar::all(0.0),
-            )?;
+            // The pattern, and the coverage of its edge pixels (the same warp of all ones).
+            for (from, to) in [(&level.pattern, &mut warped), (&level.ones, &mut cover)] {
+                imgproc::warp_perspective(
+                    from,
+                    to,
+                    &h,
+                    roi.size(),
+                    imgproc::INTER_LINEAR,
+                    core::BORDER_CONSTANT,
+                    Scalar::all(0.0),
+                )?;
+            }
             for r in 0..roi.height {
                 let (wr, cr) = (warped.at_row::<u8>(r)?, cover.at_row::<u8>(r)?);
                 let base = (r * roi.width) as usize;
