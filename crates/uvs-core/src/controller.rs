@@ -429,6 +429,44 @@ pub enum Fault {
     Motion,
     /// The safety filter reported an error (its safe stop was used).
     SafetyFilter,
+    /// The robot cannot be moved now ([`Controller::step_halted`]; the reason is in
+    /// [`Diagnostics::halt`]): the command holds the reported joints.
+    RobotHalted,
+}
+
+/// Why the robot cannot be moved (the link to a real controller says so, see
+/// [`Controller::step_halted`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Halt {
+    /// The robot controller's emergency stop is engaged.
+    EStopped,
+    /// The robot controller reports an error.
+    RobotError,
+    /// The robot controller says motion is not possible (drives off, manual mode, ...).
+    MotionNotPossible,
+    /// No fresh joint state from the robot (its timeout ran out).
+    StaleState,
+    /// The link to the robot controller is down.
+    LinkDown,
+    /// The joint state from the robot was invalid (not finite, out of range, time backwards).
+    BadFeedback,
+    /// The control loop overran its period several times in a row.
+    Overruns,
+}
+
+impl Halt {
+    /// Lower-case name, for logs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::EStopped => "e_stopped",
+            Self::RobotError => "robot_error",
+            Self::MotionNotPossible => "motion_not_possible",
+            Self::StaleState => "stale_state",
+            Self::LinkDown => "link_down",
+            Self::BadFeedback => "bad_feedback",
+            Self::Overruns => "overruns",
+        }
+    }
 }
 
 /// One camera frame: pixels of the target marker's and the end-effector marker's corners in
@@ -535,6 +573,8 @@ pub struct Diagnostics {
     /// A fault, if the tick fell back to the safe stop (or, before the first valid joint
     /// reading, gave no command).
     pub fault: Option<Fault>,
+    /// Why the robot could not be moved this tick ([`Controller::step_halted`]).
+    pub halt: Option<Halt>,
 }
 
 /// The controller. Build with [`Controller::new`], then call [`Controller::step`] every tick.
@@ -713,6 +753,7 @@ impl Controller {
             pairs: 0,
             untracked_joints: 0,
             unplaced_people: 0,
+            halt: None,
             fault: None,
         };
         let mut obstacles = Vec::with_capacity(max_obstacles);
@@ -853,6 +894,19 @@ impl Controller {
         }
     }
 
+    /// The command becomes the reported joints, at rest; the mass restarts at the flange.
+    fn hold_reported(&mut self, q: &[f64]) -> Tick<'_> {
+        self.q_cmd.copy_from_slice(q);
+        self.model.clamp_to_limits(&mut self.q_cmd);
+        self.qdot_cmd.fill(0.0);
+        self.qdot_prev.fill(0.0);
+        self.mass = None;
+        self.mode = Mode::Stopped;
+        self.diagnostics.mode = Mode::Stopped;
+        self.diagnostics.fault = Some(Fault::RobotHalted);
+        self.tick_output()
+    }
+
     /// The safe stop: decelerate from the last command. Before the first valid reading there
     /// is no command to decelerate from, and the tick gives none.
     fn fault(&mut self, fault: Fault, dt: f64) -> Tick<'_> {
@@ -867,7 +921,22 @@ impl Controller {
     /// One control tick. Never fails and never returns NaN: bad input gives a safe stop with
     /// the fault in the diagnostics.
     pub fn step(&mut self, input: &TickInput<'_>) -> Tick<'_> {
+        self.step_inner(input, None)
+    }
+
+    /// A tick while the robot cannot be moved (e-stopped, in error, its link down or its state
+    /// stale, see [`Halt`]): the sensors, the calibration, the target filter and the distances
+    /// run as in [`Self::step`], the mode is `Stopped` with `fault` [`Fault::RobotHalted`] and
+    /// the reason in `halt`, and the command is the reported joints at rest (the robot's own
+    /// position: when it can move again, the arm starts from where it is, not towards an old
+    /// command). `input.q` is the last reported joints.
+    pub fn step_halted(&mut self, input: &TickInput<'_>, halt: Halt) -> Tick<'_> {
+        self.step_inner(input, Some(halt))
+    }
+
+    fn step_inner(&mut self, input: &TickInput<'_>, halt: Option<Halt>) -> Tick<'_> {
         let dt = self.config.dt_s;
+        self.diagnostics.halt = halt;
         self.diagnostics.fault = None;
         self.diagnostics.calibration_update = None;
         self.diagnostics.target_update = None;
@@ -1022,6 +1091,9 @@ impl Controller {
             }
         };
         self.diagnostics.mode = self.mode;
+        if halt.is_some() {
+            return self.hold_reported(input.q);
+        }
 
         // The mass and its goal.
         let mut mass = self

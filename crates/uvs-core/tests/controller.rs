@@ -500,6 +500,107 @@ fn bad_input_after_a_valid_one_gives_a_safe_stop_never_nan() {
 }
 
 #[test]
+fn a_halted_robot_is_commanded_where_it_is_and_resumes_from_there() {
+    use uvs_core::controller::{Fault, Halt};
+    let model = RobotModel::tx90();
+    let mut ctrl =
+        Controller::new(model.clone(), rig(), calibrated(SafetyFilterKind::Qp)).expect("valid");
+    let corners = ControllerConfig::default().target_corners;
+    let (truth, rig) = (base_T_cam(), rig());
+    let target = Vector3::new(0.4, 0.5, 0.9);
+    let frame_at = |t: f64| {
+        let mut frame = CameraFrame {
+            t_capture_s: t,
+            ..CameraFrame::default()
+        };
+        for (i, c) in corners.iter().enumerate() {
+            let p_cam = truth.inverse() * Point3::from(target + c);
+            if let Some(px) = rig.project(&p_cam.coords) {
+                frame.target_left[i] = Some(px.left);
+                frame.target_right[i] = Some(px.right);
+            }
+        }
+        frame
+    };
+    // Chase the target for a second, the arm following exactly.
+    let mut q = start_q();
+    for k in 0..1000 {
+        let t = k as f64 * DT;
+        let frame = frame_at(t);
+        let tick = ctrl.step(&TickInput {
+            t_s: t,
+            q: &q,
+            camera: (k % FRAME_TICKS == 0).then_some(&frame),
+            skeleton: None,
+        });
+        q.copy_from_slice(tick.command.expect("a command").q_cmd);
+    }
+    // The robot is e-stopped and reports a pose 0.1 rad from the last command on joint 1 (it
+    // was braked elsewhere): every halted tick commands that pose, at rest.
+    let mut reported = q.clone();
+    reported[0] += 0.1;
+    for k in 1000..1300 {
+        let t = k as f64 * DT;
+        let frame = frame_at(t);
+        let input = TickInput {
+            t_s: t,
+            q: &reported,
+            camera: (k % FRAME_TICKS == 0).then_some(&frame),
+            skeleton: None,
+        };
+        let tick = ctrl.step_halted(&input, Halt::EStopped);
+        let d = *tick.diagnostics;
+        let c = tick.command.expect("a command");
+        assert_eq!(c.q_cmd, &reported[..]);
+        assert!(c.qdot_cmd.iter().all(|v| *v == 0.0));
+        assert_eq!(
+            (d.mode, d.fault, d.halt),
+            (
+                Mode::Stopped,
+                Some(Fault::RobotHalted),
+                Some(Halt::EStopped)
+            )
+        );
+        // The target filter keeps running while halted.
+        assert!(d.target_base.is_some(), "the target is still tracked");
+    }
+    // Released: the first commands start at the reported pose (no jump to the old command),
+    // and the arm goes back to tracking.
+    let mut q = reported.clone();
+    let mut tracking = false;
+    for k in 1300..2300 {
+        let t = k as f64 * DT;
+        let frame = frame_at(t);
+        let tick = ctrl.step(&TickInput {
+            t_s: t,
+            q: &q,
+            camera: (k % FRAME_TICKS == 0).then_some(&frame),
+            skeleton: None,
+        });
+        let d = *tick.diagnostics;
+        let c = tick.command.expect("a command");
+        let step = c
+            .q_cmd
+            .iter()
+            .zip(&q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let vmax = model
+            .velocity_limits()
+            .iter()
+            .fold(0.0, |m: f64, v| m.max(*v));
+        assert!(
+            step <= vmax * DT * (1.0 + 1e-9),
+            "tick {k}: a jump of {step} rad"
+        );
+        assert_eq!(d.halt, None);
+        tracking |= d.mode == Mode::Tracking;
+        q.copy_from_slice(c.q_cmd);
+    }
+    assert!(tracking, "back to tracking after the release");
+}
+
+#[test]
 fn circle_tracking_error_with_and_without_feedforward() {
     let with = Sim::new(calibrated(SafetyFilterKind::Qp), 5).run(12.0, 4.0, circle, no_people);
     let mut cfg = calibrated(SafetyFilterKind::Qp);
