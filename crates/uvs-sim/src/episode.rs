@@ -22,8 +22,8 @@ use nalgebra::{Isometry3, Point3, Unit, Vector3};
 use thiserror::Error;
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::{
-    CameraFrame, Controller, ControllerConfig, ControllerError, Diagnostics, Mode, SkeletonFrame,
-    TickInput,
+    CameraFrame, Controller, ControllerConfig, ControllerError, Diagnostics, Halt, Mode,
+    SkeletonFrame, TickInput,
 };
 use uvs_core::distance::{
     DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
@@ -107,6 +107,11 @@ pub struct EpisodeOptions {
     pub max_view_angle_rad: f64,
     /// How the cameras see; `None`: the scenario's `rig.camera`.
     pub camera: Option<CameraMode>,
+    /// The controller gets camera frames (default true; false: none are delivered, as in a
+    /// cell without cameras).
+    pub cameras: bool,
+    /// The controller gets skeleton frames (default true; false: a cell without a tracker).
+    pub skeleton: bool,
 }
 
 /// The corner noise the controller is told in rendered mode (px): the detector's error on the
@@ -146,6 +151,8 @@ impl Default for EpisodeOptions {
             marker_error_m: Vector3::new(0.004, -0.003, 0.005),
             max_view_angle_rad: CameraSettings::default().max_view_angle_rad,
             camera: None,
+            cameras: true,
+            skeleton: true,
         }
     }
 }
@@ -286,6 +293,21 @@ pub struct Profile {
     pub recorder_s: f64,
 }
 
+/// An arm outside the simulator that an episode drives instead of its rapier world: a robot
+/// controller behind a link (`uvs-robot`), paced to wall time. The scenario's script, the
+/// sensors (synthesised from the joints the arm reports) and the metrics stay as in a
+/// simulation; the truth of the arm is what it reports.
+pub trait Arm {
+    /// The tick at `t_s` (s since the episode started) is due: wait for its time, then write
+    /// the arm's joints (rad) and velocities (rad/s) into `q` and `qd`, and say why the arm
+    /// cannot be moved now, if it cannot (the tick is then [`Controller::step_halted`]).
+    fn read(&mut self, t_s: f64, q: &mut [f64], qd: &mut [f64]) -> Option<Halt>;
+
+    /// The tick's command: joint positions to stream, or `None` to stop (the arm is halted,
+    /// or the controller has no command).
+    fn command(&mut self, t_s: f64, q_cmd: Option<&[f64]>);
+}
+
 /// A scenario being played.
 pub struct Episode {
     scenario: Scenario,
@@ -344,6 +366,11 @@ pub struct Episode {
     metrics: Metrics,
     profile: Profile,
     started: Option<Instant>,
+    /// The arm outside the simulator, if the episode drives one ([`Episode::with_arm`]).
+    arm: Option<Box<dyn Arm + Send>>,
+    /// Whether frames of the cameras and the skeleton tracker reach the controller.
+    deliver_cameras: bool,
+    deliver_skeleton: bool,
 }
 
 impl std::fmt::Debug for Episode {
@@ -627,8 +654,25 @@ impl Episode {
             metrics,
             profile: Profile::default(),
             started: None,
+            arm: None,
+            deliver_cameras: options.cameras,
+            deliver_skeleton: options.skeleton,
             model,
         })
+    }
+
+    /// Drive `arm` instead of the rapier world: each tick reads its joints (as the truth the
+    /// sensors see and the metrics grade) and sends it the command; the world is not stepped
+    /// (no contacts are reported).
+    #[must_use]
+    pub fn with_arm(mut self, arm: Box<dyn Arm + Send>) -> Self {
+        self.arm = Some(arm);
+        self
+    }
+
+    /// Whether the episode drives an arm outside the simulator.
+    pub fn drives_arm(&self) -> bool {
+        self.arm.is_some()
     }
 
     /// The scenario.
@@ -749,8 +793,14 @@ impl Episode {
 
         // Truth of the arm now.
         let clock = Instant::now();
-        self.q_true.copy_from_slice(self.world.q());
-        self.world.qd(&mut self.qd);
+        let halt = match self.arm.as_mut() {
+            Some(arm) => arm.read(t, &mut self.q_true, &mut self.qd),
+            None => {
+                self.q_true.copy_from_slice(self.world.q());
+                self.world.qd(&mut self.qd);
+                None
+            }
+        };
         self.kin.forward_unchecked(&self.model, &self.q_true);
         let flange = *self.kin.tip_pose();
         // The true distances of this tick; the query also places the robot's capsules, which
@@ -825,13 +875,15 @@ impl Episode {
                     );
             }
         }
-        let frame = self.camera.deliver(t);
+        // Captured either way (the random streams stay the same); delivered if the cell has
+        // cameras.
+        let frame = self.camera.deliver(t).filter(|_| self.deliver_cameras);
         if let Some(f) = &frame {
             self.target_seen = f.target_left.iter().any(Option::is_some)
                 && f.target_right.iter().any(Option::is_some);
         }
         self.skeleton.sample(t, &person);
-        let skeleton = self.skeleton.deliver(t);
+        let skeleton = self.skeleton.deliver(t).filter(|_| self.deliver_skeleton);
         if skeleton.is_some() {
             self.last_skeleton = skeleton;
         }
@@ -842,7 +894,7 @@ impl Episode {
         // Controller.
         let clock = Instant::now();
         let people: [&[Vector3<f64>]; 1] = [skeleton.as_ref().map_or(&[][..], |s| &s.joints[..])];
-        let tick = self.controller.step(&TickInput {
+        let input = TickInput {
             t_s: t,
             q: &self.q_measured,
             camera: frame.as_ref(),
@@ -850,7 +902,11 @@ impl Episode {
                 t_capture_s: s.t_capture_s,
                 people: &people,
             }),
-        });
+        };
+        let tick = match halt {
+            Some(h) => self.controller.step_halted(&input, h),
+            None => self.controller.step(&input),
+        };
         let controller_s = seconds(clock);
         self.profile.controller_s += controller_s;
         let diagnostics = *tick.diagnostics;
@@ -865,8 +921,13 @@ impl Episode {
         // No command (before the controller's first valid joint reading): the motors hold
         // what they had. The world refuses a non-finite command and keeps the last one; the
         // controller never gives one (its own tests), and the motors never see one either way.
-        if commanded {
-            self.world.set_command(&self.q_cmd);
+        match self.arm.as_mut() {
+            // A halted arm is sent nothing but the stop.
+            Some(arm) => arm.command(t, (commanded && halt.is_none()).then_some(&self.q_cmd[..])),
+            None if commanded => {
+                self.world.set_command(&self.q_cmd);
+            }
+            None => {}
         }
 
         // Truth: distances, events, metrics.
@@ -896,7 +957,9 @@ impl Episode {
 
         // Physics: the command acts over the next millisecond.
         let clock = Instant::now();
-        self.world.step();
+        if self.arm.is_none() {
+            self.world.step();
+        }
         self.profile.physics_s += seconds(clock);
         let mut contacts_started = 0;
         for c in self.world.contacts() {
