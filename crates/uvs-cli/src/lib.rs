@@ -4,11 +4,13 @@
 //! `simulate` plays a scenario against the controller in the simulator and writes an MCAP log of
 //! every tick ([`log`]), the summary and plots ([`plots`]); [`report`] re-derives the summary and
 //! plots from a log; [`demo`] runs the core end to end on a synthetic cell; [`vision`] holds the
-//! camera commands (`calibrate-rig`, `render-board`, `detect`).
+//! camera commands (`calibrate-rig`, `render-board`, `detect`); [`robot`] the robot link
+//! commands (`robot-sim`, `run`).
 
 pub mod demo;
 pub mod log;
 pub mod plots;
 pub mod report;
+pub mod robot;
 pub mod simulate;
 pub mod vision;

@@ -375,6 +375,9 @@ struct ControllerOut {
     untracked_joints: usize,
     unplaced_people: usize,
     fault: Option<String>,
+    /// Why the robot could not be moved (`uvs-cli run`: e_stopped, link_down, ...).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    halt: Option<&'static str>,
     target_cam: Option<TargetCamOut>,
     target_base: Option<TargetBaseOut>,
     target_update: Option<String>,
@@ -416,6 +419,7 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
         untracked_joints: d.untracked_joints,
         unplaced_people: d.unplaced_people,
         fault: d.fault.map(|x| format!("{x:?}")),
+        halt: d.halt.map(uvs_core::controller::Halt::name),
         target_cam: d.target_cam.map(|t| TargetCamOut {
             t_s: fin(t.t_s),
             p_cam: v3f(&t.p_cam),

@@ -7,10 +7,13 @@
 //! `uvs-cli demo` runs the core end to end on a synthetic cell (see [`uvs_cli::demo`]).
 //!
 //! `calibrate-rig`, `render-board` and `detect` are the camera commands ([`uvs_cli::vision`]).
+//!
+//! `robot-sim` is a simulated robot controller on TCP and `run` drives a robot over the link
+//! ([`uvs_cli::robot`]).
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
-use uvs_cli::{demo, simulate, vision};
+use uvs_cli::{demo, robot, simulate, vision};
 
 #[derive(Parser)]
 #[command(
@@ -44,6 +47,10 @@ enum Command {
     RenderBoard(vision::RenderBoardArgs),
     /// Detect ArUco markers in two cameras, video files or image sequences.
     Detect(vision::DetectArgs),
+    /// A simulated robot controller (the rapier arm) speaking ROS-Industrial simple_message.
+    RobotSim(robot::RobotSimArgs),
+    /// Run the controller on a robot over TCP (simple_message), as a cell file describes.
+    Run(robot::RunArgs),
 }
 
 fn main() -> ExitCode {
@@ -75,6 +82,8 @@ fn main() -> ExitCode {
         }
         Command::RenderBoard(args) => vision::render_board(&args).map(|()| simulate::Outcome::Done),
         Command::Detect(args) => vision::detect(&args).map(|()| simulate::Outcome::Done),
+        Command::RobotSim(args) => robot::robot_sim(&args),
+        Command::Run(args) => robot::run(&args),
     };
     match result {
         Ok(simulate::Outcome::Done) => ExitCode::SUCCESS,

@@ -84,7 +84,7 @@ pub fn resolve_scenario(arg: &str) -> Result<Scenario> {
     })
 }
 
-fn episode_for(
+pub(crate) fn episode_for(
     scenario: &Scenario,
     seed: Option<u64>,
     duration: Option<f64>,
@@ -178,6 +178,7 @@ fn prepare_out(out: &Path, force: bool) -> Result<Created> {
 }
 
 struct Progress {
+    command: &'static str,
     bar: Option<ProgressBar>,
     plain: bool,
     next_plain: usize,
@@ -185,7 +186,7 @@ struct Progress {
 }
 
 impl Progress {
-    fn new(quiet: bool, total: usize) -> Self {
+    fn new(quiet: bool, total: usize, command: &'static str) -> Self {
         let tty = std::io::stderr().is_terminal();
         let bar = (!quiet && tty).then(|| {
             let bar = ProgressBar::with_draw_target(
@@ -200,6 +201,7 @@ impl Progress {
             bar
         });
         Self {
+            command,
             bar,
             plain: !quiet && !tty,
             next_plain: 0,
@@ -223,7 +225,8 @@ impl Progress {
             }
         } else if self.plain && (done >= self.next_plain || done == total) {
             eprintln!(
-                "simulate: {:3.0}%  t {t:6.1} / {duration:.1} s   real-time factor {rtf:5.2}   mode {mode}",
+                "{}: {:3.0}%  t {t:6.1} / {duration:.1} s   real-time factor {rtf:5.2}   mode {mode}",
+                self.command,
                 100.0 * done as f64 / total.max(1) as f64
             );
             self.next_plain = done + total.div_ceil(10).max(1);
@@ -275,31 +278,90 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-{}", scenario.name, episode.seed()))
     });
-    let info = RunInfo::of(&episode);
-    let created = prepare_out(&out, args.force)?;
-    let interrupt = interrupt_flag();
+    let played = play(
+        &mut episode,
+        &Play {
+            out: &out,
+            force: args.force,
+            quiet: args.quiet,
+            no_log: args.no_log,
+            image_rate: args.image_rate,
+            interrupt: interrupt_flag(),
+            command: "simulate",
+        },
+    )?;
+    let json = serde_json::to_value(&played.summary)?;
+    finish_outputs(&played, json, &out, args.quiet)?;
+    if !args.quiet {
+        println!(
+            "\n{:.1} s simulated in {:.1} s of wall time (real-time factor {:.2})",
+            played.summary.duration_s,
+            played.wall_s,
+            played.summary.duration_s / played.wall_s.max(1e-9)
+        );
+        print_outputs(&out, args.no_log, &played.plots);
+    }
+    if let Err(why) = &played.plots
+        && !args.no_log
+    {
+        eprintln!("warning: plots not drawn: {why}");
+    }
+    Ok(played.outcome)
+}
+
+/// How [`play`] runs an episode.
+pub(crate) struct Play<'a> {
+    pub out: &'a Path,
+    pub force: bool,
+    pub quiet: bool,
+    pub no_log: bool,
+    pub image_rate: f64,
+    pub interrupt: Arc<AtomicBool>,
+    /// The command's name, for its messages.
+    pub command: &'static str,
+}
+
+/// What [`play`] produced.
+pub(crate) struct Played {
+    pub summary: Summary,
+    pub info: RunInfo,
+    pub outcome: Outcome,
+    pub wall_s: f64,
+    pub plots: Result<Vec<PathBuf>, String>,
+}
+
+/// Run `episode` to its end (or the interrupt), logging every tick to `out/run.mcap` unless
+/// `no_log`, and draw the plots from the log.
+pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
+    let out = how.out;
+    let info = RunInfo::of(episode);
+    let created = prepare_out(out, how.force)?;
     let mcap_path = out.join("run.mcap");
-    let mut progress = Progress::new(args.quiet, episode.ticks_total());
+    let mut progress = Progress::new(how.quiet, episode.ticks_total(), how.command);
     let wall = Instant::now();
-    let (result, mut recorder) = if args.no_log {
+    let (result, mut recorder) = if how.no_log {
         let mut r = NoLog {
-            interrupt: interrupt.clone(),
+            interrupt: how.interrupt.clone(),
         };
-        (run_loop(&mut episode, &mut r, &mut progress), None)
+        (run_loop(episode, &mut r, &mut progress), None)
     } else {
-        let mut r = match McapRecorder::create(&mcap_path, &episode, &info, interrupt.clone()) {
-            Ok(r) => r.with_image_rate(args.image_rate),
+        let mut r = match McapRecorder::create(&mcap_path, episode, &info, how.interrupt.clone()) {
+            Ok(r) => r.with_image_rate(how.image_rate),
             Err(e) => {
-                created.undo(&out);
+                created.undo(out);
                 bail!("--out {}: cannot write the log: {e}", out.display());
             }
         };
-        (run_loop(&mut episode, &mut r, &mut progress), Some(r))
+        (run_loop(episode, &mut r, &mut progress), Some(r))
     };
     progress.finish();
     let wall_s = wall.elapsed().as_secs_f64();
     if std::env::var_os("UVS_PROFILE").is_some() {
-        eprintln!("simulate: wall time by part: {:?}", episode.profile());
+        eprintln!(
+            "{}: wall time by part: {:?}",
+            how.command,
+            episode.profile()
+        );
     }
     let summary = episode.summary();
     if let Some(r) = recorder.as_mut() {
@@ -310,7 +372,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
         Ok(()) => Outcome::Done,
         Err(RecordError::Interrupted) => {
             eprintln!(
-                "simulate: interrupted at t = {:.3} s; the log and the summary cover the ticks run",
+                "{}: interrupted at t = {:.3} s; the log and the summary cover the ticks run",
+                how.command,
                 episode.time_s()
             );
             Outcome::Interrupted
@@ -322,11 +385,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             ));
         }
     };
-    let json = serde_json::to_string_pretty(&summary)? + "\n";
-    let summary_path = out.join("summary.json");
-    std::fs::write(&summary_path, json)
-        .with_context(|| format!("{}: cannot write", summary_path.display()))?;
-    let plots = if args.no_log {
+    let plots = if how.no_log {
         Err("no plots without the log (--no-log)".to_string())
     } else {
         let log = report::read(&mcap_path)?;
@@ -335,25 +394,33 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             .with_context(|| format!("{}: cannot create", dir.display()))?;
         crate::plots::draw_all(&log, &log.series, &dir)
     };
-    if !args.quiet {
-        print_table(&summary, &info);
-        println!(
-            "\n{:.1} s simulated in {:.1} s of wall time (real-time factor {:.2})",
-            summary.duration_s,
-            wall_s,
-            summary.duration_s / wall_s.max(1e-9)
-        );
-        print_outputs(&out, args.no_log, &plots);
-    }
-    if let Err(why) = &plots
-        && !args.no_log
-    {
-        eprintln!("warning: plots not drawn: {why}");
-    }
-    Ok(outcome)
+    Ok(Played {
+        summary,
+        info,
+        outcome,
+        wall_s,
+        plots,
+    })
 }
 
-fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
+/// Write `json` as `out/summary.json` and print the table (unless `quiet`).
+pub(crate) fn finish_outputs(
+    played: &Played,
+    json: serde_json::Value,
+    out: &Path,
+    quiet: bool,
+) -> Result<()> {
+    let text = serde_json::to_string_pretty(&json)? + "\n";
+    let summary_path = out.join("summary.json");
+    std::fs::write(&summary_path, text)
+        .with_context(|| format!("{}: cannot write", summary_path.display()))?;
+    if !quiet {
+        print_table(&played.summary, &played.info);
+    }
+    Ok(())
+}
+
+pub(crate) fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
     println!("results in {}/", out.display());
     if !no_log {
         println!(
