@@ -216,6 +216,7 @@ def test_no_robot_and_bad_cells_are_clear_errors(tmp_path):
         ("[robot]\n[cameras]\nsource = \"simulated\"\nmode = \"painted\"\n", "cameras.mode"),
         ("[robot]\nmodel = \"missing.urdf\"\n", "robot.model"),
         ("[robot]\n[script]\nscenario = \"nope\"\n", "script.scenario"),
+        ("[robot]\n[rig]\nfile = \"missing.toml\"\n", "rig.file"),
     ]:
         path.write_text(text)
         p = cli("run", "--cell", path, "--out", tmp_path / "bad", timeout=30)

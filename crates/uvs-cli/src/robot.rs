@@ -199,6 +199,8 @@ struct CellFile {
     #[serde(default)]
     script: ScriptTable,
     #[serde(default)]
+    rig: RigTable,
+    #[serde(default)]
     cameras: CamerasTable,
     #[serde(default)]
     skeleton: SkeletonTable,
@@ -266,6 +268,14 @@ impl Default for ScriptTable {
 
 fn default_scenario() -> String {
     "default".into()
+}
+
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RigTable {
+    /// A rig file (`uvs-cli calibrate-rig`; relative to the cell file): the cameras'
+    /// intrinsics and stereo extrinsics, in place of the script scenario's.
+    file: Option<PathBuf>,
 }
 
 #[derive(Debug, Deserialize, Default)]
@@ -354,6 +364,16 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         let (_, path) = load_model(model_path, cell_dir.as_deref())
             .map_err(|e| anyhow!("{}: {e}", at("robot.model")))?;
         scenario.urdf = path;
+    }
+    if let Some(file) = &cell.rig.file {
+        let path = match &cell_dir {
+            Some(dir) if file.is_relative() => dir.join(file),
+            _ => file.clone(),
+        };
+        let name = path.display().to_string();
+        scenario.rig.rig = uvs_vision::rig_file::RigFile::load(&path)
+            .and_then(|f| f.rig(&name))
+            .map_err(|e| anyhow!("{}: {e}", at("rig.file")))?;
     }
     let camera = match cell.cameras.mode.as_deref() {
         None => None,
