@@ -32,8 +32,8 @@ pub struct LinkConfig {
     /// No fresh state (or no fresh command from the controller) for this long stops the
     /// stream (s; default 0.1, MoveIt Servo's `incoming_command_timeout`).
     pub command_timeout_s: f64,
-    /// Time allowed for one connection attempt (s).
-    pub connect_timeout_s: f64,
+    /// Time allowed for one TCP connection attempt (s).
+    pub attempt_timeout_s: f64,
     /// Longest wait between reconnection attempts (s; the wait doubles from 50 ms up to it).
     pub max_backoff_s: f64,
 }
@@ -46,7 +46,7 @@ impl Default for LinkConfig {
             state_port: 11002,
             stream_rate_hz: 250.0,
             command_timeout_s: 0.1,
-            connect_timeout_s: 0.5,
+            attempt_timeout_s: 0.5,
             max_backoff_s: 1.0,
         }
     }
@@ -253,8 +253,8 @@ impl RobotLink {
                 "0.001 to 10 s",
             ));
         }
-        if !(config.connect_timeout_s.is_finite() && config.connect_timeout_s > 0.0) {
-            return Err(bad("connect_timeout_s", config.connect_timeout_s, "> 0 s"));
+        if !(config.attempt_timeout_s.is_finite() && config.attempt_timeout_s > 0.0) {
+            return Err(bad("attempt_timeout_s", config.attempt_timeout_s, "> 0 s"));
         }
         if !(config.max_backoff_s.is_finite() && config.max_backoff_s >= 0.05) {
             return Err(bad("max_backoff_s", config.max_backoff_s, "≥ 0.05 s"));
@@ -474,7 +474,7 @@ impl Drop for RobotLink {
 fn connect(addr: &SocketAddr, config: &LinkConfig, shutdown: &AtomicBool) -> Option<TcpStream> {
     let mut wait = Duration::from_millis(50);
     let max = Duration::from_secs_f64(config.max_backoff_s);
-    let timeout = Duration::from_secs_f64(config.connect_timeout_s);
+    let timeout = Duration::from_secs_f64(config.attempt_timeout_s);
     while !shutdown.load(Ordering::SeqCst) {
         if let Ok(s) = TcpStream::connect_timeout(addr, timeout) {
             // The Stäubli driver turns Nagle off on both ports: points must not wait.

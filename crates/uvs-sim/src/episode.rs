@@ -670,11 +670,6 @@ impl Episode {
         self
     }
 
-    /// Whether the episode drives an arm outside the simulator.
-    pub fn drives_arm(&self) -> bool {
-        self.arm.is_some()
-    }
-
     /// The scenario.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
