@@ -253,6 +253,28 @@ impl Sim {
     }
 }
 
+/// A frame in which the rig at its true pose sees the target marker centred at `target`
+/// (base frame), noise-free.
+fn target_frame(t: f64, target: &Vector3<f64>) -> CameraFrame {
+    let (truth, rig) = (base_T_cam(), rig());
+    let mut frame = CameraFrame {
+        t_capture_s: t,
+        ..CameraFrame::default()
+    };
+    for (i, c) in ControllerConfig::default()
+        .target_corners
+        .iter()
+        .enumerate()
+    {
+        let p_cam = truth.inverse() * Point3::from(target + c);
+        if let Some(px) = rig.project(&p_cam.coords) {
+            frame.target_left[i] = Some(px.left);
+            frame.target_right[i] = Some(px.right);
+        }
+    }
+    frame
+}
+
 fn calibrated(kind: SafetyFilterKind) -> ControllerConfig {
     let mut c = ControllerConfig {
         fixed_base_T_cam: Some(base_T_cam()),
@@ -440,22 +462,9 @@ fn bad_input_after_a_valid_one_gives_a_safe_stop_never_nan() {
         let mut qk = q.clone();
         let mut qdot = vec![0.0; 6];
         let target = Vector3::new(0.4, 0.5, 0.9);
-        let corners = ControllerConfig::default().target_corners;
-        let truth = base_T_cam();
-        let rig = rig();
         for k in 0..1000 {
             let t = k as f64 * DT;
-            let mut frame = CameraFrame {
-                t_capture_s: t,
-                ..CameraFrame::default()
-            };
-            for (i, c) in corners.iter().enumerate() {
-                let p_cam = truth.inverse() * Point3::from(target + c);
-                if let Some(px) = rig.project(&p_cam.coords) {
-                    frame.target_left[i] = Some(px.left);
-                    frame.target_right[i] = Some(px.right);
-                }
-            }
+            let frame = target_frame(t, &target);
             let tick = ctrl.step(&TickInput {
                 t_s: t,
                 q: &qk,
@@ -505,23 +514,8 @@ fn a_halted_robot_is_commanded_where_it_is_and_resumes_from_there() {
     let model = RobotModel::tx90();
     let mut ctrl =
         Controller::new(model.clone(), rig(), calibrated(SafetyFilterKind::Qp)).expect("valid");
-    let corners = ControllerConfig::default().target_corners;
-    let (truth, rig) = (base_T_cam(), rig());
     let target = Vector3::new(0.4, 0.5, 0.9);
-    let frame_at = |t: f64| {
-        let mut frame = CameraFrame {
-            t_capture_s: t,
-            ..CameraFrame::default()
-        };
-        for (i, c) in corners.iter().enumerate() {
-            let p_cam = truth.inverse() * Point3::from(target + c);
-            if let Some(px) = rig.project(&p_cam.coords) {
-                frame.target_left[i] = Some(px.left);
-                frame.target_right[i] = Some(px.right);
-            }
-        }
-        frame
-    };
+    let frame_at = |t: f64| target_frame(t, &target);
     // Chase the target for a second, the arm following exactly.
     let mut q = start_q();
     for k in 0..1000 {

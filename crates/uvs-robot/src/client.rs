@@ -490,6 +490,28 @@ fn connect(addr: &SocketAddr, config: &LinkConfig, shutdown: &AtomicBool) -> Opt
     None
 }
 
+/// Connect, serve the connection until it ends, and reconnect, until `shutdown`:
+/// `on_connect` (told whether it is a reconnection) and `on_close` update the shared state.
+fn keep_connected(
+    addr: &SocketAddr,
+    config: &LinkConfig,
+    shutdown: &AtomicBool,
+    shared: &Mutex<Shared>,
+    mut on_connect: impl FnMut(&mut Shared, bool),
+    mut on_close: impl FnMut(&mut Shared),
+    mut serve: impl FnMut(&mut TcpStream, &mut FrameBuffer),
+) {
+    let mut frames = FrameBuffer::new();
+    let mut reconnect = false;
+    while let Some(mut stream) = connect(addr, config, shutdown) {
+        on_connect(&mut lock(shared), reconnect);
+        reconnect = true;
+        frames.clear();
+        serve(&mut stream, &mut frames);
+        on_close(&mut lock(shared));
+    }
+}
+
 struct StateTask {
     addr: SocketAddr,
     config: LinkConfig,
@@ -501,27 +523,26 @@ struct StateTask {
 
 impl StateTask {
     fn run(self) {
-        let mut frames = FrameBuffer::new();
-        let mut connections = 0u64;
-        while let Some(mut stream) = connect(&self.addr, &self.config, &self.shutdown) {
-            {
-                let mut s = lock(&self.shared);
+        keep_connected(
+            &self.addr,
+            &self.config,
+            &self.shutdown,
+            &self.shared,
+            |s, reconnect| {
                 s.state_connected = true;
                 s.n_samples = 0;
                 s.feedback_time = None;
                 s.fault = None;
                 s.refusal = None;
                 s.in_motion = None;
-                if connections > 0 {
-                    s.counters.state_reconnects += 1;
-                }
-            }
-            connections += 1;
-            frames.clear();
-            let _ = stream.set_read_timeout(Some(Duration::from_millis(10)));
-            self.serve(&mut stream, &mut frames);
-            lock(&self.shared).state_connected = false;
-        }
+                s.counters.state_reconnects += u64::from(reconnect);
+            },
+            |s| s.state_connected = false,
+            |stream, frames| {
+                let _ = stream.set_read_timeout(Some(Duration::from_millis(10)));
+                self.serve(stream, frames);
+            },
+        );
     }
 
     /// Read the connection until it closes, fails or sends something invalid.
@@ -623,22 +644,21 @@ struct Due {
 
 impl MotionTask {
     fn run(self) {
-        let mut frames = FrameBuffer::new();
-        let mut connections = 0u64;
-        while let Some(mut stream) = connect(&self.addr, &self.config, &self.shutdown) {
-            {
-                let mut s = lock(&self.shared);
+        keep_connected(
+            &self.addr,
+            &self.config,
+            &self.shutdown,
+            &self.shared,
+            |s, reconnect| {
                 s.motion_connected = true;
-                if connections > 0 {
-                    s.counters.motion_reconnects += 1;
-                }
-            }
-            connections += 1;
-            frames.clear();
-            let _ = stream.set_nonblocking(true);
-            self.serve(&mut stream, &mut frames);
-            lock(&self.shared).motion_connected = false;
-        }
+                s.counters.motion_reconnects += u64::from(reconnect);
+            },
+            |s| s.motion_connected = false,
+            |stream, frames| {
+                let _ = stream.set_nonblocking(true);
+                self.serve(stream, frames);
+            },
+        );
     }
 
     fn due(&self, t_s: f64) -> Option<Due> {

@@ -495,13 +495,16 @@ impl Cell {
     }
 
     fn run(&mut self) {
+        // The motion task, the state task and the setpoint run on the wall clock; the physics
+        // takes 1 ms steps at 1 kHz. On a machine too busy to step every millisecond the arm
+        // lags its setpoint, but the queue still drains at the driver's rate.
         let start = Instant::now();
-        let cycle_ticks = (self.config.motion_cycle_s / TICK_S).round().max(1.0) as u64;
-        let state_ticks = (self.config.state_period_s / TICK_S).round().max(1.0) as u64;
+        let cycle = self.config.motion_cycle_s;
+        let period = self.config.state_period_s;
+        let (mut next_cycle, mut next_state, mut last_wall) = (0.0, 0.0, 0.0);
         while !self.control.shutdown.load(Ordering::SeqCst) {
-            let t_s = self.tick as f64 * TICK_S;
             let wall = start.elapsed().as_secs_f64();
-            if wall - t_s > 0.005 {
+            if wall - self.tick as f64 * TICK_S > 0.005 {
                 self.counters.late_steps += 1;
             }
             self.accept();
@@ -513,20 +516,34 @@ impl Cell {
                 self.halt();
             }
             self.estopped = estop;
-            if self.tick % cycle_ticks == 0 && self.reached() {
-                if self.goal.take().is_some() {
-                    self.counters.points_done += 1;
+            // Every motion cycle since the last step, in order: the setpoint moves up to the
+            // cycle, which takes the next point if the last is reached.
+            let mut remaining = (wall - last_wall).clamp(0.0, 0.05);
+            while wall >= next_cycle {
+                let to_cycle = (next_cycle - (wall - remaining)).clamp(0.0, remaining);
+                self.move_setpoint(to_cycle);
+                remaining -= to_cycle;
+                if self.reached() {
+                    if self.goal.take().is_some() {
+                        self.counters.points_done += 1;
+                    }
+                    self.goal = self.queue.pop_front();
                 }
-                self.goal = self.queue.pop_front();
+                next_cycle += cycle;
+                if wall - next_cycle > 0.05 {
+                    next_cycle = wall + cycle;
+                }
             }
-            self.move_setpoint();
+            self.move_setpoint(remaining);
+            last_wall = wall;
             self.world.set_command(&self.q_set);
             self.world.step();
-            if self.tick % state_ticks == 0 {
-                self.publish(t_s);
+            if wall >= next_state {
+                next_state = (next_state + period).max(wall - period);
+                self.publish(wall);
             }
-            self.deliver(t_s);
-            self.snapshot(t_s);
+            self.deliver(wall);
+            self.snapshot(wall);
             self.tick += 1;
             // Real time: the next step at its wall time; far behind, catch up without a burst.
             let next = (self.tick as f64 * TICK_S) - start.elapsed().as_secs_f64();
@@ -690,7 +707,7 @@ impl Cell {
 
     /// Move the setpoint towards the goal at the goal's speed, every joint arriving together
     /// (a `movej`).
-    fn move_setpoint(&mut self) {
+    fn move_setpoint(&mut self, dt: f64) {
         let Some(g) = self.goal else {
             return;
         };
@@ -699,11 +716,7 @@ impl Cell {
             let d = (g.q[j] - self.q_set[j]).abs();
             t_needed = t_needed.max(d / (g.velocity * self.vmax[j]));
         }
-        let share = if t_needed <= TICK_S {
-            1.0
-        } else {
-            TICK_S / t_needed
-        };
+        let share = if t_needed <= dt { 1.0 } else { dt / t_needed };
         for j in 0..self.dof {
             self.q_set[j] += (g.q[j] - self.q_set[j]) * share;
             if share >= 1.0 {
@@ -742,25 +755,27 @@ impl Cell {
                 })
             }
         };
-        self.queue_state(Message::topic(body));
+        self.queue_state(t_s, Message::topic(body));
         self.state_count += 1;
         if self.state_count % self.config.status_every as u64 == 0 {
             let estop = self.control.estop.load(Ordering::SeqCst);
             let moving = self.goal.is_some() || !self.queue.is_empty();
-            self.queue_state(Message::topic(Body::Status(RobotStatus {
-                drives_powered: TriState::from(!estop),
-                e_stopped: TriState::from(estop),
-                error_code: 0,
-                in_error: TriState::False,
-                in_motion: TriState::from(moving),
-                mode: 2,
-                motion_possible: TriState::from(!estop),
-            })));
+            self.queue_state(
+                t_s,
+                Message::topic(Body::Status(RobotStatus {
+                    drives_powered: TriState::from(!estop),
+                    e_stopped: TriState::from(estop),
+                    error_code: 0,
+                    in_error: TriState::False,
+                    in_motion: TriState::from(moving),
+                    mode: 2,
+                    motion_possible: TriState::from(!estop),
+                })),
+            );
         }
     }
 
-    fn queue_state(&mut self, m: Message) {
-        let now = self.tick as f64 * TICK_S;
+    fn queue_state(&mut self, now: f64, m: Message) {
         let jitter = if self.config.jitter_s > 0.0 {
             self.rng
                 .random_range(-self.config.jitter_s..=self.config.jitter_s)

@@ -476,7 +476,12 @@ fn a_second_client_is_refused_and_the_first_keeps_its_port() {
     assert!(closed(&mut second), "the second client is closed");
     send(&mut first, &Message::request(Body::Ping));
     assert_eq!(replies(&mut first, 1), vec![ReplyCode::Success]);
-    assert_eq!(sim.counters().clients_refused, 1);
+    // The counters are published at the end of the simulator's tick.
+    assert!(
+        wait_until(1.0, || sim.counters().clients_refused == 1),
+        "{:?}",
+        sim.counters()
+    );
 }
 
 #[test]
@@ -613,7 +618,14 @@ fn a_client_faster_than_the_queue_drains_gets_failures_counted_not_dropped() {
     let link = link_to(sim.motion_addr(), sim.state_addr(), 1000.0);
     assert!(wait_until(5.0, || link.blocked(link.now_s()).is_none()));
     let _ = follow(&link, &sim, 1.0, sine);
-    std::thread::sleep(Duration::from_millis(100));
+    // The stream ends (one STOP_TRAJECTORY); every reply is read before closing.
+    link.stop();
+    assert!(wait_until(2.0, || link.counters().stops_sent == 2));
+    assert!(wait_until(2.0, || {
+        let (c, s) = (link.counters(), sim.counters());
+        c.replies_success + c.replies_failure == s.points_accepted + s.refused_queue_full + s.stops
+            && c.replies_failure == s.refused_queue_full
+    }));
     let c = link.close();
     let s = sim.stop();
     eprintln!("1000 Hz into a 4 ms queue: {c:?} / {s:?}");
