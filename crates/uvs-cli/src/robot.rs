@@ -409,6 +409,13 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     })?;
 
     let r = &cell.robot;
+    if !(r.connect_timeout_s.is_finite() && (0.0..=600.0).contains(&r.connect_timeout_s)) {
+        bail!(
+            "{}: {}: expected 0 to 600 s",
+            at("robot.connect_timeout_s"),
+            r.connect_timeout_s
+        );
+    }
     let link = RobotLink::start(
         LinkConfig {
             host: r.host.clone(),
@@ -423,13 +430,6 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     )
     .map_err(|e| anyhow!("{}: {e}", at("[robot]")))?;
     let link = Arc::new(link);
-    if !(r.connect_timeout_s.is_finite() && (0.0..=600.0).contains(&r.connect_timeout_s)) {
-        bail!(
-            "{}: {}: expected 0 to 600 s",
-            at("robot.connect_timeout_s"),
-            r.connect_timeout_s
-        );
-    }
     let (arm, stats) = LinkArm::connect(link.clone(), r.connect_timeout_s).map_err(|why| {
         anyhow!(
             "no joint state from the robot at {}:{} (state) / {} (motion) within {} s: {why:?}",
