@@ -14,7 +14,7 @@ use uvs_core::robot::RobotModel;
 use uvs_robot::arm::{LinkArm, LoopStats};
 use uvs_robot::client::{LinkConfig, LinkCounters, LinkJoints, RobotLink};
 use uvs_robot::sim::{RobotSim, RobotSimConfig, StateMessage};
-use uvs_sim::episode::{Episode, EpisodeOptions};
+use uvs_sim::episode::{Episode, EpisodeError, EpisodeOptions};
 use uvs_sim::scenario::CameraMode;
 
 use crate::simulate::{self, Outcome, Play};
@@ -55,20 +55,22 @@ pub struct RobotSimArgs {
 /// The TX90's start in the built-in scenarios (deg).
 const TX90_Q0_DEG: [f64; 6] = [0.0, 20.0, 90.0, 0.0, 45.0, 0.0];
 
-fn load_model(model: &str, base: Option<&Path>) -> Result<(RobotModel, Option<String>)> {
-    if model == "tx90" {
-        return Ok((RobotModel::tx90(), None));
+/// `path` as the cell file names it: relative to the cell file's directory.
+fn beside(cell_dir: Option<&Path>, path: &Path) -> PathBuf {
+    match cell_dir {
+        Some(dir) if path.is_relative() => dir.join(path),
+        _ => path.to_path_buf(),
     }
-    let path = match base {
-        Some(dir) if Path::new(model).is_relative() => dir.join(model),
-        _ => PathBuf::from(model),
-    };
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| anyhow!("model `{}`: cannot read: {e}", path.display()))?;
-    let name = path.display().to_string();
-    let m = RobotModel::from_urdf_str(&text, &name, None, None)
-        .map_err(|e| anyhow!("model `{name}`: {e}"))?;
-    Ok((m, Some(name)))
+}
+
+/// `tx90` or a URDF file.
+fn load_model(model: &str) -> Result<RobotModel> {
+    if model == "tx90" {
+        return Ok(RobotModel::tx90());
+    }
+    let text =
+        std::fs::read_to_string(model).map_err(|e| anyhow!("model `{model}`: cannot read: {e}"))?;
+    RobotModel::from_urdf_str(&text, model, None, None).map_err(|e| anyhow!("model `{model}`: {e}"))
 }
 
 fn parse_q0_deg(text: &str, dof: usize) -> Result<Vec<f64>> {
@@ -108,7 +110,7 @@ fn termination_flag() -> Result<Arc<AtomicBool>> {
 /// `uvs-cli robot-sim`.
 pub fn robot_sim(args: &RobotSimArgs) -> Result<Outcome> {
     use signal_hook::consts::{SIGUSR1, SIGUSR2};
-    let (model, _) = load_model(&args.model, None)?;
+    let model = load_model(&args.model)?;
     let q0 = match &args.q0_deg {
         Some(text) => parse_q0_deg(text, model.dof())?,
         None if args.model == "tx90" => TX90_Q0_DEG.iter().map(|d| d.to_radians()).collect(),
@@ -341,14 +343,12 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     });
     let at = |key: &str| format!("--cell {}: {key}", args.cell.display());
     // The script: a built-in scenario, or a file next to the cell file.
-    let script = match &cell_dir {
-        Some(dir)
-            if cell.script.scenario.ends_with(".toml")
-                && Path::new(&cell.script.scenario).is_relative() =>
-        {
-            dir.join(&cell.script.scenario).display().to_string()
-        }
-        _ => cell.script.scenario.clone(),
+    let script = if cell.script.scenario.ends_with(".toml") {
+        beside(cell_dir.as_deref(), Path::new(&cell.script.scenario))
+            .display()
+            .to_string()
+    } else {
+        cell.script.scenario.clone()
     };
     let mut scenario = simulate::resolve_scenario(&script)
         .map_err(|e| anyhow!("{}: {e}", at("script.scenario")))?;
@@ -361,15 +361,15 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             );
         }
     } else {
-        let (_, path) = load_model(model_path, cell_dir.as_deref())
-            .map_err(|e| anyhow!("{}: {e}", at("robot.model")))?;
-        scenario.urdf = path;
+        // The episode reads the URDF (once); its errors name this key.
+        let path = beside(cell_dir.as_deref(), Path::new(model_path));
+        if !path.is_file() {
+            bail!("{}: `{}`: no such file", at("robot.model"), path.display());
+        }
+        scenario.urdf = Some(path.display().to_string());
     }
     if let Some(file) = &cell.rig.file {
-        let path = match &cell_dir {
-            Some(dir) if file.is_relative() => dir.join(file),
-            _ => file.clone(),
-        };
+        let path = beside(cell_dir.as_deref(), file);
         let name = path.display().to_string();
         scenario.rig.rig = uvs_vision::rig_file::RigFile::load(&path)
             .and_then(|f| f.rig(&name))
@@ -400,12 +400,15 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             ..EpisodeOptions::default()
         },
     )
-    .map_err(|e| {
-        anyhow!(
+    .map_err(|e| match e {
+        EpisodeError::Urdf { .. } | EpisodeError::Robot(_) if !tx90 => {
+            anyhow!("{}: {e}", at("robot.model"))
+        }
+        _ => anyhow!(
             "{}: scenario `{}`: {e}",
             at("script.scenario"),
             scenario.name
-        )
+        ),
     })?;
 
     let r = &cell.robot;

@@ -298,7 +298,7 @@ impl RobotLink {
                 .spawn(f)
                 .map_err(|e| LinkError::Thread(e.to_string()))
         };
-        let state = StateTask {
+        let state = Task {
             addr: state_addr,
             config: config.clone(),
             joints: joints.clone(),
@@ -306,8 +306,11 @@ impl RobotLink {
             shared: shared.clone(),
             shutdown: shutdown.clone(),
         };
-        threads.push(spawn("uvs-link-state", Box::new(move || state.run()))?);
-        let motion = MotionTask {
+        threads.push(spawn(
+            "uvs-link-state",
+            Box::new(move || state.run_state()),
+        )?);
+        let motion = Task {
             addr: motion_addr,
             config: config.clone(),
             joints,
@@ -315,7 +318,7 @@ impl RobotLink {
             shared: shared.clone(),
             shutdown: shutdown.clone(),
         };
-        match spawn("uvs-link-motion", Box::new(move || motion.run())) {
+        match spawn("uvs-link-motion", Box::new(move || motion.run_motion())) {
             Ok(t) => threads.push(t),
             Err(e) => {
                 shutdown.store(true, Ordering::SeqCst);
@@ -512,7 +515,8 @@ fn keep_connected(
     }
 }
 
-struct StateTask {
+/// One port's thread: the state port's or the motion port's (`run_state`, `run_motion`).
+struct Task {
     addr: SocketAddr,
     config: LinkConfig,
     joints: LinkJoints,
@@ -521,8 +525,8 @@ struct StateTask {
     shutdown: Arc<AtomicBool>,
 }
 
-impl StateTask {
-    fn run(self) {
+impl Task {
+    fn run_state(self) {
         keep_connected(
             &self.addr,
             &self.config,
@@ -540,13 +544,13 @@ impl StateTask {
             |s| s.state_connected = false,
             |stream, frames| {
                 let _ = stream.set_read_timeout(Some(Duration::from_millis(10)));
-                self.serve(stream, frames);
+                self.serve_state(stream, frames);
             },
         );
     }
 
     /// Read the connection until it closes, fails or sends something invalid.
-    fn serve(&self, stream: &mut TcpStream, frames: &mut FrameBuffer) {
+    fn serve_state(&self, stream: &mut TcpStream, frames: &mut FrameBuffer) {
         while !self.shutdown.load(Ordering::SeqCst) {
             match stream.read(frames.spare()) {
                 Ok(0) => return,
@@ -626,15 +630,6 @@ impl StateTask {
     }
 }
 
-struct MotionTask {
-    addr: SocketAddr,
-    config: LinkConfig,
-    joints: LinkJoints,
-    epoch: Instant,
-    shared: Arc<Mutex<Shared>>,
-    shutdown: Arc<AtomicBool>,
-}
-
 /// A command the streamer may send now, if any.
 struct Due {
     q: [f64; MAX_JOINTS],
@@ -642,8 +637,8 @@ struct Due {
     q_measured: [f64; MAX_JOINTS],
 }
 
-impl MotionTask {
-    fn run(self) {
+impl Task {
+    fn run_motion(self) {
         keep_connected(
             &self.addr,
             &self.config,
@@ -656,7 +651,7 @@ impl MotionTask {
             |s| s.motion_connected = false,
             |stream, frames| {
                 let _ = stream.set_nonblocking(true);
-                self.serve(stream, frames);
+                self.serve_motion(stream, frames);
             },
         );
     }
@@ -676,7 +671,7 @@ impl MotionTask {
         })
     }
 
-    fn serve(&self, stream: &mut TcpStream, frames: &mut FrameBuffer) {
+    fn serve_motion(&self, stream: &mut TcpStream, frames: &mut FrameBuffer) {
         let period = Duration::from_secs_f64(1.0 / self.config.stream_rate_hz);
         let period_s = period.as_secs_f64();
         let dof = self.joints.velocity.len();

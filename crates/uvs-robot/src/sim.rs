@@ -372,11 +372,6 @@ struct Client {
     frames: FrameBuffer,
 }
 
-enum Read_ {
-    Open,
-    Closed,
-}
-
 impl Client {
     fn new(stream: TcpStream) -> Self {
         let _ = stream.set_nonblocking(true);
@@ -387,18 +382,19 @@ impl Client {
         }
     }
 
-    fn read(&mut self) -> Read_ {
+    /// Read what has arrived; false once the peer closed (or the connection failed).
+    fn read(&mut self) -> bool {
         loop {
             let spare = self.frames.spare();
             if spare.is_empty() {
-                return Read_::Open;
+                return true;
             }
             match self.stream.read(spare) {
-                Ok(0) => return Read_::Closed,
+                Ok(0) => return false,
                 Ok(n) => self.frames.filled(n),
-                Err(e) if e.kind() == ErrorKind::WouldBlock => return Read_::Open,
+                Err(e) if e.kind() == ErrorKind::WouldBlock => return true,
                 Err(e) if e.kind() == ErrorKind::Interrupted => {}
-                Err(_) => return Read_::Closed,
+                Err(_) => return false,
             }
         }
     }
@@ -591,7 +587,7 @@ impl Cell {
             return;
         };
         // What arrived before a close is still taken (a STOP_TRAJECTORY right before it).
-        let closed = matches!(client.read(), Read_::Closed);
+        let closed = !client.read();
         let mut open = true;
         while open {
             let Some(m) = client.frames.next_message() else {
@@ -678,7 +674,7 @@ impl Cell {
         let Some(mut client) = self.state_client.take() else {
             return;
         };
-        let mut open = matches!(client.read(), Read_::Open);
+        let mut open = client.read();
         while open {
             match client.frames.next_message() {
                 None => break,
