@@ -41,6 +41,7 @@
 //! [`crate::human`]); a person who cannot be placed at all stops the arm, as one inside the
 //! protective distance does.
 
+use crate::calibration::{Adoption, ReestimationJob};
 use crate::calibration::{
     CalibrationError, CalibrationState, CalibrationUpdate, CalibratorConfig, Exploration,
     ExplorationConfig, ExplorationStatus, JointHistory, MAX_MARKER_POINTS, MarkerModel,
@@ -535,6 +536,9 @@ pub struct Diagnostics {
     pub base_T_cam: Option<Isometry3<f64>>,
     /// The calibration outcome of this tick's camera frame.
     pub calibration_update: Option<CalibrationUpdate>,
+    /// A deferred re-estimation adopted since the previous tick
+    /// ([`Controller::adopt_calibration_job`]).
+    pub calibration_adopted: Option<Adoption>,
     /// The target filter's outcome of this tick's camera frame.
     pub target_update: Option<UpdateReport>,
     /// The filtered target (left-camera frame).
@@ -598,6 +602,8 @@ pub struct Controller {
     exploration_home: Option<Isometry3<f64>>,
     /// A recalibration or a verification is taking the arm back to `q_home` (joint space).
     homing: bool,
+    /// What the last [`Self::adopt_calibration_job`] did, for the next tick's diagnostics.
+    adopted: Option<Adoption>,
     /// Capture time of the last marker frame that confirmed the calibration (s).
     verified_s: f64,
     /// The calibration is in doubt for want of confirmation ([`ControllerConfig::verify_timeout_s`]).
@@ -732,6 +738,7 @@ impl Controller {
             calibration: CalibrationState::Uncalibrated,
             base_T_cam: config.fixed_base_T_cam,
             calibration_update: None,
+            calibration_adopted: None,
             target_update: None,
             target_cam: None,
             target_base: None,
@@ -774,6 +781,7 @@ impl Controller {
             exploration: None,
             exploration_home: None,
             homing: false,
+            adopted: None,
             verified_s: f64::NEG_INFINITY,
             verifying: false,
             q_home: vec![0.0; n],
@@ -824,6 +832,29 @@ impl Controller {
     /// The online calibrator (state, transitions, estimate).
     pub fn calibrator(&self) -> &OnlineCalibrator {
         &self.calibrator
+    }
+
+    /// Hand the calibrator's re-estimations out as jobs instead of running them inside the
+    /// tick (about a millisecond each at 100 pairs; see
+    /// [`crate::calibration::online`]). The caller then takes each with
+    /// [`Self::take_calibration_job`] after a step, runs it (on a worker thread) and gives it
+    /// back with [`Self::adopt_calibration_job`] between steps.
+    pub fn defer_calibration(&mut self, deferred: bool) {
+        self.calibrator.set_deferred(deferred);
+    }
+
+    /// The re-estimation the last step asked for, if any (deferred mode).
+    pub fn take_calibration_job(&mut self) -> Option<Box<ReestimationJob>> {
+        self.calibrator.take_job()
+    }
+
+    /// Gives a run job back; what it did shows in the next tick's
+    /// [`Diagnostics::calibration_adopted`]. A job a frame asked for meanwhile is ready at
+    /// once ([`Self::take_calibration_job`]).
+    pub fn adopt_calibration_job(&mut self, job: Box<ReestimationJob>) -> Adoption {
+        let adoption = self.calibrator.adopt(job);
+        self.adopted = Some(adoption);
+        adoption
     }
 
     /// The target filter.
@@ -939,6 +970,7 @@ impl Controller {
         self.diagnostics.halt = halt;
         self.diagnostics.fault = None;
         self.diagnostics.calibration_update = None;
+        self.diagnostics.calibration_adopted = self.adopted.take();
         self.diagnostics.target_update = None;
         self.diagnostics.t_s = input.t_s;
         let q_ok = input.q.len() == self.q_cmd.len() && input.q.iter().all(|v| v.is_finite());

@@ -13,10 +13,11 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rand_distr::{Distribution, Normal};
 use uvs_core::calibration::{
-    CalibrationError, CalibrationPair, CalibrationState, CalibratorConfig, Exploration,
+    Adoption, CalibrationError, CalibrationPair, CalibrationState, CalibratorConfig, Exploration,
     ExplorationConfig, ExplorationStatus, FitStatus, JointHistory, KeepOutBox, MarkerModel,
     MarkerObservation, Method, OffsetStatus, OnlineCalibrator, PairOutcome, PairSet, PairSetConfig,
-    SolverConfig, calibrate_extrinsics, calibrate_extrinsics_from_pairs,
+    ReestimationJob, ReestimationOutcome, SolverConfig, calibrate_extrinsics,
+    calibrate_extrinsics_from_pairs,
 };
 use uvs_core::camera::{Distortion, PinholeCamera};
 use uvs_core::ik::{IkSettings, IkSolver};
@@ -956,6 +957,12 @@ struct Supervisor {
     progress: (Vector3<f64>, f64),
     /// (capture time, state after the frame) of every frame fed.
     frames: Vec<(f64, CalibrationState)>,
+    /// Deferred re-estimation: each job runs on a thread of its own and is adopted this long
+    /// after it was taken (s); `None`: inline.
+    adopt_after_s: Option<f64>,
+    in_flight: Option<(f64, std::thread::JoinHandle<Box<ReestimationJob>>)>,
+    /// What every adoption did.
+    adoptions: Vec<Adoption>,
 }
 
 impl Supervisor {
@@ -974,6 +981,38 @@ impl Supervisor {
             home,
             progress: (home.translation.vector, 0.0),
             frames: vec![],
+            adopt_after_s: None,
+            in_flight: None,
+            adoptions: vec![],
+        }
+    }
+
+    fn deferred(cell: &mut Cell, adopt_after_s: f64) -> Self {
+        let mut sup = Self::new(cell);
+        sup.cal.set_deferred(true);
+        sup.adopt_after_s = Some(adopt_after_s);
+        sup
+    }
+
+    /// Deferred mode: adopt the job in flight when due, then hand out the next one.
+    fn jobs(&mut self, t: f64) {
+        let Some(delay) = self.adopt_after_s else {
+            return;
+        };
+        if self.in_flight.as_ref().is_some_and(|(due, _)| *due <= t)
+            && let Some((_, handle)) = self.in_flight.take()
+        {
+            let job = handle.join().expect("the job does not panic");
+            self.adoptions.push(self.cal.adopt(job));
+        }
+        if self.in_flight.is_none()
+            && let Some(mut job) = self.cal.take_job()
+        {
+            let handle = std::thread::spawn(move || {
+                job.run();
+                job
+            });
+            self.in_flight = Some((t + delay, handle));
         }
     }
 
@@ -1012,13 +1051,21 @@ impl Supervisor {
             if target.is_none() {
                 self.exploration = None;
             }
+            self.jobs(cell.t());
             for obs in cell.step(target.as_ref()) {
                 let update = self
                     .cal
                     .observe(&cell.model, &cell.history, &obs)
                     .expect("valid frame");
+                if self.adopt_after_s.is_some() {
+                    assert!(
+                        update.reestimation.is_none(),
+                        "a deferred re-estimation ran inline"
+                    );
+                }
                 self.frames.push((obs.t_capture_s(), update.state));
             }
+            self.jobs(cell.t());
             if done(&self.cal) {
                 return true;
             }
@@ -1059,10 +1106,19 @@ fn report_estimate(label: &str, cal: &OnlineCalibrator, cell: &mut Cell) -> (f64
 }
 
 /// Calibrates from scratch, moves the rig by `rotation_deg` about a generic axis and
-/// `translation_m`, and checks detection and recalibration.
-fn rig_moved_scenario(seed: u64, cam_T_moved: Isometry3<f64>, label: &str) {
+/// `translation_m`, and checks detection and recalibration (re-estimations inline, or deferred
+/// and adopted `adopt_after_s` later). Returns the supervisor.
+fn rig_moved_scenario(
+    seed: u64,
+    cam_T_moved: Isometry3<f64>,
+    label: &str,
+    adopt_after_s: Option<f64>,
+) -> Supervisor {
     let mut cell = Cell::new(seed);
-    let mut sup = Supervisor::new(&mut cell);
+    let mut sup = match adopt_after_s {
+        None => Supervisor::new(&mut cell),
+        Some(delay) => Supervisor::deferred(&mut cell, delay),
+    };
     assert!(
         sup.run(&mut cell, 40.0, |_| None, calibrated),
         "no initial calibration"
@@ -1112,6 +1168,7 @@ fn rig_moved_scenario(seed: u64, cam_T_moved: Isometry3<f64>, label: &str) {
         .map(|t| format!("{:.2} s {}→{}", t.t_s, t.from, t.to))
         .collect();
     println!("{label}: transitions {states:?}");
+    sup
 }
 
 #[test]
@@ -1121,7 +1178,163 @@ fn rig_moved_by_2_deg_and_2_cm_is_detected_and_recalibrated() {
         Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
         so3::exp(&(axis * 2f64.to_radians())),
     );
-    rig_moved_scenario(21, motion, "2 deg / 2 cm");
+    rig_moved_scenario(21, motion, "2 deg / 2 cm", None);
+}
+
+/// The same cell with every re-estimation run on another thread and adopted 20 ms (20 ticks)
+/// after the frame that asked for it: detected as fast (the residual watch stays in the frame),
+/// recalibrated as accurately, and every job either applied or, when the calibrator moved on
+/// meanwhile, discarded as stale — none lost.
+#[test]
+fn deferred_re_estimation_on_a_worker_thread_recalibrates_as_well() {
+    let axis = Vector3::new(0.3, -0.8, 0.5).normalize();
+    let motion = Isometry3::from_parts(
+        Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
+        so3::exp(&(axis * 2f64.to_radians())),
+    );
+    let sup = rig_moved_scenario(21, motion, "2 deg / 2 cm, deferred 20 ms", Some(0.02));
+    let applied = sup
+        .adoptions
+        .iter()
+        .filter(|a| matches!(a, Adoption::Applied(_)))
+        .count();
+    let stale = sup
+        .adoptions
+        .iter()
+        .filter(|a| **a == Adoption::Stale)
+        .count();
+    println!(
+        "deferred: {} jobs adopted, {applied} applied, {stale} stale",
+        sup.adoptions.len()
+    );
+    // One candidate per calibration at least (the exploration ends once the set is well
+    // conditioned, so often exactly one).
+    assert!(applied >= 2, "{:?}", sup.adoptions);
+    assert_eq!(applied + stale, sup.adoptions.len(), "{:?}", sup.adoptions);
+    assert!(sup.cal.is_deferred());
+}
+
+/// Adopted right after the frame that asked for it, a deferred re-estimation is the inline one:
+/// the same states at every frame of a calibration from scratch and of the recalibration after
+/// a move, and estimates equal to within a small fraction of their uncertainty (a candidate
+/// that is confirmed in the frame that refreshed it is the refreshed one inline, the previous
+/// one deferred).
+#[test]
+fn deferred_re_estimation_adopted_at_once_equals_inline() {
+    let axis = Vector3::new(0.3, -0.8, 0.5).normalize();
+    let motion = Isometry3::from_parts(
+        Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
+        so3::exp(&(axis * 2f64.to_radians())),
+    );
+    let inline = rig_moved_scenario(22, motion, "inline", None);
+    let deferred = rig_moved_scenario(22, motion, "deferred at once", Some(0.0));
+    let states = |s: &Supervisor| s.frames.iter().map(|(_, st)| *st).collect::<Vec<_>>();
+    let (a, b) = (states(&inline), states(&deferred));
+    let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
+    assert!(
+        differ <= 2 && a.len().abs_diff(b.len()) <= 2,
+        "{differ} of {} frames in different states",
+        a.len()
+    );
+    let (ea, eb) = (
+        inline.cal.estimate().expect("calibrated"),
+        deferred.cal.estimate().expect("calibrated"),
+    );
+    let d = tangent_error(&ea.base_T_cam, &eb.base_T_cam);
+    let std_m = ea.translation_std_mm.norm() * 1e-3;
+    println!(
+        "inline vs deferred: {differ} frames differ; estimates {:.3} mm apart (σ {:.3} mm)",
+        d.fixed_rows::<3>(0).norm() * 1e3,
+        std_m * 1e3
+    );
+    assert!(d.fixed_rows::<3>(0).norm() <= 0.5 * std_m);
+}
+
+/// Jobs that no longer describe the calibrator's pairs are refused, as are jobs not run and
+/// jobs of another calibrator; one job is out at a time.
+#[test]
+fn stale_unrun_and_foreign_jobs_are_not_applied() {
+    let model = RobotModel::tx90();
+    let config = CalibratorConfig {
+        pairs: PairSetConfig {
+            min_pairs: 6,
+            ..PairSetConfig::default()
+        },
+        ..CalibratorConfig::default()
+    };
+    let mut rng = StdRng::seed_from_u64(31);
+    let s = scene(&mut rng, 40, 0.25, 0.6, &marker_nominal());
+    let feed = |cal: &mut OnlineCalibrator, from: usize, to: usize| {
+        for p in &s.pairs[from..to] {
+            cal.observe_pose(p.base_T_flange(), p.observation())
+                .expect("valid frame");
+        }
+    };
+    let new = || {
+        let mut cal =
+            OnlineCalibrator::new(rig(), marker_nominal(), &model, config).expect("valid");
+        cal.set_deferred(true);
+        cal
+    };
+    // Applied: a candidate from the pairs as they were.
+    let mut cal = new();
+    feed(&mut cal, 0, 20);
+    let mut job = cal
+        .take_job()
+        .unwrap_or_else(|| panic!("no job: {:?}", cal.conditioning()));
+    assert!(cal.take_job().is_none(), "one job out at a time");
+    assert!(cal.job_out() && job.pairs() >= 6 && !job.is_done());
+    assert!(cal.candidate().is_none(), "nothing estimated inline");
+    job.run();
+    assert_eq!(
+        cal.adopt(job),
+        Adoption::Applied(ReestimationOutcome::Candidate)
+    );
+    assert!(cal.candidate().is_some() && !cal.job_out());
+
+    // Stale: the calibrator was reset while the job was out.
+    let mut cal = new();
+    feed(&mut cal, 0, 20);
+    let mut job = cal.take_job().expect("a job");
+    job.run();
+    cal.reset(100.0);
+    assert_eq!(cal.adopt(job), Adoption::Stale);
+    assert!(cal.candidate().is_none());
+
+    // Not run.
+    let mut cal = new();
+    feed(&mut cal, 0, 20);
+    let job = cal.take_job().expect("a job");
+    assert_eq!(cal.adopt(job), Adoption::NotRun);
+    assert!(cal.candidate().is_none());
+
+    // Foreign: handed to a calibrator that had none out.
+    let mut cal = new();
+    feed(&mut cal, 0, 20);
+    let mut job = cal.take_job().expect("a job");
+    job.run();
+    let mut other = new();
+    assert_eq!(other.adopt(job), Adoption::Foreign);
+
+    // A request while the job is out is served at adoption, with the pairs of that moment.
+    let mut cal = new();
+    let mut fed = 0;
+    let mut job = loop {
+        feed(&mut cal, fed, fed + 1);
+        fed += 1;
+        if let Some(job) = cal.take_job() {
+            break job;
+        }
+    };
+    let first = job.pairs();
+    feed(&mut cal, fed, fed + 10);
+    assert!(cal.take_job().is_none());
+    job.run();
+    assert!(matches!(cal.adopt(job), Adoption::Applied(_)));
+    let next = cal
+        .take_job()
+        .expect("the request made while the first was out");
+    assert!(next.pairs() > first, "{} ≤ {first}", next.pairs());
 }
 
 #[test]
@@ -1133,7 +1346,7 @@ fn rig_moved_by_30_deg_and_half_a_metre_is_detected_and_recalibrated() {
         Translation3::from(Vector3::new(0.35, -0.1, 0.93).normalize() * 0.5),
         so3::exp(&(axis * 30f64.to_radians())),
     );
-    rig_moved_scenario(22, motion, "30 deg / 0.5 m");
+    rig_moved_scenario(22, motion, "30 deg / 0.5 m", None);
 }
 
 #[test]

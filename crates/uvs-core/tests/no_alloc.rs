@@ -17,7 +17,7 @@ use rand_distr::{Distribution, Normal};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use uvs_core::calibration::{
-    CalibrationState, CalibratorConfig, MarkerModel, MarkerObservation, OnlineCalibrator,
+    Adoption, CalibrationState, CalibratorConfig, MarkerModel, MarkerObservation, OnlineCalibrator,
 };
 use uvs_core::camera::PinholeCamera;
 use uvs_core::controller::{
@@ -214,6 +214,26 @@ fn hot_paths_do_not_allocate() {
         "the calibrator allocated {n} times over {} frames",
         frames.len()
     );
+
+    // The same frames deferred: filling, running and adopting the jobs allocates nothing either
+    // (the job moves as a box, built once with the calibrator).
+    let mut deferred =
+        OnlineCalibrator::new(rig, marker, &model, CalibratorConfig::default()).expect("valid");
+    deferred.set_deferred(true);
+    let mut adoptions = 0;
+    let mut deferred_states = Vec::with_capacity(frames.len());
+    let n = allocations_in(|| {
+        for (flange, obs) in &frames {
+            let update = deferred.observe_pose(flange, obs).expect("valid frame");
+            deferred_states.push(update.state);
+            if let Some(mut job) = deferred.take_job() {
+                job.run();
+                adoptions += usize::from(matches!(deferred.adopt(job), Adoption::Applied(_)));
+            }
+        }
+    });
+    assert!(adoptions > 0 && deferred_states.contains(&CalibrationState::Calibrated));
+    assert_eq!(n, 0, "the deferred calibrator allocated {n} times");
 
     controller_ticks();
 

@@ -70,8 +70,8 @@ pub use marker::{
     CornerObservation, MAX_MARKER_FACES, MAX_MARKER_POINTS, MarkerModel, MarkerObservation,
 };
 pub use online::{
-    CalibrationState, CalibrationUpdate, CalibratorConfig, FrameTest, OnlineCalibrator,
-    ReestimationOutcome, Transition,
+    Adoption, CalibrationState, CalibrationUpdate, CalibratorConfig, FrameTest, OnlineCalibrator,
+    ReestimationJob, ReestimationOutcome, Transition,
 };
 pub use pairs::{CalibrationPair, Conditioning, PairOutcome, PairSet, PairSetConfig};
 pub use solver::{CalibrationEstimate, Covariance9, FitStatus, Method, OffsetStatus, SolverConfig};

@@ -58,8 +58,23 @@
 //! are sized at construction; the normal equations and the residual test use fixed-size
 //! matrices. Most frames cost tens of microseconds (the residual test and the pair-set update);
 //! a frame that triggers a re-estimation costs a full one (see the `calibration` benchmark,
-//! about a millisecond for 100 pairs), so a 1 kHz loop should run the calibrator beside the
-//! tick rather than inside it, or accept that spike.
+//! about a millisecond for 100 pairs: the estimate and, for a candidate, its two halves).
+//!
+//! # Re-estimation off the tick
+//!
+//! A 1 kHz loop cannot afford that millisecond inside its tick. After
+//! [`OnlineCalibrator::set_deferred`], a frame that calls for a re-estimation does not run it:
+//! the calibrator copies its pairs into a [`ReestimationJob`] (a buffer it allocated once),
+//! which the caller takes with [`OnlineCalibrator::take_job`], runs anywhere
+//! ([`ReestimationJob::run`], e.g. on a worker thread: the job is `Send` and owns everything it
+//! reads) and hands back with [`OnlineCalibrator::adopt`]. Adoption applies the result exactly as
+//! the inline path would have at the frame that asked for it (the same candidate, the same
+//! pairs dropped), unless the calibrator has since dropped pairs or changed state: then the
+//! result no longer describes its pairs and is discarded. One job is out at a time; a frame
+//! that calls for another meanwhile is remembered, and the job is re-issued with the pairs of
+//! the moment of adoption. When the results are adopted is the caller's choice, and fixes the
+//! outcome: a simulation that adopts each job a fixed number of ticks after it was taken is as
+//! deterministic as one that runs inline (though not identical to it).
 
 use nalgebra::{Isometry3, SMatrix, SVector};
 
@@ -263,16 +278,229 @@ pub struct CalibrationUpdate {
     pub conditioning: Conditioning,
 }
 
-/// Online calibration of `base_T_cam`; see the module docs.
+/// The heavy half of the calibrator: what a re-estimation reads besides the pairs, and its
+/// scratch buffers. The calibrator runs it inline, or a [`ReestimationJob`] carries a copy.
 #[derive(Debug, Clone)]
-pub struct OnlineCalibrator {
+struct Estimator {
     rig: StereoRig,
     marker: MarkerModel,
     config: CalibratorConfig,
+    stability_threshold: f64,
+    scratch: Scratch,
+}
+
+/// What a re-estimation found, before it is applied to the calibrator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Verdict {
+    Candidate(CalibrationEstimate),
+    /// Collecting: the fit was inconsistent or unstable; the pairs up to `t_split` go.
+    DropOlder {
+        outcome: ReestimationOutcome,
+        t_split: f64,
+    },
+    Refined(CalibrationEstimate),
+    /// Nothing changes (a failed fit, a rejected refinement).
+    Keep(ReestimationOutcome),
+}
+
+/// Which re-estimation a job runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum JobKind {
+    /// Collecting: a candidate with the consistency and stability checks.
+    Candidate,
+    /// Calibrated: a refinement of the estimate.
+    Refine,
+}
+
+impl Estimator {
+    fn run(
+        &mut self,
+        kind: JobKind,
+        pairs: &[CalibrationPair],
+        conditioning: &Conditioning,
+    ) -> Verdict {
+        match kind {
+            JobKind::Candidate => self.candidate(pairs, conditioning),
+            JobKind::Refine => self.refine(pairs, conditioning),
+        }
+    }
+
+    /// Estimates from all pairs and runs the consistency and stability checks.
+    fn candidate(&mut self, pairs: &[CalibrationPair], conditioning: &Conditioning) -> Verdict {
+        let estimate = match self.estimate_window(pairs, conditioning, TimeWindow::All) {
+            Ok(e) => e,
+            Err(status) => return Verdict::Keep(ReestimationOutcome::Failed(status)),
+        };
+        let Some(t_split) = self.scratch.median(pairs.iter().map(CalibrationPair::t_s)) else {
+            return Verdict::Keep(ReestimationOutcome::Failed(FitStatus::TooFewPoints {
+                usable: 0,
+            }));
+        };
+        let limit = self.config.max_fit_sigma_ratio * self.config.solver.pixel_sigma_px;
+        // NaN-safe: a NaN noise estimate is inconsistent too.
+        if estimate.robust_sigma_px.is_nan() || estimate.robust_sigma_px > limit {
+            return Verdict::DropOlder {
+                outcome: ReestimationOutcome::FitInconsistent {
+                    robust_sigma_px: estimate.robust_sigma_px,
+                },
+                t_split,
+            };
+        }
+        let mahalanobis_sq = self.split_half_distance(pairs, &estimate, t_split);
+        if mahalanobis_sq.is_nan() || mahalanobis_sq > self.stability_threshold {
+            return Verdict::DropOlder {
+                outcome: ReestimationOutcome::Unstable { mahalanobis_sq },
+                t_split,
+            };
+        }
+        Verdict::Candidate(estimate)
+    }
+
+    /// Calibrated: refine from all pairs; the old estimate stays unless the new fit is
+    /// consistent.
+    fn refine(&mut self, pairs: &[CalibrationPair], conditioning: &Conditioning) -> Verdict {
+        match self.estimate_window(pairs, conditioning, TimeWindow::All) {
+            Err(status) => Verdict::Keep(ReestimationOutcome::Failed(status)),
+            Ok(e) => {
+                let limit = self.config.max_fit_sigma_ratio * self.config.solver.pixel_sigma_px;
+                if e.robust_sigma_px <= limit {
+                    Verdict::Refined(e)
+                } else {
+                    Verdict::Keep(ReestimationOutcome::FitInconsistent {
+                        robust_sigma_px: e.robust_sigma_px,
+                    })
+                }
+            }
+        }
+    }
+
+    fn estimate_window(
+        &mut self,
+        pairs: &[CalibrationPair],
+        conditioning: &Conditioning,
+        window: TimeWindow,
+    ) -> Result<CalibrationEstimate, FitStatus> {
+        let src = PairCorners {
+            pairs,
+            marker: &self.marker,
+            window,
+        };
+        solver::estimate(
+            &self.rig,
+            &src,
+            Method::MaximumLikelihood,
+            &self.config.solver,
+            conditioning,
+            &mut self.scratch,
+        )
+    }
+
+    /// Squared Mahalanobis distance between the pose estimates of the pairs captured up to
+    /// `t_split` and after it (offset held at the full estimate's), infinite if a half cannot be
+    /// estimated.
+    fn split_half_distance(
+        &mut self,
+        pairs: &[CalibrationPair],
+        full: &CalibrationEstimate,
+        t_split: f64,
+    ) -> f64 {
+        let mut halves = [None, None];
+        for (half, window) in halves
+            .iter_mut()
+            .zip([TimeWindow::UpTo(t_split), TimeWindow::After(t_split)])
+        {
+            let src = PairCorners {
+                pairs,
+                marker: &self.marker,
+                window,
+            };
+            *half = solver::refine(
+                &self.rig,
+                &src,
+                &full.base_T_cam,
+                &full.offset_flange,
+                false,
+                &self.config.solver,
+                &mut self.scratch,
+            );
+        }
+        let [Some(a), Some(b)] = halves else {
+            return f64::INFINITY;
+        };
+        let d = solver::pose_difference(&a.base_T_cam, &b.base_T_cam);
+        let cov = a.covariance.fixed_view::<6, 6>(0, 0) + b.covariance.fixed_view::<6, 6>(0, 0);
+        match cov.cholesky() {
+            Some(chol) => d.dot(&chol.solve(&d)),
+            None => f64::INFINITY,
+        }
+    }
+}
+
+/// A re-estimation handed out by a deferring calibrator (see the module docs): a copy of the
+/// pairs and of everything the estimation reads, so that it can run on another thread while
+/// the calibrator goes on. Run it once with [`Self::run`], then give it back with
+/// [`OnlineCalibrator::adopt`]; the calibrator reuses its buffers for the next one.
+#[derive(Debug, Clone)]
+pub struct ReestimationJob {
+    kind: JobKind,
+    /// The calibrator's generation when the job was filled: a result of an older one is stale.
+    generation: u64,
+    /// Capture time of the frame that asked for it (s).
+    t_s: f64,
+    estimator: Estimator,
+    pairs: Vec<CalibrationPair>,
+    conditioning: Conditioning,
+    verdict: Option<Verdict>,
+}
+
+impl ReestimationJob {
+    /// Runs the re-estimation (about a millisecond at 100 pairs; allocation-free). A second
+    /// call does nothing.
+    pub fn run(&mut self) {
+        if self.verdict.is_none() {
+            self.verdict = Some(
+                self.estimator
+                    .run(self.kind, &self.pairs, &self.conditioning),
+            );
+        }
+    }
+
+    /// Whether [`Self::run`] has run.
+    pub fn is_done(&self) -> bool {
+        self.verdict.is_some()
+    }
+
+    /// Capture time of the frame that asked for the re-estimation (s).
+    pub fn t_s(&self) -> f64 {
+        self.t_s
+    }
+
+    /// Pairs it estimates from.
+    pub fn pairs(&self) -> usize {
+        self.pairs.len()
+    }
+}
+
+/// What [`OnlineCalibrator::adopt`] did with a job.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Adoption {
+    /// Its result was applied, as the inline path would have applied it.
+    Applied(ReestimationOutcome),
+    /// The calibrator dropped pairs or changed state since the job was filled: discarded.
+    Stale,
+    /// The job had not been run: discarded (run it before handing it back).
+    NotRun,
+    /// Not this calibrator's job (a different pair capacity or none was out): kept neither.
+    Foreign,
+}
+
+/// Online calibration of `base_T_cam`; see the module docs.
+#[derive(Debug, Clone)]
+pub struct OnlineCalibrator {
+    estimator: Estimator,
     kinematics: Kinematics,
     q: Vec<f64>,
     pairs: PairSet,
-    scratch: Scratch,
     state: CalibrationState,
     state_since_s: f64,
     estimate: Option<CalibrationEstimate>,
@@ -282,10 +510,19 @@ pub struct OnlineCalibrator {
     pairs_since_estimate: usize,
     /// Frame-test thresholds by number of corners (index 0 unused).
     frame_thresholds: [f64; FRAME_TEST_CORNERS + 1],
-    stability_threshold: f64,
     log: Vec<Transition>,
     log_head: usize,
     transitions_total: usize,
+    /// Re-estimations are handed out as jobs instead of run in `observe`.
+    deferred: bool,
+    /// The job buffer while it is here (`None` while it is out).
+    job: Option<Box<ReestimationJob>>,
+    /// The buffer holds a filled job awaiting `take_job`.
+    job_ready: bool,
+    /// A re-estimation asked for while the job was out.
+    job_pending: Option<JobKind>,
+    /// Counts every pair drop and state change: a job filled before one is stale.
+    generation: u64,
 }
 
 impl OnlineCalibrator {
@@ -313,14 +550,32 @@ impl OnlineCalibrator {
             *t = quantile(config.false_alarm_probability, 4 * n)?;
         }
         let stability_threshold = quantile(config.stability_probability, 6)?;
-        Ok(Self {
+        let estimator = Estimator {
             rig,
             marker,
             config,
+            stability_threshold,
+            scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
+        };
+        let pairs = PairSet::new(config.pairs, &marker)?;
+        let job = Box::new(ReestimationJob {
+            kind: JobKind::Candidate,
+            generation: 0,
+            t_s: f64::NAN,
+            // Not a clone: a cloned Vec keeps its length, not its capacity.
+            estimator: Estimator {
+                scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
+                ..estimator.clone()
+            },
+            pairs: Vec::with_capacity(config.pairs.capacity),
+            conditioning: *pairs.conditioning(),
+            verdict: None,
+        });
+        Ok(Self {
+            estimator,
             kinematics: Kinematics::new(model),
             q: vec![0.0; model.dof()],
-            pairs: PairSet::new(config.pairs, &marker)?,
-            scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
+            pairs,
             state: CalibrationState::Uncalibrated,
             state_since_s: f64::NEG_INFINITY,
             estimate: None,
@@ -329,16 +584,71 @@ impl OnlineCalibrator {
             failures: 0,
             pairs_since_estimate: 0,
             frame_thresholds,
-            stability_threshold,
             log: Vec::with_capacity(config.transition_log_capacity),
             log_head: 0,
             transitions_total: 0,
+            deferred: false,
+            job: Some(job),
+            job_ready: false,
+            job_pending: None,
+            generation: 0,
         })
     }
 
     /// The settings.
     pub fn config(&self) -> &CalibratorConfig {
-        &self.config
+        &self.estimator.config
+    }
+
+    /// Hand re-estimations out as [`ReestimationJob`]s (`true`) or run them inside
+    /// [`Self::observe`] (`false`, the default). See the module docs.
+    pub fn set_deferred(&mut self, deferred: bool) {
+        self.deferred = deferred;
+    }
+
+    /// Whether re-estimations are handed out as jobs.
+    pub fn is_deferred(&self) -> bool {
+        self.deferred
+    }
+
+    /// The re-estimation a frame asked for, if one awaits: run it and give it back with
+    /// [`Self::adopt`]. Until then no other is handed out (a lost job ends re-estimation until
+    /// [`Self::set_deferred`]`(false)`).
+    pub fn take_job(&mut self) -> Option<Box<ReestimationJob>> {
+        if !self.job_ready {
+            return None;
+        }
+        self.job_ready = false;
+        self.job.take()
+    }
+
+    /// Whether a job is out (taken and not yet adopted).
+    pub fn job_out(&self) -> bool {
+        self.job.is_none()
+    }
+
+    /// Applies a job's result (see the module docs) and keeps its buffers for the next one; if
+    /// a frame asked for another re-estimation meanwhile, it is filled now (take it with
+    /// [`Self::take_job`]). Allocation-free.
+    pub fn adopt(&mut self, job: Box<ReestimationJob>) -> Adoption {
+        if self.job.is_some() || job.pairs.capacity() != self.estimator.config.pairs.capacity {
+            return Adoption::Foreign;
+        }
+        let verdict = job.verdict;
+        let current = job.generation == self.generation;
+        let t_s = job.t_s;
+        self.job = Some(job);
+        let adoption = match verdict {
+            None => Adoption::NotRun,
+            Some(_) if !current => Adoption::Stale,
+            Some(v) => Adoption::Applied(self.apply(v)),
+        };
+        if let Some(kind) = self.job_pending.take()
+            && self.wants(kind)
+        {
+            self.issue(kind, t_s);
+        }
+        adoption
     }
 
     /// The current state.
@@ -441,10 +751,11 @@ impl OnlineCalibrator {
     ) -> Result<CalibrationUpdate, CalibrationError> {
         let pair = CalibrationPair::new(*base_T_flange, *observation)?;
         let end = observation.highest_corner_end();
-        if end > self.marker.len() {
+        let count = self.estimator.marker.len();
+        if end > count {
             return Err(CalibrationError::CornerOutsideMarker {
                 index: end - 1,
-                count: self.marker.len(),
+                count,
             });
         }
         let mut update = CalibrationUpdate {
@@ -489,9 +800,9 @@ impl OnlineCalibrator {
             update.pair = self.pairs.offer(*pair);
             if update.pair.entered() {
                 self.pairs_since_estimate += 1;
-                if self.pairs_since_estimate >= self.config.refine_every_pairs {
+                if self.pairs_since_estimate >= self.estimator.config.refine_every_pairs {
                     self.pairs_since_estimate = 0;
-                    update.reestimation = Some(self.refine_calibrated());
+                    update.reestimation = self.reestimate(JobKind::Refine, t_s);
                 }
             }
             return;
@@ -500,7 +811,7 @@ impl OnlineCalibrator {
         if self.state == CalibrationState::Calibrated {
             self.transition(t_s, CalibrationState::Suspect, update);
         }
-        if self.failures >= self.config.consecutive_failures {
+        if self.failures >= self.estimator.config.consecutive_failures {
             self.transition(t_s, CalibrationState::Recalibrating, update);
             self.restart();
             // This frame already shows the rig where it is now: collection starts with it.
@@ -521,12 +832,13 @@ impl OnlineCalibrator {
             } else {
                 self.confirmations = 0;
                 self.failures += 1;
-                if self.failures < self.config.consecutive_failures {
+                if self.failures < self.estimator.config.consecutive_failures {
                     // Not evidence enough to drop the pairs, nor a frame to add to them.
                     return;
                 }
                 // The rig moved since the pairs were taken, or is moving: start over.
                 self.pairs.clear();
+                self.generation += 1;
                 self.candidate = None;
                 self.failures = 0;
             }
@@ -536,9 +848,9 @@ impl OnlineCalibrator {
             self.transition(t_s, CalibrationState::Collecting, update);
         }
         if update.pair.entered() && self.pairs.conditioning().well_conditioned {
-            update.reestimation = Some(self.reestimate_candidate());
+            update.reestimation = self.reestimate(JobKind::Candidate, t_s);
         }
-        if self.candidate.is_some() && self.confirmations >= self.config.confirm_frames {
+        if self.candidate.is_some() && self.confirmations >= self.estimator.config.confirm_frames {
             self.estimate = self.candidate.take();
             self.confirmations = 0;
             self.failures = 0;
@@ -547,107 +859,75 @@ impl OnlineCalibrator {
         }
     }
 
-    /// Estimates from all pairs and runs the consistency and stability checks.
-    fn reestimate_candidate(&mut self) -> ReestimationOutcome {
-        let estimate = match self.estimate_window(TimeWindow::All) {
-            Ok(e) => e,
-            Err(status) => return ReestimationOutcome::Failed(status),
-        };
-        let Some(t_split) = self
-            .scratch
-            .median(self.pairs.pairs().iter().map(CalibrationPair::t_s))
-        else {
-            return ReestimationOutcome::Failed(FitStatus::TooFewPoints { usable: 0 });
-        };
-        let limit = self.config.max_fit_sigma_ratio * self.config.solver.pixel_sigma_px;
-        // NaN-safe: a NaN noise estimate is inconsistent too.
-        if estimate.robust_sigma_px.is_nan() || estimate.robust_sigma_px > limit {
-            self.drop_candidate();
-            self.pairs.retain_after(t_split);
-            return ReestimationOutcome::FitInconsistent {
-                robust_sigma_px: estimate.robust_sigma_px,
-            };
+    /// A re-estimation the frame at `t_s` asks for: run now (inline), or filled into the job
+    /// buffer (deferred; `None`, the result comes with [`Self::adopt`]).
+    fn reestimate(&mut self, kind: JobKind, t_s: f64) -> Option<ReestimationOutcome> {
+        if self.deferred {
+            self.issue(kind, t_s);
+            return None;
         }
-        let mahalanobis_sq = self.split_half_distance(&estimate, t_split);
-        if mahalanobis_sq.is_nan() || mahalanobis_sq > self.stability_threshold {
-            self.drop_candidate();
-            self.pairs.retain_after(t_split);
-            return ReestimationOutcome::Unstable { mahalanobis_sq };
-        }
-        if self.candidate.is_none() {
-            self.confirmations = 0;
-        }
-        self.candidate = Some(estimate);
-        ReestimationOutcome::Candidate
+        let verdict = self
+            .estimator
+            .run(kind, self.pairs.pairs(), self.pairs.conditioning());
+        Some(self.apply(verdict))
     }
 
-    /// Calibrated: refine from all pairs; keep the old estimate unless the new fit is
-    /// consistent.
-    fn refine_calibrated(&mut self) -> ReestimationOutcome {
-        match self.estimate_window(TimeWindow::All) {
-            Err(status) => ReestimationOutcome::Failed(status),
-            Ok(e) => {
-                let limit = self.config.max_fit_sigma_ratio * self.config.solver.pixel_sigma_px;
-                if e.robust_sigma_px <= limit {
-                    self.estimate = Some(e);
-                    ReestimationOutcome::Refined
-                } else {
-                    ReestimationOutcome::FitInconsistent {
-                        robust_sigma_px: e.robust_sigma_px,
-                    }
-                }
+    /// Whether a re-estimation of `kind` still makes sense now.
+    fn wants(&self, kind: JobKind) -> bool {
+        match kind {
+            JobKind::Candidate => {
+                matches!(
+                    self.state,
+                    CalibrationState::Uncalibrated
+                        | CalibrationState::Collecting
+                        | CalibrationState::Recalibrating
+                ) && self.pairs.conditioning().well_conditioned
             }
+            JobKind::Refine => matches!(
+                self.state,
+                CalibrationState::Calibrated | CalibrationState::Suspect
+            ),
         }
     }
 
-    fn estimate_window(&mut self, window: TimeWindow) -> Result<CalibrationEstimate, FitStatus> {
-        let src = PairCorners {
-            pairs: self.pairs.pairs(),
-            marker: &self.marker,
-            window,
+    /// Fills the job buffer with the pairs as they are now (or remembers the request while the
+    /// job is out).
+    fn issue(&mut self, kind: JobKind, t_s: f64) {
+        let Some(job) = self.job.as_mut() else {
+            self.job_pending = Some(kind);
+            return;
         };
-        solver::estimate(
-            &self.rig,
-            &src,
-            Method::MaximumLikelihood,
-            &self.config.solver,
-            self.pairs.conditioning(),
-            &mut self.scratch,
-        )
+        job.kind = kind;
+        job.generation = self.generation;
+        job.t_s = t_s;
+        job.pairs.clear();
+        job.pairs.extend_from_slice(self.pairs.pairs());
+        job.conditioning = *self.pairs.conditioning();
+        job.verdict = None;
+        self.job_ready = true;
     }
 
-    /// Squared Mahalanobis distance between the pose estimates of the pairs captured up to
-    /// `t_split` and after it (offset held at the full estimate's), infinite if a half cannot be
-    /// estimated.
-    fn split_half_distance(&mut self, full: &CalibrationEstimate, t_split: f64) -> f64 {
-        let mut halves = [None, None];
-        for (half, window) in halves
-            .iter_mut()
-            .zip([TimeWindow::UpTo(t_split), TimeWindow::After(t_split)])
-        {
-            let src = PairCorners {
-                pairs: self.pairs.pairs(),
-                marker: &self.marker,
-                window,
-            };
-            *half = solver::refine(
-                &self.rig,
-                &src,
-                &full.base_T_cam,
-                &full.offset_flange,
-                false,
-                &self.config.solver,
-                &mut self.scratch,
-            );
-        }
-        let [Some(a), Some(b)] = halves else {
-            return f64::INFINITY;
-        };
-        let d = solver::pose_difference(&a.base_T_cam, &b.base_T_cam);
-        let cov = a.covariance.fixed_view::<6, 6>(0, 0) + b.covariance.fixed_view::<6, 6>(0, 0);
-        match cov.cholesky() {
-            Some(chol) => d.dot(&chol.solve(&d)),
-            None => f64::INFINITY,
+    /// Applies a re-estimation's verdict to the calibrator.
+    fn apply(&mut self, verdict: Verdict) -> ReestimationOutcome {
+        match verdict {
+            Verdict::Candidate(estimate) => {
+                if self.candidate.is_none() {
+                    self.confirmations = 0;
+                }
+                self.candidate = Some(estimate);
+                ReestimationOutcome::Candidate
+            }
+            Verdict::DropOlder { outcome, t_split } => {
+                self.drop_candidate();
+                self.pairs.retain_after(t_split);
+                self.generation += 1;
+                outcome
+            }
+            Verdict::Refined(estimate) => {
+                self.estimate = Some(estimate);
+                ReestimationOutcome::Refined
+            }
+            Verdict::Keep(outcome) => outcome,
         }
     }
 
@@ -659,7 +939,8 @@ impl OnlineCalibrator {
         let mut n = 0usize;
         let mut behind = false;
         let corners = pair.observation().corners();
-        for (obs, p_flange) in corners.iter().zip(self.marker.points_flange()) {
+        let (rig, marker) = (&self.estimator.rig, &self.estimator.marker);
+        for (obs, p_flange) in corners.iter().zip(marker.points_flange()) {
             let Some(obs) = obs else { continue };
             let corner = Corner {
                 base_T_flange: pair.base_T_flange(),
@@ -667,12 +948,7 @@ impl OnlineCalibrator {
                 offset_applies: true,
                 obs,
             };
-            match solver::predict(
-                &self.rig,
-                &estimate.base_T_cam,
-                &estimate.offset_flange,
-                &corner,
-            ) {
+            match solver::predict(rig, &estimate.base_T_cam, &estimate.offset_flange, &corner) {
                 Some((rk, jk)) => {
                     r.fixed_rows_mut::<4>(4 * n).copy_from(&rk);
                     jac.fixed_view_mut::<4, 9>(4 * n, 0).copy_from(&jk);
@@ -716,6 +992,9 @@ impl OnlineCalibrator {
     /// Drops pairs, estimate and candidate (not the state or the log).
     fn restart(&mut self) {
         self.pairs.clear();
+        self.generation += 1;
+        self.job_pending = None;
+        self.job_ready = false;
         self.estimate = None;
         self.candidate = None;
         self.confirmations = 0;
@@ -738,13 +1017,20 @@ impl OnlineCalibrator {
             from: self.state,
             to,
         };
+        // Between Calibrated and Suspect the pairs and the estimate stay: a refinement still
+        // describes them. Every other change makes a job in flight stale.
+        let watching = |s| matches!(s, CalibrationState::Calibrated | CalibrationState::Suspect);
+        if !(watching(self.state) && watching(to)) {
+            self.generation += 1;
+        }
         self.state = to;
         self.state_since_s = t_s;
-        if self.log.len() < self.config.transition_log_capacity {
+        let capacity = self.estimator.config.transition_log_capacity;
+        if self.log.len() < capacity {
             self.log.push(t);
         } else if let Some(slot) = self.log.get_mut(self.log_head) {
             *slot = t;
-            self.log_head = (self.log_head + 1) % self.config.transition_log_capacity;
+            self.log_head = (self.log_head + 1) % capacity;
         }
         self.transitions_total += 1;
         Some(t)

@@ -86,7 +86,7 @@ pub struct PairSetConfig {
     /// rests on too few, too close pairs for a 1 mm workspace error.
     pub min_spread_m: f64,
     /// Smallest [`Conditioning::rotation_spread_rad`] of the flange orientations for the set to
-    /// count as well conditioned, so that the marker offset is observable. Default 0.1 rad;
+    /// count as well conditioned, so that the marker offset is observable. Default 0.2 rad;
     /// set 0 when the offset is not estimated. Does not apply to points given in base.
     pub min_rotation_spread_rad: f64,
 }
