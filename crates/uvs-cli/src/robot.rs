@@ -442,7 +442,9 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             r.connect_timeout_s
         )
     })?;
-    let mut episode = episode.with_arm(Box::new(arm));
+    let mut episode = episode
+        .with_arm(Box::new(arm))
+        .context("starting the calibration worker")?;
     let out = args
         .out
         .clone()

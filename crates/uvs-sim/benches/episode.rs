@@ -1,9 +1,12 @@
 //! Simulated seconds per wall second of a scenario with no logging, and where the wall time
 //! goes: `cargo bench -p uvs-sim --bench episode [-- SCENARIO]` (default: `default`).
 //! Physics is run side by side at the episode default (1 rapier step per tick, 1 solver
-//! iteration) and at finer settings (steps × iterations 1 × 4, 2 × 4).
+//! iteration) and at finer settings (steps × iterations 1 × 4, 2 × 4). Then the controller
+//! tick's latency with the calibration re-estimations inside the tick and on the worker
+//! thread, side by side: over every tick, over the ticks of a camera frame, and over the ticks
+//! on which the safety filter called no solver.
 
-use uvs_sim::episode::{Episode, EpisodeOptions};
+use uvs_sim::episode::{Episode, EpisodeOptions, Recorder, TickRecord};
 use uvs_sim::scenario::Scenario;
 use uvs_sim::world::WorldConfig;
 
@@ -65,5 +68,92 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "truth = ground-truth kinematics, distances and metrics; the controller includes its own distances"
     );
+
+    println!(
+        "\ncontroller tick (µs)            all ticks: p50 / p99 / max     camera-frame ticks: p99 / max   no-solver ticks: p99 / max   solver ticks"
+    );
+    for defer in [false, true] {
+        let mut episode = Episode::new(
+            &scenario,
+            EpisodeOptions {
+                defer_calibration: defer,
+                ..EpisodeOptions::default()
+            },
+        )?;
+        let mut ticks = Ticks::default();
+        match episode.run(&mut ticks) {
+            Ok(_) => {}
+            Err(never) => match never {},
+        }
+        let all = Percentiles::of(ticks.all);
+        let frames = Percentiles::of(ticks.frame);
+        let quiet = Percentiles::of(ticks.no_solver);
+        println!(
+            "{:<30} {:>7.0} / {:>6.0} / {:>6.0}    {:>20.0} / {:>6.0}   {:>14.0} / {:>6.0}   {:>5.1} %",
+            if defer {
+                "re-estimation on the worker"
+            } else {
+                "re-estimation in the tick"
+            },
+            all.p50,
+            all.p99,
+            all.max,
+            frames.p99,
+            frames.max,
+            quiet.p99,
+            quiet.max,
+            100.0 * ticks.solver_ticks as f64 / all.n as f64,
+        );
+    }
     Ok(())
+}
+
+/// Per-tick controller time, split by what the tick did.
+#[derive(Default)]
+struct Ticks {
+    all: Vec<f64>,
+    frame: Vec<f64>,
+    no_solver: Vec<f64>,
+    solver_ticks: usize,
+}
+
+impl Recorder for Ticks {
+    type Error = std::convert::Infallible;
+    fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+        let us = tick.controller_tick_us;
+        self.all.push(us);
+        if tick.diagnostics.calibration_update.is_some() {
+            self.frame.push(us);
+        }
+        if tick.diagnostics.filter.solves == 0 {
+            self.no_solver.push(us);
+        } else {
+            self.solver_ticks += 1;
+        }
+        Ok(())
+    }
+}
+
+struct Percentiles {
+    n: usize,
+    p50: f64,
+    p99: f64,
+    max: f64,
+}
+
+impl Percentiles {
+    fn of(mut v: Vec<f64>) -> Self {
+        v.sort_by(f64::total_cmp);
+        let at = |p: f64| {
+            v.get(((v.len().saturating_sub(1)) as f64 * p).round() as usize)
+                .copied()
+                .unwrap_or(f64::NAN)
+        };
+        Self {
+            n: v.len(),
+            p50: at(0.5),
+            p99: at(0.99),
+            max: at(1.0),
+        }
+    }
 }

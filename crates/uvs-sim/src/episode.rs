@@ -40,6 +40,7 @@ use crate::sensor::{
     CameraSensor, CameraSettings, CaptureReport, CornerFate, JointSensor, MarkerInView,
     SensorError, SkeletonReading, SkeletonSensor, SkeletonSettings,
 };
+use crate::worker::{Adopt, CalibrationWorker, WorkerStats};
 use crate::world::{ContactEvent, TICK_S, World, WorldConfig, WorldError};
 
 /// Why an episode could not start.
@@ -74,6 +75,9 @@ pub enum EpisodeError {
     /// The rendered cameras (dictionary, ids, OpenCV).
     #[error("rendered cameras: {0}")]
     Vision(#[from] uvs_vision::VisionError),
+    /// The calibration worker thread could not be started.
+    #[error("calibration worker thread: {0}")]
+    Thread(#[from] std::io::Error),
     /// An option out of range.
     #[error("episode option `{key}` = {value}: expected {expected}")]
     BadOption {
@@ -112,6 +116,10 @@ pub struct EpisodeOptions {
     pub cameras: bool,
     /// The controller gets skeleton frames (default true; false: a cell without a tracker).
     pub skeleton: bool,
+    /// The calibration re-estimations run on the [`crate::worker`] thread, adopted a fixed
+    /// number of ticks later (default true); false: inside the controller's tick, as a bare
+    /// [`Controller`] does (for comparison: the results differ slightly, both deterministic).
+    pub defer_calibration: bool,
 }
 
 /// The corner noise the controller is told in rendered mode (px): the detector's error on the
@@ -153,6 +161,7 @@ impl Default for EpisodeOptions {
             camera: None,
             cameras: true,
             skeleton: true,
+            defer_calibration: true,
         }
     }
 }
@@ -368,6 +377,8 @@ pub struct Episode {
     started: Option<Instant>,
     /// The arm outside the simulator, if the episode drives one ([`Episode::with_arm`]).
     arm: Option<Box<dyn Arm + Send>>,
+    /// Runs the calibration re-estimations off the tick.
+    calibration_worker: CalibrationWorker,
     /// Whether frames of the cameras and the skeleton tracker reach the controller.
     deliver_cameras: bool,
     deliver_skeleton: bool,
@@ -598,7 +609,9 @@ impl Episode {
             }
         };
         let target_side_m = (target_corners[1] - target_corners[0]).norm();
-        let controller = Controller::new(model.clone(), r.rig, config)?;
+        let mut controller = Controller::new(model.clone(), r.rig, config)?;
+        controller.defer_calibration(options.defer_calibration);
+        let calibration_worker = CalibrationWorker::spawn(Adopt::AtTick)?;
         let dof = model.dof();
         let kin = Kinematics::new(&model);
         Ok(Self {
@@ -655,6 +668,7 @@ impl Episode {
             profile: Profile::default(),
             started: None,
             arm: None,
+            calibration_worker,
             deliver_cameras: options.cameras,
             deliver_skeleton: options.skeleton,
             model,
@@ -663,11 +677,20 @@ impl Episode {
 
     /// Drive `arm` instead of the rapier world: each tick reads its joints (as the truth the
     /// sensors see and the metrics grade) and sends it the command; the world is not stepped
-    /// (no contacts are reported).
-    #[must_use]
-    pub fn with_arm(mut self, arm: Box<dyn Arm + Send>) -> Self {
+    /// (no contacts are reported). The calibration results are then adopted as soon as they
+    /// are there ([`Adopt::WhenReady`]): a loop on the wall clock never waits for the worker.
+    ///
+    /// # Errors
+    /// The operating system refused the worker thread.
+    pub fn with_arm(mut self, arm: Box<dyn Arm + Send>) -> std::io::Result<Self> {
         self.arm = Some(arm);
-        self
+        self.calibration_worker = CalibrationWorker::spawn(Adopt::WhenReady)?;
+        Ok(self)
+    }
+
+    /// The calibration worker's counters.
+    pub fn calibration_worker(&self) -> WorkerStats {
+        self.calibration_worker.stats()
     }
 
     /// The scenario.
@@ -898,11 +921,17 @@ impl Episode {
                 people: &people,
             }),
         };
+        // A due re-estimation result is adopted first; waiting for the worker, when it is late,
+        // is the simulation's, not the tick's.
+        let before_wait = seconds(clock);
+        self.calibration_worker.collect(self.tick);
+        let clock = Instant::now();
+        self.calibration_worker.adopt(&mut self.controller);
         let tick = match halt {
             Some(h) => self.controller.step_halted(&input, h),
             None => self.controller.step(&input),
         };
-        let controller_s = seconds(clock);
+        let controller_s = before_wait + seconds(clock);
         self.profile.controller_s += controller_s;
         let diagnostics = *tick.diagnostics;
         let commanded = match tick.command {
@@ -913,6 +942,8 @@ impl Episode {
             }
             None => false,
         };
+        self.calibration_worker
+            .after_step(self.tick, &mut self.controller);
         // No command (before the controller's first valid joint reading): the motors hold
         // what they had. The world refuses a non-finite command and keeps the last one; the
         // controller never gives one (its own tests), and the motors never see one either way.

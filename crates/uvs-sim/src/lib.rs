@@ -13,4 +13,5 @@ pub mod metrics;
 pub mod rendered;
 pub mod scenario;
 pub mod sensor;
+pub mod worker;
 pub mod world;

@@ -468,3 +468,74 @@ fn bad_options_are_refused_with_their_name() {
         assert!(err.to_string().contains(key), "{err}");
     }
 }
+
+/// The calibration re-estimations run on the worker thread and are adopted a fixed number of
+/// ticks after the frame that asked for them: the episode stays deterministic (every command
+/// of two runs equal, whatever the worker's timing was), every job comes back, and the
+/// calibration is as good as with the re-estimations inside the tick.
+#[test]
+fn re_estimations_on_the_worker_keep_the_episode_deterministic() {
+    #[derive(Default)]
+    struct Commands {
+        q_cmd: Vec<f64>,
+        adopted: usize,
+        inline: usize,
+    }
+    impl Recorder for Commands {
+        type Error = std::convert::Infallible;
+        fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+            self.q_cmd.extend(tick.q_cmd.into_iter().flatten());
+            self.adopted += usize::from(tick.diagnostics.calibration_adopted.is_some());
+            self.inline += usize::from(
+                tick.diagnostics
+                    .calibration_update
+                    .is_some_and(|u| u.reestimation.is_some()),
+            );
+            Ok(())
+        }
+    }
+    let scenario = Scenario::builtin("default").expect("built-in");
+    let play = |defer| {
+        let mut episode = Episode::new(
+            &scenario,
+            EpisodeOptions {
+                duration_s: Some(8.0),
+                defer_calibration: defer,
+                ..EpisodeOptions::default()
+            },
+        )
+        .expect("episode");
+        let mut rec = Commands::default();
+        let summary = match episode.run(&mut rec) {
+            Ok(s) => s,
+            Err(never) => match never {},
+        };
+        (rec, summary, episode.calibration_worker())
+    };
+    let (a, sa, wa) = play(true);
+    let (b, _, wb) = play(true);
+    let (c, sc, wc) = play(false);
+    println!("worker: {wa:?}; inline re-estimations {}", c.inline);
+    assert_eq!(a.q_cmd, b.q_cmd, "same seed, same commands");
+    assert_eq!(wa.jobs, wb.jobs);
+    assert!(wa.jobs > 0 && wa.applied > 0, "{wa:?}");
+    assert_eq!(
+        wa.applied + wa.stale,
+        wa.jobs,
+        "every job came back: {wa:?}"
+    );
+    assert_eq!(a.adopted, wa.jobs, "each adoption shows in the diagnostics");
+    assert_eq!(a.inline, 0, "no re-estimation ran inside a tick");
+    assert!(wc.jobs == 0 && c.inline > 0, "{wc:?}");
+    let (ta, tc) = (
+        sa.calibration.time_to_first_s.expect("calibrated (worker)"),
+        sc.calibration.time_to_first_s.expect("calibrated (inline)"),
+    );
+    let (ea, ec) = (
+        sa.calibration.workspace_error_mm.expect("error (worker)"),
+        sc.calibration.workspace_error_mm.expect("error (inline)"),
+    );
+    println!("first calibration: worker {ta:.3} s, {ea:.2} mm; inline {tc:.3} s, {ec:.2} mm");
+    assert!((ta - tc).abs() <= 0.2, "{ta} vs {tc}");
+    assert!(ea <= 1.0 && ec <= 1.0, "{ea} / {ec} mm");
+}
