@@ -382,6 +382,9 @@ struct ControllerOut {
     target_base: Option<TargetBaseOut>,
     target_update: Option<String>,
     calibration_update: Option<String>,
+    /// A re-estimation adopted from the calibration worker since the previous tick.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    calibration_adopted: Option<String>,
     ik: IkOut,
     filter: FilterOut,
 }
@@ -437,6 +440,7 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
         }),
         target_update: d.target_update.map(|u| format!("{u:?}")),
         calibration_update: d.calibration_update.map(|u| format!("{u:?}")),
+        calibration_adopted: d.calibration_adopted.map(|a| format!("{a:?}")),
         ik: IkOut {
             sigma_min: f(d.ik.sigma_min),
             damping: f(d.ik.damping),
