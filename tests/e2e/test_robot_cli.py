@@ -122,6 +122,11 @@ def test_run_over_tcp_calibrates_and_tracks_like_simulate(tmp_path, robot_sim):
     assert link["motion_reconnects"] == 0 and link["state_reconnects"] == 0, link
     assert link["standstill_at_end"] is True
     assert s["timing"]["loop_period_p50_us"] == pytest.approx(1000, abs=100)
+    # The calibration re-estimated on the worker thread; every job came back but the one the
+    # end of the run may have caught in flight.
+    t = s["timing"]
+    assert t["calibration_jobs"] >= 1 and t["calibration_jobs_applied"] >= 1, t
+    assert t["calibration_jobs"] - t["calibration_jobs_applied"] - t["calibration_jobs_stale"] in (0, 1), t
     # The log is a run log `report` can read: it re-derives the same summary.
     rep = cli("report", out / "run.mcap", "--out", tmp_path / "rep")
     assert rep.returncode == 0, rep.stderr

@@ -16,6 +16,7 @@ use uvs_robot::client::{LinkConfig, LinkCounters, LinkJoints, RobotLink};
 use uvs_robot::sim::{RobotSim, RobotSimConfig, StateMessage};
 use uvs_sim::episode::{Episode, EpisodeError, EpisodeOptions};
 use uvs_sim::scenario::CameraMode;
+use uvs_sim::worker::WorkerStats;
 
 use crate::simulate::{self, Outcome, Play};
 
@@ -464,6 +465,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     );
     // However the run ended: stop the stream, wait for the arm to stand still (bounded).
     let standstill = stop_and_wait(&link, 2.0);
+    let worker = episode.calibration_worker();
     drop(episode);
     let counters = link.counters();
     let played = played?;
@@ -473,9 +475,18 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         .clone();
     let mut json = serde_json::to_value(&played.summary)?;
     add_link_figures(&mut json, &stats, &counters, standstill);
+    add_worker_figures(&mut json, &worker);
     simulate::finish_outputs(&played, json, &out, args.quiet)?;
     if !args.quiet {
         print_link(&stats, &counters, standstill);
+        println!(
+            "  {:<46} {} / {} / {} ({} ticks late)",
+            "calibration jobs / applied / stale",
+            worker.jobs,
+            worker.applied,
+            worker.stale,
+            worker.late_ticks
+        );
         simulate::print_outputs(&out, false, &played.plots);
     }
     Ok(played.outcome)
@@ -546,6 +557,16 @@ fn add_link_figures(
                 "standstill_at_end": standstill,
             }),
         );
+    }
+}
+
+/// The calibration worker's counters, in `timing` (they depend on the machine's load).
+fn add_worker_figures(json: &mut serde_json::Value, w: &WorkerStats) {
+    if let Some(timing) = json.get_mut("timing").and_then(|t| t.as_object_mut()) {
+        timing.insert("calibration_jobs".into(), json!(w.jobs));
+        timing.insert("calibration_jobs_applied".into(), json!(w.applied));
+        timing.insert("calibration_jobs_stale".into(), json!(w.stale));
+        timing.insert("calibration_jobs_late_ticks".into(), json!(w.late_ticks));
     }
 }
 
