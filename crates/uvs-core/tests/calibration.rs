@@ -822,6 +822,11 @@ fn exploration_spans_a_volume_respects_keep_out_and_stops_when_well_conditioned(
     conditioning.well_conditioned = true;
     assert!(exploration.next(&second, &conditioning).is_none());
     assert_eq!(exploration.status(), ExplorationStatus::WellConditioned);
+    // The calibrator dropped pairs (a fit that disagreed): the set is no longer well
+    // conditioned, and the exploration goes on where it paused instead of holding the arm.
+    conditioning.well_conditioned = false;
+    assert_eq!(exploration.next(&first, &conditioning), Some(second));
+    assert_eq!(exploration.status(), ExplorationStatus::Exploring);
     let bad = ExplorationConfig {
         half_size_m: f64::NAN,
         ..ExplorationConfig::default()

@@ -179,7 +179,8 @@ impl ExplorationConfig {
 pub enum ExplorationStatus {
     /// Heading for a waypoint.
     Exploring,
-    /// Stopped: the pair set is well conditioned.
+    /// Paused: the pair set is well conditioned. If it stops being so (the calibrator dropped
+    /// pairs that disagreed), the exploration resumes where it paused.
     WellConditioned,
     /// Stopped: every feasible waypoint was visited and the set is still not well conditioned
     /// (start a larger exploration elsewhere).
@@ -297,9 +298,9 @@ impl Exploration {
     }
 
     /// The flange pose to head for, given the current flange pose and the pair set's
-    /// conditioning: `None` once the set is well conditioned (status
-    /// [`ExplorationStatus::WellConditioned`]) or every waypoint was reached
-    /// ([`ExplorationStatus::Exhausted`]). A waypoint within the tolerances of `base_T_flange`
+    /// conditioning: `None` while the set is well conditioned (status
+    /// [`ExplorationStatus::WellConditioned`], left again when it no longer is) or once every
+    /// waypoint was reached ([`ExplorationStatus::Exhausted`]). A waypoint within the tolerances of `base_T_flange`
     /// counts as reached and the next one is returned.
     pub fn next(
         &mut self,
@@ -309,6 +310,11 @@ impl Exploration {
         if conditioning.well_conditioned {
             self.status = ExplorationStatus::WellConditioned;
             return None;
+        }
+        // A set that was well conditioned and no longer is lost pairs (a fit that disagreed,
+        // a candidate the next frames refuted): the arm must move on, not hold where it paused.
+        if self.status == ExplorationStatus::WellConditioned {
+            self.status = ExplorationStatus::Exploring;
         }
         if self.status != ExplorationStatus::Exploring {
             return None;
