@@ -1176,13 +1176,18 @@ fn rig_moved_scenario(
     sup
 }
 
-#[test]
-fn rig_moved_by_2_deg_and_2_cm_is_detected_and_recalibrated() {
+/// A rig knocked by 2° about a generic axis and 2 cm.
+fn two_deg_two_cm() -> Isometry3<f64> {
     let axis = Vector3::new(0.3, -0.8, 0.5).normalize();
-    let motion = Isometry3::from_parts(
+    Isometry3::from_parts(
         Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
         so3::exp(&(axis * 2f64.to_radians())),
-    );
+    )
+}
+
+#[test]
+fn rig_moved_by_2_deg_and_2_cm_is_detected_and_recalibrated() {
+    let motion = two_deg_two_cm();
     rig_moved_scenario(21, motion, "2 deg / 2 cm", None);
 }
 
@@ -1192,11 +1197,7 @@ fn rig_moved_by_2_deg_and_2_cm_is_detected_and_recalibrated() {
 /// meanwhile, discarded as stale — none lost.
 #[test]
 fn deferred_re_estimation_on_a_worker_thread_recalibrates_as_well() {
-    let axis = Vector3::new(0.3, -0.8, 0.5).normalize();
-    let motion = Isometry3::from_parts(
-        Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
-        so3::exp(&(axis * 2f64.to_radians())),
-    );
+    let motion = two_deg_two_cm();
     let sup = rig_moved_scenario(21, motion, "2 deg / 2 cm, deferred 20 ms", Some(0.02));
     let applied = sup
         .adoptions
@@ -1226,11 +1227,7 @@ fn deferred_re_estimation_on_a_worker_thread_recalibrates_as_well() {
 /// one deferred).
 #[test]
 fn deferred_re_estimation_adopted_at_once_equals_inline() {
-    let axis = Vector3::new(0.3, -0.8, 0.5).normalize();
-    let motion = Isometry3::from_parts(
-        Translation3::from(Vector3::new(0.6, 0.3, -0.74).normalize() * 0.02),
-        so3::exp(&(axis * 2f64.to_radians())),
-    );
+    let motion = two_deg_two_cm();
     let inline = rig_moved_scenario(22, motion, "inline", None);
     let deferred = rig_moved_scenario(22, motion, "deferred at once", Some(0.0));
     let states = |s: &Supervisor| s.frames.iter().map(|(_, st)| *st).collect::<Vec<_>>();
