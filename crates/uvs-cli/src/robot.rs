@@ -443,9 +443,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             r.connect_timeout_s
         )
     })?;
-    let mut episode = episode
-        .with_arm(Box::new(arm))
-        .context("starting the calibration worker")?;
+    let mut episode = episode.with_arm(Box::new(arm));
     let out = args
         .out
         .clone()

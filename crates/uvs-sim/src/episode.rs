@@ -679,13 +679,11 @@ impl Episode {
     /// sensors see and the metrics grade) and sends it the command; the world is not stepped
     /// (no contacts are reported). The calibration results are then adopted as soon as they
     /// are there ([`Adopt::WhenReady`]): a loop on the wall clock never waits for the worker.
-    ///
-    /// # Errors
-    /// The operating system refused the worker thread.
-    pub fn with_arm(mut self, arm: Box<dyn Arm + Send>) -> std::io::Result<Self> {
+    #[must_use]
+    pub fn with_arm(mut self, arm: Box<dyn Arm + Send>) -> Self {
         self.arm = Some(arm);
-        self.calibration_worker = CalibrationWorker::spawn(Adopt::WhenReady)?;
-        Ok(self)
+        self.calibration_worker.set_adopt(Adopt::WhenReady);
+        self
     }
 
     /// The calibration worker's counters.

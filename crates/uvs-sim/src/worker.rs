@@ -99,9 +99,9 @@ impl CalibrationWorker {
         })
     }
 
-    /// How results are adopted.
-    pub fn adopt_mode(&self) -> Adopt {
-        self.adopt
+    /// Changes how results are adopted from now on.
+    pub fn set_adopt(&mut self, adopt: Adopt) {
+        self.adopt = adopt;
     }
 
     /// The counters.
@@ -129,7 +129,7 @@ impl CalibrationWorker {
         };
     }
 
-    /// Before the step of tick `tick`, after [`Self::collect`]: adopts what it collected.
+    /// Before the step, after [`Self::collect`], inside its timing: adopts what it collected.
     /// Returns what the calibrator did with it, if anything was adopted.
     pub fn adopt(&mut self, controller: &mut Controller) -> Option<Adoption> {
         let collected = self.ready.take()?;

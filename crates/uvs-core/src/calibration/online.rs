@@ -313,6 +313,23 @@ enum JobKind {
 }
 
 impl Estimator {
+    /// With scratch buffers for a full pair set (built, not cloned: a cloned `Vec` keeps its
+    /// length, not its capacity, and would allocate in the first re-estimation).
+    fn new(
+        rig: StereoRig,
+        marker: MarkerModel,
+        config: CalibratorConfig,
+        stability_threshold: f64,
+    ) -> Self {
+        Self {
+            rig,
+            marker,
+            config,
+            stability_threshold,
+            scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
+        }
+    }
+
     fn run(
         &mut self,
         kind: JobKind,
@@ -519,8 +536,8 @@ pub struct OnlineCalibrator {
     job: Option<Box<ReestimationJob>>,
     /// The buffer holds a filled job awaiting `take_job`.
     job_ready: bool,
-    /// A re-estimation asked for while the job was out.
-    job_pending: Option<JobKind>,
+    /// A re-estimation asked for while the job was out, and the capture time of the frame.
+    job_pending: Option<(JobKind, f64)>,
     /// Counts every pair drop and state change: a job filled before one is stale.
     generation: u64,
 }
@@ -550,23 +567,13 @@ impl OnlineCalibrator {
             *t = quantile(config.false_alarm_probability, 4 * n)?;
         }
         let stability_threshold = quantile(config.stability_probability, 6)?;
-        let estimator = Estimator {
-            rig,
-            marker,
-            config,
-            stability_threshold,
-            scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
-        };
+        let estimator = Estimator::new(rig, marker, config, stability_threshold);
         let pairs = PairSet::new(config.pairs, &marker)?;
         let job = Box::new(ReestimationJob {
             kind: JobKind::Candidate,
             generation: 0,
             t_s: f64::NAN,
-            // Not a clone: a cloned Vec keeps its length, not its capacity.
-            estimator: Estimator {
-                scratch: Scratch::with_capacity(config.pairs.capacity * MAX_MARKER_POINTS),
-                ..estimator.clone()
-            },
+            estimator: Estimator::new(rig, marker, config, stability_threshold),
             pairs: Vec::with_capacity(config.pairs.capacity),
             conditioning: *pairs.conditioning(),
             verdict: None,
@@ -636,14 +643,13 @@ impl OnlineCalibrator {
         }
         let verdict = job.verdict;
         let current = job.generation == self.generation;
-        let t_s = job.t_s;
         self.job = Some(job);
         let adoption = match verdict {
             None => Adoption::NotRun,
             Some(_) if !current => Adoption::Stale,
             Some(v) => Adoption::Applied(self.apply(v)),
         };
-        if let Some(kind) = self.job_pending.take()
+        if let Some((kind, t_s)) = self.job_pending.take()
             && self.wants(kind)
         {
             self.issue(kind, t_s);
@@ -894,7 +900,7 @@ impl OnlineCalibrator {
     /// job is out).
     fn issue(&mut self, kind: JobKind, t_s: f64) {
         let Some(job) = self.job.as_mut() else {
-            self.job_pending = Some(kind);
+            self.job_pending = Some((kind, t_s));
             return;
         };
         job.kind = kind;
