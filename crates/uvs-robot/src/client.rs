@@ -173,6 +173,25 @@ struct StateSample {
     q: [f64; MAX_JOINTS],
 }
 
+/// Least receive-time spacing of the two state samples the velocity and the extrapolation are
+/// formed from (s). A controller that stalls and then sends two messages back to back delivers
+/// them microseconds apart: their difference quotient was a joint speed of 265 rad/s in a
+/// loopback run. A message closer than this to the newest sample replaces it and keeps the
+/// older one. 5 ms: a quarter of the VAL3 driver's state period, room for 200 Hz streams.
+const MIN_SAMPLE_SPACING_S: f64 = 0.005;
+
+/// Enters a state sample into the pair `samples` (`n` of them valid), keeping the two at least
+/// [`MIN_SAMPLE_SPACING_S`] apart.
+fn push_sample(samples: &mut [StateSample; 2], n: &mut usize, sample: StateSample) {
+    if *n > 0 && sample.t_s - samples[1].t_s < MIN_SAMPLE_SPACING_S {
+        samples[1] = sample;
+        return;
+    }
+    samples[0] = samples[1];
+    samples[1] = sample;
+    *n = (*n + 1).min(2);
+}
+
 #[derive(Debug)]
 struct Shared {
     dof: usize,
@@ -622,9 +641,10 @@ impl Task {
             }
             s.feedback_time = Some(t);
         }
-        s.samples[0] = s.samples[1];
-        s.samples[1] = StateSample { t_s, q };
-        s.n_samples = (s.n_samples + 1).min(2);
+        let Shared {
+            samples, n_samples, ..
+        } = &mut *s;
+        push_sample(samples, n_samples, StateSample { t_s, q });
         s.counters.state_messages += 1;
         None
     }
@@ -802,4 +822,36 @@ fn write_all(stream: &mut TcpStream, mut bytes: &[u8]) -> std::io::Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(t_s: f64, q0: f64) -> StateSample {
+        let mut q = [0.0; MAX_JOINTS];
+        q[0] = q0;
+        StateSample { t_s, q }
+    }
+
+    #[test]
+    fn bunched_state_messages_keep_the_samples_apart() {
+        let mut samples = [sample(0.0, 0.0); 2];
+        let mut n = 0;
+        push_sample(&mut samples, &mut n, sample(0.0, 0.0));
+        push_sample(&mut samples, &mut n, sample(0.020, 0.002));
+        assert_eq!((n, samples[0].t_s, samples[1].t_s), (2, 0.0, 0.020));
+        // A stall, then two messages 40 µs apart: the second replaces the first, and the pair
+        // spans 40 ms, not 40 µs.
+        push_sample(&mut samples, &mut n, sample(0.060, 0.006));
+        push_sample(&mut samples, &mut n, sample(0.06004, 0.0061));
+        assert_eq!((samples[0].t_s, samples[1].t_s), (0.020, 0.06004));
+        let v = (samples[1].q[0] - samples[0].q[0]) / (samples[1].t_s - samples[0].t_s);
+        assert!((v - 0.1).abs() < 0.01, "{v} rad/s");
+        // The first message after a reconnect counts alone, and one right after it replaces it.
+        let mut n = 0;
+        push_sample(&mut samples, &mut n, sample(1.0, 0.0));
+        push_sample(&mut samples, &mut n, sample(1.001, 0.0));
+        assert_eq!((n, samples[1].t_s), (1, 1.001));
+    }
 }
