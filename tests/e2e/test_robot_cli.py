@@ -113,8 +113,8 @@ def test_run_over_tcp_calibrates_and_tracks_like_simulate(tmp_path, robot_sim):
     assert bounds_met(s), s["safety"]
     assert s["tracking"]["rms_mm"] <= 1.5 * ref["tracking"]["rms_mm"]
     # The first calibration waits for the exploration to spread the pairs, which over TCP
-    # depends on the machine's load: 4.9–9.6 s in the nine runs measured against simulate's 5.4 s (1.8×
-    # at worst), so the 1.5× is not held on every run here; 2× is.
+    # depends on the machine's load: 4.9-9.6 s in the nine runs measured, simulate 5.4 s (1.8x
+    # at worst), so the 1.5x is not held on every run here; 2x is.
     assert s["calibration"]["time_to_first_s"] <= 2.0 * ref["calibration"]["time_to_first_s"]
     assert s["calibration"]["workspace_error_mm"] <= max(1.5 * ref["calibration"]["workspace_error_mm"], 1.0)
     link = s["link"]
