@@ -124,7 +124,11 @@ def test_run_over_tcp_calibrates_and_tracks_like_simulate(tmp_path, robot_sim):
     assert link["replies_failure"] <= 0.01 * link["points_sent"] and link["decode_errors"] == 0, link
     assert link["motion_reconnects"] == 0 and link["state_reconnects"] == 0, link
     assert link["standstill_at_end"] is True
-    assert s["timing"]["loop_period_p50_us"] == pytest.approx(1000, abs=100)
+    # Paced to the wall clock: behind, the loop catches up, so the run takes its duration. (Its
+    # period percentiles depend on the machine's load — 690 µs median on a busy CI run, 1000 on
+    # a quiet one — and are measured in crates/uvs-robot/bench/loopback.py, not asserted.)
+    assert s["timing"]["realtime_factor"] == pytest.approx(1.0, abs=0.05)
+    assert s["timing"]["loop_period_p50_us"] > 0
     # The calibration re-estimated on the worker thread; every job came back but the one the
     # end of the run may have caught in flight.
     t = s["timing"]
