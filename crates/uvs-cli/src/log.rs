@@ -277,6 +277,14 @@ struct TickOut {
     min_table_m: Option<f64>,
     min_self_m: Option<f64>,
     contacts_started: usize,
+    /// Whether the true tracking goal could be reached (judged on tracking ticks).
+    goal_reachable: bool,
+    /// The controller's tracking goal and the target normal it stands off along (base), in
+    /// `tracking`.
+    goal: Option<[f64; 3]>,
+    goal_normal: Option<[f64; 3]>,
+    /// Whether a repulsive field acted on the virtual mass.
+    field_active: bool,
     person_head: [Option<f32>; 3],
     person_hand_left: [Option<f32>; 3],
     person_hand_right: [Option<f32>; 3],
@@ -513,6 +521,18 @@ pub struct TickIn {
     pub min_self_m: Option<f64>,
     /// Contacts started.
     pub contacts_started: usize,
+    /// Whether the true tracking goal could be reached (logs before it: always).
+    #[serde(default = "yes")]
+    pub goal_reachable: bool,
+    /// The controller's tracking goal (base, m).
+    #[serde(default)]
+    pub goal: Option<[f64; 3]>,
+    /// The target normal it stands off along.
+    #[serde(default)]
+    pub goal_normal: Option<[f64; 3]>,
+    /// Whether a repulsive field acted on the virtual mass.
+    #[serde(default)]
+    pub field_active: bool,
     /// Person's head (m).
     #[serde(default)]
     pub person_head: Option<[Option<f64>; 3]>,
@@ -525,6 +545,10 @@ pub struct TickIn {
     /// Controller side (for the plots).
     #[serde(default)]
     pub controller: Option<ControllerIn>,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// The part of the controller's diagnostics the plots use.
@@ -1302,6 +1326,11 @@ impl Recorder for McapRecorder {
             min_table_m: fin(tick.truth.table_m),
             min_self_m: fin(tick.truth.self_m),
             contacts_started,
+            goal_reachable: tick.goal_reachable,
+            goal: (tick.diagnostics.mode == uvs_core::controller::Mode::Tracking)
+                .then(|| tick.diagnostics.mass_goal.into()),
+            goal_normal: tick.diagnostics.goal_normal.map(Into::into),
+            field_active: tick.diagnostics.forces.fields != Vector3::zeros(),
             person_head: point(3),
             person_hand_left: point(7),
             person_hand_right: point(11),

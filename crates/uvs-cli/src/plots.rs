@@ -11,6 +11,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
+use uvs_sim::metrics::{PhaseKind, SETTLE_BAND_MM};
+
 use crate::log::FORCE_NAMES;
 use crate::report::{RunLog, Series};
 
@@ -70,7 +72,8 @@ struct Line<'a> {
     dashed: bool,
 }
 
-/// A panel: lines, horizontal reference lines, vertical markers.
+/// A panel: lines, horizontal reference lines, vertical markers, shaded x-bands (each with a
+/// legend entry per label) and labelled points.
 struct Panel<'a> {
     title: String,
     x_desc: &'a str,
@@ -80,6 +83,28 @@ struct Panel<'a> {
     vlines: Vec<f64>,
     y_clip: Option<(f64, f64)>,
     equal_aspect: bool,
+    bands: Vec<Band>,
+    marks: Vec<Mark>,
+}
+
+/// How many times the trajectories plot marks the person at.
+const PERSON_MARKS: usize = 4;
+
+/// A shaded stretch `[x0, x1]` of a panel, the whole height.
+#[derive(Clone, Copy)]
+struct Band {
+    label: &'static str,
+    x0: f64,
+    x1: f64,
+    color: RGBColor,
+}
+
+/// A point drawn as a dot with a label beside it.
+struct Mark {
+    label: String,
+    x: f64,
+    y: f64,
+    color: RGBColor,
 }
 
 /// Split at non-finite points: each run of finite points is drawn as its own polyline.
@@ -111,13 +136,18 @@ fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 }
 
 fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Res {
-    let xs = p.lines.iter().flat_map(|l| l.x.iter().copied());
+    let xs = p
+        .lines
+        .iter()
+        .flat_map(|l| l.x.iter().copied())
+        .chain(p.marks.iter().map(|m| m.x));
     let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
     let ys = p
         .lines
         .iter()
         .flat_map(|l| l.y.iter().copied())
-        .chain(p.hlines.iter().map(|h| h.1));
+        .chain(p.hlines.iter().map(|h| h.1))
+        .chain(p.marks.iter().map(|m| m.y));
     let (mut y0, mut y1) = range(ys).unwrap_or((0.0, 1.0));
     if let Some((lo, hi)) = p.y_clip {
         y0 = y0.max(lo);
@@ -127,6 +157,10 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
         }
     }
     let (mut x0, mut x1) = (x0, x1);
+    if !p.marks.is_empty() {
+        // Room for the labels right of the dots.
+        x1 += 0.12 * (x1 - x0);
+    }
     if p.equal_aspect {
         // Same metres per pixel on both axes.
         let (w, h) = area.dim_in_pixel();
@@ -151,6 +185,24 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
         .label_style(("sans-serif", 14))
         .light_line_style(WHITE.mix(0.0))
         .draw()?;
+    let mut labelled: Vec<&str> = Vec::new();
+    for b in &p.bands {
+        let color = b.color;
+        let (x0b, x1b) = (b.x0.max(x0), b.x1.min(x1));
+        if x1b < x0b {
+            continue;
+        }
+        let series = chart.draw_series(std::iter::once(Rectangle::new(
+            [(x0b, y0), (x1b, y1)],
+            color.mix(0.25).filled(),
+        )))?;
+        if !labelled.contains(&b.label) {
+            labelled.push(b.label);
+            series.label(b.label).legend(move |(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 20, y + 5)], color.mix(0.4).filled())
+            });
+        }
+    }
     for &t in &p.vlines {
         chart.draw_series(LineSeries::new(
             vec![(t, y0), (t, y1)],
@@ -189,6 +241,14 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
                 first = false;
             }
         }
+    }
+    for m in &p.marks {
+        let style = ShapeStyle::from(&m.color).filled();
+        chart.draw_series(std::iter::once(
+            EmptyElement::at((m.x, m.y))
+                + Circle::new((0, 0), 5, style)
+                + Text::new(m.label.clone(), (7, -16), ("sans-serif", 14)),
+        ))?;
     }
     if !p.lines.is_empty() || !p.hlines.is_empty() {
         chart
@@ -246,6 +306,8 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         vlines,
         y_clip: None,
         equal_aspect: false,
+        bands: vec![],
+        marks: vec![],
     };
 
     // Fig. 7: calibration error over time, rig moves marked.
@@ -276,23 +338,51 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         ],
     )?;
 
-    // Fig. 9: top and side views.
-    let xy = |v: &[nalgebra::Vector3<f64>], i: usize| v.iter().map(|p| p[i]).collect::<Vec<_>>();
-    let fx = xy(&s.flange, 0);
-    let tx = xy(&s.target, 0);
-    let hx: Vec<Vec<f64>> = s.person.iter().map(|p| xy(p, 0)).collect();
-    let names = ["person head", "person left hand", "person right hand"];
+    // Fig. 9: top and side views of the tracking: the flange and the target in tracking mode
+    // (NaN elsewhere, so no segment joins two stints), the person's head as a dot at a few
+    // labelled times.
+    let tracked = |v: &[nalgebra::Vector3<f64>], i: usize| {
+        v.iter()
+            .zip(&s.in_tracking)
+            .map(|(p, tracking)| if *tracking { p[i] } else { f64::NAN })
+            .collect::<Vec<_>>()
+    };
+    let fx = tracked(&s.flange, 0);
+    let tx = tracked(&s.target, 0);
+    let tracking_ticks: Vec<usize> = (0..t.len()).filter(|&k| s.in_tracking[k]).collect();
+    let head = &s.person[0];
+    let person_at: Vec<usize> = (0..PERSON_MARKS)
+        .filter_map(|m| {
+            let k = *tracking_ticks.get(m * tracking_ticks.len() / PERSON_MARKS)?;
+            head.get(k)
+                .is_some_and(|p| p.iter().all(|v| v.is_finite()))
+                .then_some(k)
+        })
+        .collect();
     let view = |title: &str, y_desc: &str, axis: usize| {
-        let mut lines = vec![
-            line("flange", COLORS[0], &fx, xy(&s.flange, axis)),
-            Line {
-                dashed: true,
-                ..line("target", COLORS[2], &tx, xy(&s.target, axis))
-            },
+        let lines = vec![
+            line(
+                "flange (tracking)",
+                COLORS[0],
+                &fx,
+                tracked(&s.flange, axis),
+            ),
+            line(
+                "target (tracking)",
+                COLORS[2],
+                &tx,
+                tracked(&s.target, axis),
+            ),
         ];
-        for (k, p) in s.person.iter().enumerate() {
-            lines.push(line(names[k], COLORS[4 + k], &hx[k], xy(p, axis)));
-        }
+        let marks = person_at
+            .iter()
+            .map(|&k| Mark {
+                label: format!("person {:.0} s", t[k]),
+                x: head[k].x,
+                y: head[k][axis],
+                color: COLORS[4],
+            })
+            .collect();
         Panel {
             title: title.to_string(),
             x_desc: "x (m)",
@@ -310,6 +400,8 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
             vlines: vec![],
             y_clip: None,
             equal_aspect: true,
+            bands: vec![],
+            marks,
         }
     };
     go(
@@ -379,18 +471,52 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         vec![human, table, selfd],
     )?;
 
-    // Tracking error.
-    go(
-        "tracking.png",
-        (1200, 500),
-        (1, 1),
-        vec![panel(
-            "Tracking error (tracking mode, target seen by both cameras)",
+    // Tracking error, its phases shaded; the second panel is the same, zoomed to the steady
+    // following.
+    let bands: Vec<Band> = log
+        .phases
+        .iter()
+        .map(|p| {
+            let (label, color) = match p.kind {
+                PhaseKind::Acquisition => ("acquisition", COLORS[1]),
+                PhaseKind::Recovery => ("recovery", COLORS[4]),
+                PhaseKind::Steady => ("steady", COLORS[2]),
+                PhaseKind::Constrained => ("goal out of reach", COLORS[7]),
+            };
+            Band {
+                label,
+                x0: p.t0_s,
+                x1: p.t1_s,
+                color,
+            }
+        })
+        .collect();
+    let error_panel = |title: &str, y_clip: Option<(f64, f64)>| Panel {
+        y_clip,
+        bands: bands.to_vec(),
+        ..panel(
+            title,
             "flange to goal (mm)",
             vec![line("position error", COLORS[0], t, s.tracking_mm.clone())],
-            vec![],
+            vec![(
+                format!("settling band ({SETTLE_BAND_MM:.0} mm)"),
+                SETTLE_BAND_MM,
+                COLORS[3],
+            )],
             moves.clone(),
-        )],
+        )
+    };
+    go(
+        "tracking.png",
+        (1200, 900),
+        (2, 1),
+        vec![
+            error_panel(
+                "Tracking error (tracking mode, target seen by both cameras)",
+                None,
+            ),
+            error_panel("The same, up to 150 mm", Some((0.0, 150.0))),
+        ],
     )?;
 
     // Joint angles against limits.

@@ -6,7 +6,7 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use nalgebra::{Isometry3, Vector3};
 use uvs_core::controller::Mode;
-use uvs_sim::metrics::{Metrics, Sample, Summary, pose_error, workspace_error_mm};
+use uvs_sim::metrics::{Metrics, Phase, Sample, Summary, pose_error, workspace_error_mm};
 
 use crate::log::{RunInfo, TickIn, parse_calibration};
 
@@ -21,6 +21,8 @@ pub struct RunLog {
     pub summary: Summary,
     /// The ticks the plots draw (at most about [`PLOT_POINTS`], the last one always).
     pub series: Series,
+    /// The tracking phases (acquisition, recovery, steady, constrained), for the plots.
+    pub phases: Vec<Phase>,
     /// `/uvs/summary`, if the run wrote one.
     pub logged_summary: Option<Summary>,
     /// Why reading stopped before the end of the file (a truncated or damaged file): the ticks
@@ -106,6 +108,7 @@ pub fn read(path: &Path) -> Result<RunLog> {
     Ok(RunLog {
         series: series.finish(&info),
         summary: metrics.summary(),
+        phases: metrics.tracking_phases(),
         info,
         ticks,
         logged_summary,
@@ -151,6 +154,10 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         min_self_m: inf(t.min_self_m),
         controller_tick_us: t.controller_tick_us,
         contacts_started: t.contacts_started,
+        goal_reachable: t.goal_reachable,
+        goal_estimate: t.goal.map(Vector3::from),
+        normal_estimate: t.goal_normal.map(Vector3::from),
+        field_active: t.field_active,
     });
     Ok(())
 }
@@ -166,6 +173,8 @@ pub struct Series {
     pub calib_ws_mm: Vec<f64>,
     /// Tracking error (mm) where the metrics count it, NaN elsewhere.
     pub tracking_mm: Vec<f64>,
+    /// Whether the controller was in `Tracking` mode.
+    pub in_tracking: Vec<bool>,
     /// True distances (m).
     pub human_m: Vec<f64>,
     /// Table clearance (m).
@@ -198,6 +207,7 @@ impl Series {
         every_other(&mut self.calib_rot_deg);
         every_other(&mut self.calib_ws_mm);
         every_other(&mut self.tracking_mm);
+        every_other(&mut self.in_tracking);
         every_other(&mut self.human_m);
         every_other(&mut self.table_m);
         every_other(&mut self.self_m);
@@ -237,6 +247,7 @@ impl Series {
             f64::NAN
         };
         self.tracking_mm.push(tracking);
+        self.in_tracking.push(t.mode == Mode::Tracking.name());
         self.human_m.push(t.min_human_m.unwrap_or(f64::NAN));
         self.table_m.push(t.min_table_m.unwrap_or(f64::NAN));
         self.self_m.push(t.min_self_m.unwrap_or(f64::NAN));

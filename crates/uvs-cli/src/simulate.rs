@@ -521,6 +521,58 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         "orientation error RMS",
         opt(s.tracking.orientation_rms_deg, 1.0, "deg", 2),
     );
+    let t = &s.tracking;
+    row(
+        &format!("steady ({:.1} s): error RMS / p95", t.steady_s),
+        format!(
+            "{} / {}",
+            opt(t.steady_rms_mm, 1.0, "mm", 1),
+            opt(t.steady_p95_mm, 1.0, "mm", 1)
+        ),
+    );
+    row(
+        "steady: orientation RMS",
+        opt(t.steady_orientation_rms_deg, 1.0, "deg", 2),
+    );
+    row(
+        "steady: estimation / normal / following",
+        format!(
+            "{} / {} / {}",
+            opt(t.estimation_mm, 1.0, "mm", 1),
+            opt(t.normal_error_deg, 1.0, "deg", 2),
+            opt(t.following_mm, 1.0, "mm", 1)
+        ),
+    );
+    row(
+        "steady: field active / path ratio",
+        format!(
+            "{} / {}",
+            opt(t.field_active_fraction, 100.0, "%", 0),
+            opt(t.path_ratio, 1.0, "", 2).trim_end()
+        ),
+    );
+    let settle: Vec<String> = t
+        .acquisitions
+        .iter()
+        .map(|a| format!("{:.1} s: {}", a.t_s, opt(a.settle_s, 1.0, "s", 2)))
+        .collect();
+    row(
+        "acquisitions (entered at: settled after)",
+        if settle.is_empty() {
+            "-".to_string()
+        } else {
+            settle.join(", ")
+        },
+    );
+    let recoveries: Vec<String> = t.recovery_s.iter().map(|r| opt(*r, 1.0, "s", 2)).collect();
+    row(
+        &format!("constrained {:.1} s; recoveries", t.constrained_s),
+        if recoveries.is_empty() {
+            "-".to_string()
+        } else {
+            recoveries.join(", ")
+        },
+    );
     println!("calibration");
     row(
         "first calibrated after",

@@ -547,6 +547,9 @@ pub struct Diagnostics {
     pub target_base: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Where the mass was sent this tick (target, waypoint or hold point, base frame).
     pub mass_goal: Vector3<f64>,
+    /// In `Tracking`, the target's estimated face normal (base frame, unit) that the goal
+    /// stands off along; `None` in other modes and while the filter has no orientation.
+    pub goal_normal: Option<Vector3<f64>>,
     /// The virtual mass after the tick.
     pub mass: VirtualMass,
     /// Every force.
@@ -743,6 +746,7 @@ impl Controller {
             target_cam: None,
             target_base: None,
             mass_goal: Vector3::zeros(),
+            goal_normal: None,
             mass: VirtualMass::at_rest(Vector3::zeros(), UnitQuaternion::identity()),
             forces: Forces::default(),
             ik: StepReport {
@@ -972,6 +976,7 @@ impl Controller {
         self.diagnostics.calibration_update = None;
         self.diagnostics.calibration_adopted = self.adopted.take();
         self.diagnostics.target_update = None;
+        self.diagnostics.goal_normal = None;
         self.diagnostics.t_s = input.t_s;
         let q_ok = input.q.len() == self.q_cmd.len() && input.q.iter().all(|v| v.is_finite());
         if !q_ok {
@@ -1273,6 +1278,7 @@ impl Controller {
                 };
                 let offset = self.config.impedance.orientation_offset;
                 let r = estimate.map_or(mass.orientation, |r| r * offset);
+                self.diagnostics.goal_normal = estimate.map(|r| r * Vector3::z());
                 let away = match estimate {
                     Some(r) => r * Vector3::z(),
                     None => (flange.translation.vector - p)

@@ -205,6 +205,7 @@ fn tick_dict<'py>(
         d.target_cam.map(|e| snake(&format!("{:?}", e.status))),
     )?;
     out.set_item("mass_goal", v3(py, &d.mass_goal))?;
+    out.set_item("goal_normal", d.goal_normal.map(|n| v3(py, &n)))?;
     out.set_item("mass_position", v3(py, &d.mass.x))?;
     out.set_item("min_human_distance", d.min_human_distance_m)?;
     out.set_item("min_table_distance", d.min_table_distance_m)?;
@@ -284,9 +285,10 @@ impl Controller {
     /// a name), `untracked_joints`, `unplaced_people` (of the latest skeleton frame), `flange`
     /// (4, 4) at the command, `base_T_cam` (4, 4 or None), `target_base`,
     /// `target_velocity_base`, `target_cam` ((3,) or None), `target_status`, `mass_goal`,
-    /// `mass_position` (3,), `min_human_distance`, `min_table_distance`, `min_self_distance`
-    /// (m, inf when nothing is near), `tracking_error` (rad), `pairs`, `filter_status`,
-    /// `calibration_update` (as `OnlineCalibrator.observe`, or None).
+    /// `goal_normal` ((3,): the target normal the goal stands off along, in tracking; else
+    /// None), `mass_position` (3,), `min_human_distance`, `min_table_distance`,
+    /// `min_self_distance` (m, inf when nothing is near), `tracking_error` (rad), `pairs`,
+    /// `filter_status`, `calibration_update` (as `OnlineCalibrator.observe`, or None).
     #[pyo3(signature = (t, q, camera=None, skeleton=None))]
     fn step<'py>(
         &mut self,

@@ -18,7 +18,7 @@
 
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, Unit, Vector3};
 use thiserror::Error;
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::{
@@ -34,6 +34,7 @@ use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::{Capsule, RobotError, RobotModel};
 
 use crate::metrics::{Metrics, MetricsConfig, Sample, Summary};
+use crate::reach::GoalReach;
 use crate::rendered::{PrintedMarker, RenderedRig, Scene};
 use crate::scenario::{Camera, CameraMode, KINECT_V2_JOINTS, Scenario, TargetSpec};
 use crate::sensor::{
@@ -72,6 +73,9 @@ pub enum EpisodeError {
     /// The body model.
     #[error(transparent)]
     Human(#[from] HumanError),
+    /// The inverse kinematics of the reachability truth ([`crate::reach`]).
+    #[error("reachability truth: {0}")]
+    Ik(#[from] uvs_core::ik::IkError),
     /// The rendered cameras (dictionary, ids, OpenCV).
     #[error("rendered cameras: {0}")]
     Vision(#[from] uvs_vision::VisionError),
@@ -258,6 +262,9 @@ pub struct TickRecord<'a> {
     pub skeleton: Option<&'a SkeletonReading>,
     /// True distances.
     pub truth: TrueDistances,
+    /// Whether the true tracking goal can be reached ([`crate::reach`]; judged on tracking
+    /// ticks with the target seen, `true` on the others).
+    pub goal_reachable: bool,
     /// Wall time of the controller's step (µs).
     pub controller_tick_us: f64,
     /// The calibrator's state after this tick (`Calibrated` when the scenario fixes the
@@ -345,6 +352,8 @@ pub struct Episode {
     truth_query: DistanceQuery,
     truth_obstacles: Vec<Obstacle>,
     table_ignored_links: usize,
+    /// Whether the true tracking goal can be reached, for the metrics.
+    reach: GoalReach,
     kin: Kinematics,
     /// The true end-effector marker: its points (flange frame) and each face's normal.
     marker_points: Vec<Vector3<f64>>,
@@ -558,6 +567,14 @@ impl Episode {
         )?;
         let robot_capsules: Vec<(usize, Capsule)> =
             truth_query.robot_capsules().map(|(l, c)| (l, *c)).collect();
+        let reach = GoalReach::new(
+            &model,
+            config.ik,
+            config.safety,
+            table_ignored_links,
+            fixed + segments.len(),
+            config.distance.self_min_joint_gap,
+        )?;
         let n_robot = robot_capsules.len();
 
         let mut rig_move_times_s: Vec<f64> = scenario.rig_events.iter().map(|e| e.t_s).collect();
@@ -636,6 +653,7 @@ impl Episode {
             truth_query,
             truth_obstacles,
             table_ignored_links,
+            reach,
             kin,
             view_corners: Vec::with_capacity(marker_points.len()),
             view_normals: Vec::with_capacity(marker_normals.len()),
@@ -977,6 +995,22 @@ impl Episode {
             self.previous_calibration = calibration;
         }
         let rig_estimate = self.controller.base_T_cam();
+        let tracking = diagnostics.mode == Mode::Tracking;
+        let goal_reachable = if tracking && self.target_seen {
+            let config = self.controller.config();
+            let normal = target.rotation * Vector3::z();
+            let goal = Isometry3::from_parts(
+                Translation3::from(target.translation.vector + normal * config.tracking_standoff_m),
+                target.rotation * config.impedance.orientation_offset,
+            );
+            self.reach
+                .judge(&self.model, t, &goal, &self.q_true, &self.truth_obstacles)
+        } else {
+            if !tracking {
+                self.reach.reset();
+            }
+            true
+        };
         self.profile.truth_s += seconds(clock);
 
         // Physics: the command acts over the next millisecond.
@@ -1014,6 +1048,10 @@ impl Episode {
             min_self_m: truth.self_m,
             controller_tick_us,
             contacts_started,
+            goal_reachable,
+            goal_estimate: tracking.then_some(diagnostics.mass_goal),
+            normal_estimate: diagnostics.goal_normal,
+            field_active: diagnostics.forces.fields != Vector3::zeros(),
         });
         self.profile.truth_s += seconds(clock);
 
@@ -1046,6 +1084,7 @@ impl Episode {
             camera: frame.as_ref(),
             skeleton: skeleton.as_ref(),
             truth,
+            goal_reachable,
             controller_tick_us,
             calibration,
             contacts_started,

@@ -6,10 +6,12 @@
 //! script; [`sensor`] the stereo rig, skeleton tracker and encoders ([`rendered`]: the rig's
 //! cameras as rendered images and the real detector); [`episode`] plays a scenario
 //! against the controller at 1 kHz and hands every tick to a recorder; [`metrics`] turns the
-//! ticks into the run's [`metrics::Summary`].
+//! ticks into the run's [`metrics::Summary`], with [`reach`] judging from the truth whether
+//! the tracking goal could be reached.
 
 pub mod episode;
 pub mod metrics;
+pub mod reach;
 pub mod rendered;
 pub mod scenario;
 pub mod sensor;

@@ -9,8 +9,10 @@
 //!   by the controller's standoff along the true marker normal, and the angle between the flange
 //!   orientation and the true target orientation times the controller's orientation offset; over
 //!   the ticks in `Tracking` mode whose latest camera frame shows the target in both images.
-//!   These include the phases where the script puts the target out of the arm's reach or behind
-//!   a safety bound on purpose.
+//!   `rms_mm`, `p95_mm` and `orientation_rms_deg` take every such tick, including the phases
+//!   where the script puts the target out of the arm's reach or behind a safety bound on
+//!   purpose; the `steady_*` figures and the parts of the error take the steady ticks only
+//!   (settled after an acquisition or a recovery, the goal reachable: see [`tracking`]).
 //! * **calibration**: `time_to_first_s` is the first entry into `Calibrated`; the errors compare
 //!   the last estimate of `base_T_cam` with the truth at the end; `workspace_error_mm` is the RMS
 //!   distance between where the estimate and the truth put the points of [`WORKSPACE_GRID`]
@@ -23,12 +25,17 @@
 //!   stands on, as the controller does), true joint angles and speeds, contacts that started.
 //! * **timing**: wall time of `Controller::step` per tick, and simulated over wall time.
 
+pub mod tracking;
+
 use std::collections::BTreeMap;
 
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::Mode;
+
+pub use tracking::{Acquisition, Phase, PhaseKind, SETTLE_BAND_MM, SETTLE_HOLD_S};
+use tracking::{TrackTick, analyse};
 
 /// The grid the workspace calibration error is taken over (base frame, m): x from 0.2 to 1.0,
 /// y from −0.6 to 0.6, z from 0 to 1.2, 0.2 m apart (5 × 7 × 7 = 245 points), the volume in
@@ -68,6 +75,15 @@ pub struct Sample<'a> {
     pub controller_tick_us: f64,
     /// Contacts that started this tick.
     pub contacts_started: usize,
+    /// Whether the true tracking goal can be reached ([`crate::reach`]; read on tracking ticks
+    /// only).
+    pub goal_reachable: bool,
+    /// The controller's tracking goal (base, m), in `Tracking`.
+    pub goal_estimate: Option<Vector3<f64>>,
+    /// The target normal the controller's goal stands off along (base, unit), in `Tracking`.
+    pub normal_estimate: Option<Vector3<f64>>,
+    /// Whether a repulsive field acted on the virtual mass this tick.
+    pub field_active: bool,
 }
 
 /// Fixed facts the metrics need about the run.
@@ -93,15 +109,57 @@ pub struct MetricsConfig {
     pub orientation_offset: UnitQuaternion<f64>,
 }
 
-/// Tracking accuracy.
+/// Tracking accuracy (definitions: [`tracking`]). The figures added after the first three
+/// default when an older `summary.json` is read.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrackingSummary {
-    /// RMS position error (mm); `None` if never tracking with the target seen.
+    /// RMS position error (mm) over every tracking tick; `None` if never tracking with the
+    /// target seen.
     pub rms_mm: Option<f64>,
     /// 95th percentile of the position error (mm).
     pub p95_mm: Option<f64>,
     /// RMS orientation error (deg).
     pub orientation_rms_deg: Option<f64>,
+    /// RMS position error over the steady ticks (mm); `None` without any.
+    #[serde(default)]
+    pub steady_rms_mm: Option<f64>,
+    /// 95th percentile over the steady ticks (mm).
+    #[serde(default)]
+    pub steady_p95_mm: Option<f64>,
+    /// RMS orientation error over the steady ticks (deg).
+    #[serde(default)]
+    pub steady_orientation_rms_deg: Option<f64>,
+    /// Time of the steady ticks (s).
+    #[serde(default)]
+    pub steady_s: f64,
+    /// Sensing alone: RMS distance of the controller's goal from the true goal over the steady
+    /// ticks (mm).
+    #[serde(default)]
+    pub estimation_mm: Option<f64>,
+    /// RMS angle of the controller's target normal from the true one over the steady ticks
+    /// (deg).
+    #[serde(default)]
+    pub normal_error_deg: Option<f64>,
+    /// Motion alone: RMS distance of the flange from the controller's own goal over the steady
+    /// ticks (mm).
+    #[serde(default)]
+    pub following_mm: Option<f64>,
+    /// Share of the steady ticks in which a repulsive field acted on the virtual mass.
+    #[serde(default)]
+    pub field_active_fraction: Option<f64>,
+    /// Flange path length over goal path length, over the steady ticks.
+    #[serde(default)]
+    pub path_ratio: Option<f64>,
+    /// Time of the tracking ticks whose goal could not be reached (s).
+    #[serde(default)]
+    pub constrained_s: f64,
+    /// Per return to a reachable goal, the time until the error settled (s; `None`: it did
+    /// not before the goal was lost again or tracking ended).
+    #[serde(default)]
+    pub recovery_s: Vec<Option<f64>>,
+    /// One per entry into tracking.
+    #[serde(default)]
+    pub acquisitions: Vec<Acquisition>,
 }
 
 /// Calibration accuracy.
@@ -242,8 +300,9 @@ pub struct Metrics {
     calibrations: usize,
     last_rig: Option<(Isometry3<f64>, Isometry3<f64>)>,
     moves: Vec<RigMove>,
-    tracking_mm: Vec<f64>,
-    orientation_sq_deg: f64,
+    previous_mode: Option<Mode>,
+    tracking: Vec<TrackTick>,
+    stint_entries: Vec<f64>,
     min_human: f64,
     min_table: f64,
     min_self: f64,
@@ -297,8 +356,9 @@ impl Metrics {
             calibrations: 0,
             last_rig: None,
             moves,
-            tracking_mm: Vec::with_capacity(reserve),
-            orientation_sq_deg: 0.0,
+            previous_mode: None,
+            tracking: Vec::with_capacity(reserve),
+            stint_entries: Vec::new(),
             min_human: f64::INFINITY,
             min_table: f64::INFINITY,
             min_self: f64::INFINITY,
@@ -377,15 +437,30 @@ impl Metrics {
         }
 
         // Tracking.
+        if s.mode == Mode::Tracking && self.previous_mode != Some(Mode::Tracking) {
+            self.stint_entries.push(s.t_s);
+        }
+        self.previous_mode = Some(s.mode);
         if s.mode == Mode::Tracking
             && let Some(target) = s.target_seen
         {
             let normal = target.rotation * Vector3::z();
             let goal = target.translation.vector + normal * c.tracking_standoff_m;
-            self.tracking_mm
-                .push((s.flange.translation.vector - goal).norm() * 1e3);
+            let flange = s.flange.translation.vector;
             let wanted = target.rotation * c.orientation_offset;
-            self.orientation_sq_deg += s.flange.rotation.angle_to(&wanted).to_degrees().powi(2);
+            let nan_or = |x: Option<f64>| x.unwrap_or(f64::NAN);
+            self.tracking.push(TrackTick {
+                t_s: s.t_s,
+                flange,
+                goal,
+                orientation_deg: s.flange.rotation.angle_to(&wanted).to_degrees(),
+                estimation_mm: nan_or(s.goal_estimate.map(|g| (g - goal).norm() * 1e3)),
+                normal_deg: nan_or(s.normal_estimate.map(|n| n.angle(&normal).to_degrees())),
+                following_mm: nan_or(s.goal_estimate.map(|g| (flange - g).norm() * 1e3)),
+                reachable: s.goal_reachable,
+                field_active: s.field_active,
+                stint: self.stint_entries.len().saturating_sub(1),
+            });
         }
 
         // Safety.
@@ -416,17 +491,42 @@ impl Metrics {
         self.tick_us.push(s.controller_tick_us);
     }
 
+    /// The phases of the tracking so far (acquisitions, recoveries, steady and constrained
+    /// stretches), in time order.
+    pub fn tracking_phases(&self) -> Vec<Phase> {
+        analyse(&self.tracking, &self.stint_entries, self.config.dt_s).phases
+    }
+
     /// The summary so far.
     pub fn summary(&self) -> Summary {
         let c = &self.config;
-        let n_track = self.tracking_mm.len();
-        let mut sorted = self.tracking_mm.clone();
-        sorted.sort_by(f64::total_cmp);
-        let rms = |sum_sq: f64| (n_track > 0).then(|| (sum_sq / n_track as f64).sqrt());
+        let rms = |(sum_sq, n): (f64, usize)| (n > 0).then(|| (sum_sq / n as f64).sqrt());
+        let sum_sq =
+            |v: &mut dyn Iterator<Item = f64>| v.fold((0.0, 0), |(s, n), x| (s + x * x, n + 1));
+        let mut all: Vec<f64> = self.tracking.iter().map(TrackTick::error_mm).collect();
+        let all_sq = sum_sq(&mut all.iter().copied());
+        all.sort_by(f64::total_cmp);
+        let a = analyse(&self.tracking, &self.stint_entries, c.dt_s);
+        let mut steady = a.steady_mm.clone();
+        let steady_sq = sum_sq(&mut steady.iter().copied());
+        steady.sort_by(f64::total_cmp);
+        let n_steady = steady.len();
         let tracking = TrackingSummary {
-            rms_mm: rms(self.tracking_mm.iter().map(|e| e * e).sum()),
-            p95_mm: percentile(&sorted, 0.95),
-            orientation_rms_deg: rms(self.orientation_sq_deg),
+            rms_mm: rms(all_sq),
+            p95_mm: percentile(&all, 0.95),
+            orientation_rms_deg: rms(sum_sq(&mut self.tracking.iter().map(|t| t.orientation_deg))),
+            steady_rms_mm: rms(steady_sq),
+            steady_p95_mm: percentile(&steady, 0.95),
+            steady_orientation_rms_deg: rms((a.steady_orientation_sq, n_steady)),
+            steady_s: n_steady as f64 * c.dt_s,
+            estimation_mm: rms(a.estimation_sq),
+            normal_error_deg: rms(a.normal_sq),
+            following_mm: rms(a.following_sq),
+            field_active_fraction: (n_steady > 0).then(|| a.field_active as f64 / n_steady as f64),
+            path_ratio: (a.goal_path_m > 0.0).then(|| a.flange_path_m / a.goal_path_m),
+            constrained_s: a.constrained_s,
+            recovery_s: a.recovery_s,
+            acquisitions: a.acquisitions,
         };
         let final_errors = self.last_rig.map(|(e, t)| {
             let (rot, tr) = pose_error(&e, &t);
@@ -538,6 +638,10 @@ mod tests {
                 min_self_m: 1.0,
                 controller_tick_us: 1.0,
                 contacts_started: 0,
+                goal_reachable: true,
+                goal_estimate: None,
+                normal_estimate: None,
+                field_active: false,
             });
         }
         let summary = metrics.summary();
