@@ -185,3 +185,73 @@ impl GoalReach {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Translation3, Unit, Vector3};
+    use uvs_core::controller::ControllerConfig;
+    use uvs_core::distance::ObstacleShape;
+    use uvs_core::robot::Capsule;
+
+    use super::*;
+
+    fn judge() -> (RobotModel, GoalReach, Vec<Obstacle>) {
+        let model = RobotModel::tx90();
+        let c = ControllerConfig::default();
+        let gap = c.distance.self_min_joint_gap;
+        let reach = GoalReach::new(&model, c.ik, c.safety, c.table_ignored_links, 4, gap)
+            .expect("a judge for the TX90");
+        let table = Obstacle {
+            shape: ObstacleShape::HalfSpace {
+                point: Vector3::zeros(),
+                normal: Unit::new_normalize(Vector3::z()),
+            },
+            kind: ObstacleKind::Table,
+        };
+        (model, reach, vec![table])
+    }
+
+    /// A pose the arm itself takes is reachable; the same point moved beyond the arm's reach,
+    /// under the table top, or into a person is not; and the period holds the answer.
+    #[test]
+    fn reachable_goals_and_the_bounds_that_make_them_unreachable() {
+        let (model, mut reach, mut obstacles) = judge();
+        let q = [0.3, 0.4, 1.4, 0.2, 0.9, -0.5];
+        let mut kin = Kinematics::new(&model);
+        kin.forward_unchecked(&model, &q);
+        let pose = *kin.tip_pose();
+        assert!(pose.translation.z > 0.2, "{pose}");
+        let q0 = [0.0, 0.2, 1.6, 0.0, 0.8, 0.0];
+        assert!(reach.reachable(&model, &pose, &q0, &obstacles));
+
+        let moved = |d: Vector3<f64>| {
+            Isometry3::from_parts(
+                Translation3::from(pose.translation.vector + d),
+                pose.rotation,
+            )
+        };
+        assert!(!reach.reachable(&model, &moved(Vector3::new(3.0, 0.0, 0.0)), &q0, &obstacles));
+        let under = moved(Vector3::new(0.0, 0.0, -pose.translation.z - 0.05));
+        assert!(!reach.reachable(&model, &under, &q0, &obstacles));
+
+        // A person's forearm 5 cm from the flange: inside the 0.10 m protective distance.
+        let p = pose.translation.vector + Vector3::new(0.0, 0.0, 0.05 + 0.05);
+        obstacles.push(Obstacle {
+            shape: ObstacleShape::Capsule(Capsule {
+                a: p - Vector3::new(0.2, 0.0, 0.0),
+                b: p + Vector3::new(0.2, 0.0, 0.0),
+                radius: 0.05,
+            }),
+            kind: ObstacleKind::Human,
+        });
+        assert!(!reach.reachable(&model, &pose, &q0, &obstacles));
+        obstacles.pop();
+        assert!(reach.reachable(&model, &pose, &q0, &obstacles));
+
+        // The judgement holds for REACH_PERIOD_S, then is made again.
+        assert!(reach.judge(&model, 1.0, &pose, &q0, &obstacles));
+        let far = moved(Vector3::new(3.0, 0.0, 0.0));
+        assert!(reach.judge(&model, 1.005, &far, &q0, &obstacles));
+        assert!(!reach.judge(&model, 1.0 + REACH_PERIOD_S, &far, &q0, &obstacles));
+    }
+}

@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::Mode;
 
-pub use tracking::{Acquisition, Phase, PhaseKind, SETTLE_BAND_MM, SETTLE_HOLD_S};
+pub use tracking::{Acquisition, Phase, PhaseKind, SETTLE_BAND_DEG, SETTLE_BAND_MM, SETTLE_HOLD_S};
 use tracking::{TrackTick, analyse};
 
 /// The grid the workspace calibration error is taken over (base frame, m): x from 0.2 to 1.0,

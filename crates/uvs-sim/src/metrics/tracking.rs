@@ -4,8 +4,10 @@
 //! tick*. A *stint* is one uninterrupted stay in `Tracking`. Within a stint, the ticks where the
 //! true goal cannot be reached ([`crate::reach`]) are *constrained*; the others form runs, each
 //! of which starts *settling*: an acquisition at the start of the stint, a recovery after a
-//! constrained run. A run has settled at its first tick from which the error stays below
-//! [`SETTLE_BAND_MM`] for [`SETTLE_HOLD_S`]; from there to the end of the run its ticks are
+//! constrained run. A run has settled at its first tick from which the position error stays
+//! below [`SETTLE_BAND_MM`] and the orientation error below [`SETTLE_BAND_DEG`] for
+//! [`SETTLE_HOLD_S`] (the flange often arrives turned far from the target's orientation, and
+//! the turn takes longer than the approach); from there to the end of the run its ticks are
 //! *steady*, whatever the error does later (an excursion after settling is a following error
 //! and counts). A run that ends before it settles has no steady ticks.
 //!
@@ -15,8 +17,11 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// The settling band (mm): the error must stay below it for [`SETTLE_HOLD_S`].
+/// The settling band (mm): the position error must stay below it for [`SETTLE_HOLD_S`].
 pub const SETTLE_BAND_MM: f64 = 50.0;
+
+/// The settling band of the orientation error (deg).
+pub const SETTLE_BAND_DEG: f64 = 10.0;
 
 /// How long the error must stay in the band for the run to count as settled (s).
 pub const SETTLE_HOLD_S: f64 = 0.5;
@@ -60,7 +65,8 @@ pub struct Acquisition {
     pub t_s: f64,
     /// The error at the first tracking tick (mm).
     pub start_error_mm: f64,
-    /// From the entry until the error settled ([`SETTLE_BAND_MM`] for [`SETTLE_HOLD_S`]) (s);
+    /// From the entry until the error settled ([`SETTLE_BAND_MM`] and [`SETTLE_BAND_DEG`] for
+    /// [`SETTLE_HOLD_S`]) (s);
     /// `None`: it did not settle (the stint ended first, or the goal was out of reach).
     pub settle_s: Option<f64>,
     /// How far the flange went past the goal, along the direction it approached from, before
@@ -117,7 +123,7 @@ fn settle_index(run: &[TrackTick]) -> Option<usize> {
     let mut next_bad_t = f64::INFINITY;
     let mut first = None;
     for (i, tick) in run.iter().enumerate().rev() {
-        if tick.error_mm() >= SETTLE_BAND_MM {
+        if tick.error_mm() >= SETTLE_BAND_MM || tick.orientation_deg >= SETTLE_BAND_DEG {
             next_bad_t = tick.t_s;
             continue;
         }
@@ -313,6 +319,14 @@ mod tests {
         let a = analyse(&ticks[..900], &[0.0], DT);
         assert_eq!(a.acquisitions[0].settle_s, None);
         assert!(a.steady_mm.is_empty());
+
+        // In the band from 0.6 s but turned 20° until 0.9 s: settled only then.
+        for t in &mut ticks[..900] {
+            t.orientation_deg = 20.0;
+        }
+        let a = analyse(&ticks, &[0.0], DT);
+        let settle = a.acquisitions[0].settle_s.expect("settled");
+        assert!((settle - 0.9).abs() < 1e-9, "{settle}");
     }
 
     /// Constrained ticks are counted as such, and the run after them is a recovery whose
