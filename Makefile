@@ -44,11 +44,12 @@ test-python: python
 	$(PY) -m pytest -q tests/python
 
 # End to end: the uvs-cli binary (debug build), its MCAP read back by the Python mcap package.
-# `cargo test --no-run` builds target/debug/uvs-cli with the workspace's test features, the binary
-# `make test-rust` already built; `cargo build -p uvs-cli` resolves features for that package alone
-# and rebuilt a dozen crates (2.5 min on a fresh machine).
+# `cargo test --no-run` (the default members, as `make test-rust`) builds target/debug/uvs-cli
+# with the features `make test-rust` resolved, so in `make test` it is already there;
+# `cargo build -p uvs-cli` resolves features for that package alone and rebuilt a dozen crates
+# (2.5 min on a fresh machine).
 test-e2e: setup
-	cargo test --workspace --no-run
+	cargo test --no-run
 	$(PY) -m pytest -q tests/e2e
 
 test: lint test-rust test-fuzz test-python test-e2e

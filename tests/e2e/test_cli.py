@@ -1,4 +1,4 @@
-"""End-to-end tests of the uvs-cli binary (debug build: `cargo test --workspace --no-run` builds it).
+"""End-to-end tests of the uvs-cli binary (debug build: `cargo test --no-run` builds it).
 
 The MCAP log is read back with the independent Python `mcap` reader; `report` must rebuild the
 same summary.json from it; every bad input gives exit code 2 and a one-line message naming the
@@ -22,7 +22,7 @@ DURATION_S = 2.0
 TICKS = 2000
 
 if not BIN.exists():
-    pytest.exit(f"{BIN} not found: run `cargo test --workspace --no-run` (or `make test-e2e`) first", returncode=2)
+    pytest.exit(f"{BIN} not found: run `cargo test --no-run` (or `make test-e2e`) first", returncode=2)
 
 
 def cli(*args, cwd=None, timeout=120):
