@@ -126,7 +126,7 @@ pub struct ControllerConfig {
     pub impedance: ImpedanceConfig,
     /// Damping and weights of the differential IK step.
     pub ik: IkSettings,
-    /// Gain of the IK step on the flange-to-mass position error (1/s). Default 30.
+    /// Gain of the IK step on the flange-to-mass position error (1/s). Default 10.
     pub position_gain_per_s: f64,
     /// Gain of the IK step on the flange-to-mass rotation error (1/s). Default 10.
     pub orientation_gain_per_s: f64,
@@ -233,7 +233,14 @@ impl Default for ControllerConfig {
             dt_s: 0.001,
             impedance: ImpedanceConfig::default(),
             ik: IkSettings::default(),
-            position_gain_per_s: 30.0,
+            // The flange's pull towards the mass, on top of the mass's own velocity. At 30/s a
+            // 10 mm lag asked for 0.3 m/s at once, far beyond the 10 rad/s² the safety filter
+            // allows, so the filter clipped nearly every tick and the clipping became lag and
+            // overshoot (the flange travelled 2.2× the goal's path in `track`). At 10/s the
+            // demand stays within the bound: steady RMS over seeds 1–5 of `track` 51 → 27 mm
+            // together with the person's field and the orientation filter below (the tracking
+            // study, `cargo run --release -p uvs-sim --example tracking`).
+            position_gain_per_s: 10.0,
             orientation_gain_per_s: 10.0,
             max_flange_speed_m_s: 1.0,
             max_flange_rate_rad_s: 2.0,

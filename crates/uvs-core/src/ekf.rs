@@ -200,8 +200,14 @@ pub struct TargetEkfConfig {
     /// measurements are [`UpdateStatus::TooOld`]. Default 0.25.
     pub max_latency_s: f64,
     /// Angular random-walk density of the orientation model (rad²/s): the orientation error
-    /// variance grows by this much per second per axis. Default 0.05 (judgement: ~0.2 rad of
-    /// drift per second for a hand-held target).
+    /// variance grows by this much per second per axis. Default 0.005 (~0.07 rad in a second:
+    /// a hand that carries a target turns it slowly). The 80 mm target's normal measured from
+    /// its triangulated corners is several degrees off per frame at 1.5 m, and the former 0.05
+    /// passed most of that into the tracking goal (0.45 m in front of the marker); below
+    /// ~0.002 the estimate lags a turning hand by more than it gains. Tracking study, seeds 1–5
+    /// of `track`, mean normal error / steady RMS: 0.05 → 3.3° / 28.1 mm, 0.005 → 2.6° /
+    /// 26.9 mm, 0.002 → 2.7° / 28.6 mm, 0.001 → 3.0° / 30.2 mm. (An angular-rate state on top
+    /// of the walk, tried, did worse: 3.4–4.9°.)
     pub orientation_random_walk_rad2_s: f64,
     /// Standard deviation added in quadrature to each axis of the propagated orientation
     /// measurement noise (rad), for what the corner model leaves out (marker flatness, corner
@@ -224,7 +230,7 @@ impl Default for TargetEkfConfig {
             initial_velocity_std_m_s: 1.0,
             initial_acceleration_std_m_s2: 2.0,
             max_latency_s: 0.25,
-            orientation_random_walk_rad2_s: 0.05,
+            orientation_random_walk_rad2_s: 0.005,
             orientation_sigma_floor_rad: 0.005,
         }
     }

@@ -235,17 +235,20 @@ impl Default for ImpedanceConfig {
                 gain_n: 20.0,
                 alpha: 30.0,
             },
-            // Balances the capped attraction (60 N) at 0.14 m from a person, above the
-            // protective distance (0.10 m), so a target held close to the body never pulls the
-            // arm into a stop; the QP filter keeps the hard 0.10 m. The former 0.30 m (balance
-            // at 0.19 m) held the flange about 6 cm short of the goal along the marker's normal
-            // whenever the person was near: tracking RMS in the simulated scenarios `track`
-            // 127 → 113 mm, `human-avoid` 297 → 117 mm, `default` 273 → 200 mm; the smallest
-            // person distance stays ≥ 0.148 m in every scenario, no contact.
+            // Starts at 0.15 m, well inside the working distance: the flange tracks 0.45 m in
+            // front of the marker, which puts the arm about 0.17–0.25 m from the hand holding
+            // it. The former 0.25 m sat on that distance, the person's capsules carry a few
+            // centimetres of noise, and the field flickered on and off 13 times a second
+            // (active on 37 % of the steady ticks of `track`, 30 mm of its error). Steep enough
+            // to balance the capped attraction (60 N) at 0.12 m, above the protective distance
+            // (0.10 m), so a target held close to the body never pulls the arm into a stop;
+            // the QP filter keeps the hard 0.10 m. Tracking study, seeds 1–5: the smallest
+            // person distance 0.143–0.177 m in `track`, `default`, `human-avoid` (0.181–0.219
+            // m before), field active on ≤ 2 % of the steady ticks.
             human: Barrier {
-                threshold: 0.25,
-                gain_n: 30.0,
-                alpha: 10.0,
+                threshold: 0.15,
+                gain_n: 40.0,
+                alpha: 30.0,
             },
             obstacle: Barrier {
                 threshold: 0.15,

@@ -118,12 +118,19 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
     assert_rig_moves(&s, 1, 20.0, 1.5);
     // The script puts the target where the goal cannot be reached on purpose (below the table,
     // out of reach, at the base) and makes the approach after calibration and after the
-    // recalibration; in between the flange follows within centimetres. Measured 224 mm RMS
-    // (200 mm while the marker was seen from every side, 273 mm with the former 0.30 m person
-    // field); the bound is 200 mm plus 25 %: a regression guard of today's controller, not a
-    // requirement (the tracking aims are open work).
+    // recalibration; in between the flange follows within centimetres. Measured 196 mm RMS
+    // over every tracking tick, 16 s of them with the goal out of reach, and 21.4 mm over the
+    // steady ticks (docs/tracking.md); the bounds are those plus 25 %: regression guards of
+    // today's controller, not requirements (the tracking aims are open work).
     let rms = s.tracking.rms_mm.expect("tracked");
-    assert!(rms < 256.0, "tracking RMS {rms} mm");
+    assert!(rms < 246.0, "tracking RMS {rms} mm");
+    let steady = s.tracking.steady_rms_mm.expect("steady ticks");
+    assert!(steady < 27.0, "steady RMS {steady} mm");
+    assert!(
+        s.tracking.constrained_s > 10.0,
+        "the scripted out-of-reach phases: {} s",
+        s.tracking.constrained_s
+    );
     assert!(s.modes["tracking"] >= 40.0, "{:?}", s.modes);
 }
 
@@ -186,14 +193,24 @@ fn track_calibrates_then_follows_the_person_safely() {
     assert!(human >= protective_m(), "min human distance {human}");
     assert!(s.modes["tracking"] >= 15.0, "{:?}", s.modes);
     // The goal is 0.45 m in front of the marker. The RMS counts every tick in Tracking, the
-    // approach too: tracking starts with the flange about 0.6 m from the goal, where the
-    // calibration left it, and it closes in at up to 1 m/s. Once there, the flange stays within
-    // a few centimetres of the goal but where the person's field (0.25 m from their hand and
-    // arm) holds it back. Measured 113 mm RMS, p95 130 mm (127 mm with the former 0.30 m field,
-    // 353 mm with raw skeleton velocities); the bound is that plus 25 %: a regression guard,
-    // not a requirement (the aims, ≤ 15 mm steady, are open work).
-    let rms = s.tracking.rms_mm.expect("tracked");
-    assert!(rms < 140.0, "tracking RMS {rms} mm");
+    // approach too: tracking starts with the flange about 0.8 m from the goal, where the
+    // calibration left it, and it closes in at up to 1 m/s. Once settled, the flange follows
+    // within a few centimetres, most of it the noise of the target's normal times the standoff
+    // (docs/tracking.md). Measured 106.5 mm RMS, 30.5 mm steady (51 mm with the former person
+    // field, IK gain and orientation filter), steady orientation 3.4°, the person's field
+    // active on 1 % of the steady ticks (35 % before); the bounds are those plus 25 % (the
+    // field share 5 %): regression guards, not requirements (the aims, ≤ 15 mm steady, are
+    // open work).
+    let t = &s.tracking;
+    let rms = t.rms_mm.expect("tracked");
+    assert!(rms < 133.0, "tracking RMS {rms} mm");
+    let steady = t.steady_rms_mm.expect("steady ticks");
+    assert!(steady < 38.0, "steady RMS {steady} mm");
+    let orientation = t.steady_orientation_rms_deg.expect("steady ticks");
+    assert!(orientation < 4.3, "steady orientation RMS {orientation}°");
+    let field = t.field_active_fraction.expect("steady ticks");
+    assert!(field < 0.05, "field active on {field} of the steady ticks");
+    assert!(t.steady_s > 15.0, "{} s steady", t.steady_s);
 }
 
 #[test]
@@ -202,11 +219,14 @@ fn the_free_arm_sweeping_through_is_kept_at_the_protective_distance() {
     assert_safe(&s);
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
-    // The arm gives way to the sweep and comes back: measured 117 mm RMS (297 mm with the
-    // former 0.30 m person field, which held it off the goal while the free arm was near);
-    // the bound is that plus 25 %: a regression guard, not a requirement.
+    // The arm gives way to the sweep and comes back: measured 91.3 mm RMS over every
+    // tracking tick, 20.0 mm steady (297 mm, then 117 mm, with the former 0.30 m and 0.25 m
+    // person fields, which held it off the goal while the free arm was near); the bounds are
+    // those plus 25 %: regression guards, not requirements.
     let rms = s.tracking.rms_mm.expect("tracked");
-    assert!(rms < 145.0, "tracking RMS {rms} mm");
+    assert!(rms < 114.0, "tracking RMS {rms} mm");
+    let steady = s.tracking.steady_rms_mm.expect("steady ticks");
+    assert!(steady < 25.0, "steady RMS {steady} mm");
 }
 
 #[test]
@@ -360,7 +380,23 @@ fn summary_has_exactly_the_documented_fields() {
     );
     assert_eq!(
         keys(&v["tracking"]),
-        set(&["rms_mm", "p95_mm", "orientation_rms_deg"])
+        set(&[
+            "rms_mm",
+            "p95_mm",
+            "orientation_rms_deg",
+            "steady_rms_mm",
+            "steady_p95_mm",
+            "steady_orientation_rms_deg",
+            "steady_s",
+            "estimation_mm",
+            "normal_error_deg",
+            "following_mm",
+            "field_active_fraction",
+            "path_ratio",
+            "constrained_s",
+            "recovery_s",
+            "acquisitions"
+        ])
     );
     assert_eq!(
         keys(&v["calibration"]),
