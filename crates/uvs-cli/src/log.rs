@@ -279,6 +279,9 @@ struct TickOut {
     contacts_started: usize,
     /// Whether the true tracking goal could be reached (judged on tracking ticks).
     goal_reachable: bool,
+    /// On a stint's first tracking tick: the bang-bang floor of the move to the goal (s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    acquisition_floor_s: Option<f64>,
     /// The controller's tracking goal and the target normal it stands off along (base), in
     /// `tracking`.
     goal: Option<[f64; 3]>,
@@ -524,6 +527,9 @@ pub struct TickIn {
     /// Whether the true tracking goal could be reached (logs before it: always).
     #[serde(default = "yes")]
     pub goal_reachable: bool,
+    /// On a stint's first tracking tick: the bang-bang floor of the move to the goal (s).
+    #[serde(default)]
+    pub acquisition_floor_s: Option<f64>,
     /// The controller's tracking goal (base, m).
     #[serde(default)]
     pub goal: Option<[f64; 3]>,
@@ -1327,6 +1333,7 @@ impl Recorder for McapRecorder {
             min_self_m: fin(tick.truth.self_m),
             contacts_started,
             goal_reachable: tick.goal_reachable,
+            acquisition_floor_s: tick.acquisition_floor_s,
             goal: (tick.diagnostics.mode == uvs_core::controller::Mode::Tracking)
                 .then(|| tick.diagnostics.mass_goal.into()),
             goal_normal: tick.diagnostics.goal_normal.map(Into::into),

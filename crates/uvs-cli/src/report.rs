@@ -155,6 +155,7 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         controller_tick_us: t.controller_tick_us,
         contacts_started: t.contacts_started,
         goal_reachable: t.goal_reachable,
+        acquisition_floor_s: t.acquisition_floor_s,
         goal_estimate: t.goal.map(Vector3::from),
         normal_estimate: t.goal_normal.map(Vector3::from),
         field_active: t.field_active,

@@ -554,10 +554,17 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
     let settle: Vec<String> = t
         .acquisitions
         .iter()
-        .map(|a| format!("{:.1} s: {}", a.t_s, opt(a.settle_s, 1.0, "s", 2)))
+        .map(|a| {
+            format!(
+                "{:.1} s: {} (floor {})",
+                a.t_s,
+                opt(a.settle_s, 1.0, "s", 2),
+                opt(a.floor_s, 1.0, "s", 2)
+            )
+        })
         .collect();
     row(
-        "acquisitions (entered at: settled after)",
+        "acquisitions (at: settled after, move floor)",
         if settle.is_empty() {
             "-".to_string()
         } else {

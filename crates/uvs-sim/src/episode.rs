@@ -265,6 +265,10 @@ pub struct TickRecord<'a> {
     /// Whether the true tracking goal can be reached ([`crate::reach`]; judged on tracking
     /// ticks with the target seen, `true` on the others).
     pub goal_reachable: bool,
+    /// On a stint's first tracking tick with the target seen: the bang-bang time floor of the
+    /// move from the true joints to a configuration at the true goal
+    /// ([`GoalReach::move_floor_s`]); `None` on every other tick.
+    pub acquisition_floor_s: Option<f64>,
     /// Wall time of the controller's step (µs).
     pub controller_tick_us: f64,
     /// The calibrator's state after this tick (`Calibrated` when the scenario fixes the
@@ -354,6 +358,8 @@ pub struct Episode {
     table_ignored_links: usize,
     /// Whether the true tracking goal can be reached, for the metrics.
     reach: GoalReach,
+    /// The next tracking tick with the target seen is a stint's first: its move floor is due.
+    floor_pending: bool,
     kin: Kinematics,
     /// The true end-effector marker: its points (flange frame) and each face's normal.
     marker_points: Vec<Vector3<f64>>,
@@ -654,6 +660,7 @@ impl Episode {
             truth_obstacles,
             table_ignored_links,
             reach,
+            floor_pending: true,
             kin,
             view_corners: Vec::with_capacity(marker_points.len()),
             view_normals: Vec::with_capacity(marker_normals.len()),
@@ -996,6 +1003,7 @@ impl Episode {
         }
         let rig_estimate = self.controller.base_T_cam();
         let tracking = diagnostics.mode == Mode::Tracking;
+        let mut acquisition_floor_s = None;
         let goal_reachable = if tracking && self.target_seen {
             let config = self.controller.config();
             let normal = target.rotation * Vector3::z();
@@ -1003,11 +1011,19 @@ impl Episode {
                 Translation3::from(target.translation.vector + normal * config.tracking_standoff_m),
                 target.rotation * config.impedance.orientation_offset,
             );
-            self.reach
-                .judge(&self.model, t, &goal, &self.q_true, &self.truth_obstacles)
+            let reachable =
+                self.reach
+                    .judge(&self.model, t, &goal, &self.q_true, &self.truth_obstacles);
+            if self.floor_pending {
+                self.floor_pending = false;
+                let a = config.safety.joint_acceleration_limit_radps2;
+                acquisition_floor_s = self.reach.move_floor_s(&self.model, &self.q_true, a);
+            }
+            reachable
         } else {
             if !tracking {
                 self.reach.reset();
+                self.floor_pending = true;
             }
             true
         };
@@ -1049,6 +1065,7 @@ impl Episode {
             controller_tick_us,
             contacts_started,
             goal_reachable,
+            acquisition_floor_s,
             goal_estimate: tracking.then_some(diagnostics.mass_goal),
             normal_estimate: diagnostics.goal_normal,
             field_active: diagnostics.forces.fields != Vector3::zeros(),
@@ -1085,6 +1102,7 @@ impl Episode {
             skeleton: skeleton.as_ref(),
             truth,
             goal_reachable,
+            acquisition_floor_s,
             controller_tick_us,
             calibration,
             contacts_started,

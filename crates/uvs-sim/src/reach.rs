@@ -21,6 +21,21 @@ use uvs_core::safety::SafetyFilterConfig;
 /// in that time.
 pub const REACH_PERIOD_S: f64 = 0.01;
 
+/// The shortest time to move one joint `distance` (rad) from rest to rest with speed at most
+/// `v_max` (rad/s) and acceleration at most `a_max` (rad/s²): accelerate, coast, brake
+/// (`d/v + v/a` when `d ≥ v²/a`), or accelerate and brake (`2√(d/a)`) when the speed limit is
+/// never reached. 0 for a limit that is not positive.
+pub fn bang_bang_s(distance: f64, v_max: f64, a_max: f64) -> f64 {
+    if !(v_max > 0.0 && a_max > 0.0) {
+        return 0.0;
+    }
+    if distance >= v_max * v_max / a_max {
+        distance / v_max + v_max / a_max
+    } else {
+        2.0 * (distance / a_max).sqrt()
+    }
+}
+
 /// The judge of [`crate::reach`]; allocation-free after [`GoalReach::new`].
 pub struct GoalReach {
     ik: IkSolver,
@@ -107,6 +122,25 @@ impl GoalReach {
         self.next_t_s = t_s + REACH_PERIOD_S - 1e-9;
         self.last = self.reachable(model, goal, q_true, obstacles);
         self.last
+    }
+
+    /// The time floor of a move from `q_from` to the configuration the last judgement found
+    /// (`None` when it found none): every joint moving at once, from rest to rest, at its
+    /// speed limit and `acceleration_radps2` ([`bang_bang_s`]), the slowest joint deciding.
+    pub fn move_floor_s(
+        &self,
+        model: &RobotModel,
+        q_from: &[f64],
+        acceleration_radps2: f64,
+    ) -> Option<f64> {
+        self.warm.then(|| {
+            self.q_warm
+                .iter()
+                .zip(q_from)
+                .zip(model.velocity_limits())
+                .map(|((q, q0), v)| bang_bang_s((q - q0).abs(), *v, acceleration_radps2))
+                .fold(0.0, f64::max)
+        })
     }
 
     /// Forget the warm start (a new acquisition: the goal jumped).
@@ -211,6 +245,22 @@ mod tests {
         (model, reach, vec![table])
     }
 
+    /// The bang-bang time against the closed forms: 1 rad at 2 rad/s and 10 rad/s² coasts
+    /// (0.5 + 0.2 s); 0.1 rad never reaches the speed (2√0.01 = 0.2 s); the two meet at v²/a.
+    #[test]
+    fn bang_bang_time_of_a_joint_move() {
+        assert!((bang_bang_s(1.0, 2.0, 10.0) - 0.7).abs() < 1e-12);
+        assert!((bang_bang_s(0.1, 2.0, 10.0) - 0.2).abs() < 1e-12);
+        let at = 4.0 / 10.0;
+        let (below, above) = (
+            bang_bang_s(at - 1e-9, 2.0, 10.0),
+            bang_bang_s(at, 2.0, 10.0),
+        );
+        assert!((below - above).abs() < 1e-6, "{below} {above}");
+        assert_eq!(bang_bang_s(0.0, 2.0, 10.0), 0.0);
+        assert_eq!(bang_bang_s(1.0, 0.0, 10.0), 0.0);
+    }
+
     /// A pose the arm itself takes is reachable; the same point moved beyond the arm's reach,
     /// under the table top, or into a person is not; and the period holds the answer.
     #[test]
@@ -247,6 +297,10 @@ mod tests {
         assert!(!reach.reachable(&model, &pose, &q0, &obstacles));
         obstacles.pop();
         assert!(reach.reachable(&model, &pose, &q0, &obstacles));
+
+        // The floor of the move from q0 to the solution: the slowest joint's bang-bang time.
+        let floor = reach.move_floor_s(&model, &q0, 10.0).expect("a solution");
+        assert!(floor > 0.0 && floor < 3.0, "{floor}");
 
         // The judgement holds for REACH_PERIOD_S, then is made again.
         assert!(reach.judge(&model, 1.0, &pose, &q0, &obstacles));

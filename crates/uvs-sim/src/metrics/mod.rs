@@ -78,6 +78,8 @@ pub struct Sample<'a> {
     /// Whether the true tracking goal can be reached ([`crate::reach`]; read on tracking ticks
     /// only).
     pub goal_reachable: bool,
+    /// On a stint's first tracking tick: the bang-bang floor of the move to the goal (s).
+    pub acquisition_floor_s: Option<f64>,
     /// The controller's tracking goal (base, m), in `Tracking`.
     pub goal_estimate: Option<Vector3<f64>>,
     /// The target normal the controller's goal stands off along (base, unit), in `Tracking`.
@@ -458,6 +460,7 @@ impl Metrics {
                 normal_deg: nan_or(s.normal_estimate.map(|n| n.angle(&normal).to_degrees())),
                 following_mm: nan_or(s.goal_estimate.map(|g| (flange - g).norm() * 1e3)),
                 reachable: s.goal_reachable,
+                floor_s: s.acquisition_floor_s.unwrap_or(f64::NAN),
                 field_active: s.field_active,
                 stint: self.stint_entries.len().saturating_sub(1),
             });
@@ -639,6 +642,7 @@ mod tests {
                 controller_tick_us: 1.0,
                 contacts_started: 0,
                 goal_reachable: true,
+                acquisition_floor_s: None,
                 goal_estimate: None,
                 normal_estimate: None,
                 field_active: false,

@@ -43,6 +43,8 @@ pub(crate) struct TrackTick {
     /// The flange against the controller's goal (mm; NaN without one).
     pub following_mm: f64,
     pub reachable: bool,
+    /// The bang-bang floor of the stint's move (s), on its first tick; NaN elsewhere.
+    pub floor_s: f64,
     pub field_active: bool,
     /// Index of the stint.
     pub stint: usize,
@@ -72,6 +74,12 @@ pub struct Acquisition {
     /// How far the flange went past the goal, along the direction it approached from, before
     /// it settled (mm; 0 for an approach from one side).
     pub overshoot_mm: f64,
+    /// The time floor of the move at the entry: every joint from where it was to a
+    /// configuration at the goal, rest to rest, at its speed limit and the safety filter's
+    /// acceleration bound, the slowest deciding ([`crate::reach::bang_bang_s`]); `None` when
+    /// the goal could not be reached at the entry.
+    #[serde(default)]
+    pub floor_s: Option<f64>,
 }
 
 /// What a stretch of tracking was (for the plots).
@@ -167,6 +175,7 @@ fn analyse_stint(ticks: &[TrackTick], entry_t: f64, dt_s: f64, a: &mut Analysis)
         start_error_mm: ticks.first().map_or(f64::NAN, TrackTick::error_mm),
         settle_s: None,
         overshoot_mm: 0.0,
+        floor_s: ticks.first().map(|t| t.floor_s).filter(|f| f.is_finite()),
     };
     let mut start = 0;
     while start < ticks.len() {
@@ -260,6 +269,7 @@ mod tests {
             normal_deg: 0.5,
             following_mm: 3.0,
             reachable,
+            floor_s: if t == 0.0 { 0.4 } else { f64::NAN },
             field_active: false,
             stint,
         }
@@ -280,6 +290,7 @@ mod tests {
         assert!((settle - 0.2 * 6f64.ln()).abs() < 1.5e-3, "{settle}");
         assert_eq!(a.acquisitions[0].overshoot_mm, 0.0);
         assert!((a.acquisitions[0].start_error_mm - 300.0).abs() < 1e-9);
+        assert_eq!(a.acquisitions[0].floor_s, Some(0.4));
         let steady = a.steady_mm.len();
         assert_eq!(steady, 2000 - 359, "{steady}");
         assert_eq!(a.phases.len(), 2);
