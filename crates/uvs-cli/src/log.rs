@@ -1334,10 +1334,9 @@ impl Recorder for McapRecorder {
             contacts_started,
             goal_reachable: tick.goal_reachable,
             acquisition_floor_s: tick.acquisition_floor_s,
-            goal: (tick.diagnostics.mode == uvs_core::controller::Mode::Tracking)
-                .then(|| tick.diagnostics.mass_goal.into()),
+            goal: tick.diagnostics.tracking_goal().map(Into::into),
             goal_normal: tick.diagnostics.goal_normal.map(Into::into),
-            field_active: tick.diagnostics.forces.fields != Vector3::zeros(),
+            field_active: tick.diagnostics.forces.field_active(),
             person_head: point(3),
             person_hand_left: point(7),
             person_hand_right: point(11),

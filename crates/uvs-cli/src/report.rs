@@ -4,9 +4,11 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use uvs_core::controller::Mode;
-use uvs_sim::metrics::{Metrics, Phase, Sample, Summary, pose_error, workspace_error_mm};
+use uvs_sim::metrics::{
+    Metrics, Phase, Sample, Summary, pose_error, tracking_goal, workspace_error_mm,
+};
 
 use crate::log::{RunInfo, TickIn, parse_calibration};
 
@@ -241,9 +243,12 @@ impl Series {
         let flange = t.flange.iso();
         let target = t.target.iso();
         let tracking = if t.mode == Mode::Tracking.name() && t.target_seen {
-            let normal = target.rotation * Vector3::z();
-            let goal = target.translation.vector + normal * info.tracking_standoff_m;
-            (flange.translation.vector - goal).norm() * 1e3
+            let goal = tracking_goal(
+                &target,
+                info.tracking_standoff_m,
+                &UnitQuaternion::identity(),
+            );
+            (flange.translation.vector - goal.translation.vector).norm() * 1e3
         } else {
             f64::NAN
         };

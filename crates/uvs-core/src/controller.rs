@@ -591,6 +591,14 @@ pub struct Diagnostics {
     pub halt: Option<Halt>,
 }
 
+impl Diagnostics {
+    /// The tracking goal the mass was sent to, in `Tracking` (`mass_goal`); `None` in the other
+    /// modes, where `mass_goal` is a waypoint or a hold point.
+    pub fn tracking_goal(&self) -> Option<Vector3<f64>> {
+        (self.mode == Mode::Tracking).then_some(self.mass_goal)
+    }
+}
+
 /// The controller. Build with [`Controller::new`], then call [`Controller::step`] every tick.
 pub struct Controller {
     config: ControllerConfig,

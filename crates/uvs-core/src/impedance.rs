@@ -405,6 +405,13 @@ pub struct Forces {
     pub obstacle_distance_m: f64,
 }
 
+impl Forces {
+    /// Whether any repulsive field acted (`fields` is not zero).
+    pub fn field_active(&self) -> bool {
+        self.fields != Vector3::zeros()
+    }
+}
+
 /// The virtual mass: position and velocity in the base frame, and the desired orientation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VirtualMass {

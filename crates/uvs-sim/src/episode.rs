@@ -18,7 +18,7 @@
 
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Point3, Translation3, Unit, Vector3};
+use nalgebra::{Isometry3, Point3, Unit, Vector3};
 use thiserror::Error;
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::{
@@ -33,7 +33,7 @@ use uvs_core::human::{HumanError, HumanModel, SkeletonLayout};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::{Capsule, RobotError, RobotModel};
 
-use crate::metrics::{Metrics, MetricsConfig, Sample, Summary};
+use crate::metrics::{Metrics, MetricsConfig, Sample, Summary, tracking_goal};
 use crate::reach::GoalReach;
 use crate::rendered::{PrintedMarker, RenderedRig, Scene};
 use crate::scenario::{Camera, CameraMode, KINECT_V2_JOINTS, Scenario, TargetSpec};
@@ -1006,10 +1006,10 @@ impl Episode {
         let mut acquisition_floor_s = None;
         let goal_reachable = if tracking && self.target_seen {
             let config = self.controller.config();
-            let normal = target.rotation * Vector3::z();
-            let goal = Isometry3::from_parts(
-                Translation3::from(target.translation.vector + normal * config.tracking_standoff_m),
-                target.rotation * config.impedance.orientation_offset,
+            let goal = tracking_goal(
+                &target,
+                config.tracking_standoff_m,
+                &config.impedance.orientation_offset,
             );
             let reachable =
                 self.reach
@@ -1066,9 +1066,9 @@ impl Episode {
             contacts_started,
             goal_reachable,
             acquisition_floor_s,
-            goal_estimate: tracking.then_some(diagnostics.mass_goal),
+            goal_estimate: diagnostics.tracking_goal(),
             normal_estimate: diagnostics.goal_normal,
-            field_active: diagnostics.forces.fields != Vector3::zeros(),
+            field_active: diagnostics.forces.field_active(),
         });
         self.profile.truth_s += seconds(clock);
 

@@ -252,6 +252,20 @@ pub struct Summary {
     pub modes: BTreeMap<String, f64>,
 }
 
+/// The flange pose the controller tracks for a target at `target`: `standoff_m` out along the
+/// target's normal (its z axis), turned to the target's orientation times `orientation_offset`.
+pub fn tracking_goal(
+    target: &Isometry3<f64>,
+    standoff_m: f64,
+    orientation_offset: &UnitQuaternion<f64>,
+) -> Isometry3<f64> {
+    let normal = target.rotation * Vector3::z();
+    Isometry3::from_parts(
+        (target.translation.vector + normal * standoff_m).into(),
+        target.rotation * orientation_offset,
+    )
+}
+
 /// Rotation (deg) and translation (mm) error of `estimate` against `truth`.
 pub fn pose_error(estimate: &Isometry3<f64>, truth: &Isometry3<f64>) -> (f64, f64) {
     (
@@ -447,15 +461,15 @@ impl Metrics {
             && let Some(target) = s.target_seen
         {
             let normal = target.rotation * Vector3::z();
-            let goal = target.translation.vector + normal * c.tracking_standoff_m;
+            let wanted = tracking_goal(&target, c.tracking_standoff_m, &c.orientation_offset);
+            let goal = wanted.translation.vector;
             let flange = s.flange.translation.vector;
-            let wanted = target.rotation * c.orientation_offset;
             let nan_or = |x: Option<f64>| x.unwrap_or(f64::NAN);
             self.tracking.push(TrackTick {
                 t_s: s.t_s,
                 flange,
                 goal,
-                orientation_deg: s.flange.rotation.angle_to(&wanted).to_degrees(),
+                orientation_deg: s.flange.rotation.angle_to(&wanted.rotation).to_degrees(),
                 estimation_mm: nan_or(s.goal_estimate.map(|g| (g - goal).norm() * 1e3)),
                 normal_deg: nan_or(s.normal_estimate.map(|n| n.angle(&normal).to_degrees())),
                 following_mm: nan_or(s.goal_estimate.map(|g| (flange - g).norm() * 1e3)),
