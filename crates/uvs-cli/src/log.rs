@@ -30,7 +30,7 @@ use uvs_core::calibration::{CalibrationState, MAX_MARKER_POINTS};
 use uvs_core::controller::Diagnostics;
 use uvs_core::robot::Capsule;
 use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
-use uvs_sim::metrics::{MetricsConfig, Summary};
+use uvs_sim::metrics::{MetricsConfig, Sources, Summary};
 use uvs_sim::world::ContactOther;
 
 /// Rate of `/tf` and `/scene` (Hz).
@@ -180,6 +180,9 @@ pub struct RunInfo {
     pub table_height_m: f64,
     /// Potential-field thresholds (m): human, table, self-collision.
     pub field_thresholds_m: FieldThresholds,
+    /// Where the sensor data came from (older logs: simulated).
+    #[serde(default)]
+    pub sources: Sources,
 }
 
 /// Potential-field thresholds (m).
@@ -222,6 +225,7 @@ impl RunInfo {
             rig_move_durations_s: moves.iter().map(|e| e.duration_s).collect(),
             tracking_standoff_m: metrics.tracking_standoff_m,
             orientation_offset: Quat::from(&metrics.orientation_offset),
+            sources: metrics.sources,
             protective_distance_m: config.protective_distance_m,
             table_height_m: s.table_height_m,
             field_thresholds_m: FieldThresholds {
@@ -248,6 +252,7 @@ impl RunInfo {
             rig_move_times_s: self.rig_move_times_s.clone(),
             tracking_standoff_m: self.tracking_standoff_m,
             orientation_offset: self.orientation_offset.unit(),
+            sources: self.sources,
         }
     }
 }
@@ -268,9 +273,10 @@ struct TickOut {
     q_cmd: Option<Vec<f64>>,
     qdot_cmd: Option<Vec<f64>>,
     flange: Pose,
-    target: Pose,
+    /// The true target and rig (null with live cameras: nobody knows them).
+    target: Option<Pose>,
     target_seen: bool,
-    rig_true: Pose,
+    rig_true: Option<Pose>,
     rig_estimate: Option<Pose>,
     /// True distances (m; null: nobody/nothing).
     min_human_m: Option<f64>,
@@ -508,12 +514,12 @@ pub struct TickIn {
     pub qd: Vec<f64>,
     /// Flange.
     pub flange: Pose,
-    /// Target.
-    pub target: Pose,
+    /// True target (null with live cameras).
+    pub target: Option<Pose>,
     /// Target seen in both images.
     pub target_seen: bool,
-    /// True rig.
-    pub rig_true: Pose,
+    /// True rig (null with live cameras).
+    pub rig_true: Option<Pose>,
     /// Estimated rig.
     pub rig_estimate: Option<Pose>,
     /// True distances (null = +∞).
@@ -1183,20 +1189,26 @@ impl McapRecorder {
                 ("camera_right_estimate", e * left_T_right),
             ]
         });
-        let fixed = [
-            ("flange", tick.flange),
-            ("camera_left", tick.rig),
-            ("camera_right", tick.rig * left_T_right),
-            ("target", tick.target),
-            ("virtual_mass", mass),
-        ];
+        // The true rig and target where there is a truth (not with live cameras).
+        let truth = tick.rig.zip(tick.target).map(|(rig, target)| {
+            [
+                ("camera_left", rig),
+                ("camera_right", rig * left_T_right),
+                ("target", target),
+            ]
+        });
+        let fixed = [("flange", tick.flange), ("virtual_mass", mass)];
         let mut transforms: Vec<FrameTransform> = self
             .link_names
             .iter()
             .zip(tick.link_poses)
             .map(|(name, pose)| frame(timestamp, name, pose))
             .collect();
-        for (name, pose) in fixed.iter().chain(estimates.iter().flatten()) {
+        for (name, pose) in fixed
+            .iter()
+            .chain(truth.iter().flatten())
+            .chain(estimates.iter().flatten())
+        {
             transforms.push(frame(timestamp, name, pose));
         }
         self.send(
@@ -1241,11 +1253,13 @@ impl McapRecorder {
             size: cube(size),
             color: c,
         };
-        markers.spheres.push(dot(
-            &tick.target.translation.vector,
-            color(0.1, 0.8, 0.1, 1.0),
-            0.04,
-        ));
+        if let Some(target) = &tick.target {
+            markers.spheres.push(dot(
+                &target.translation.vector,
+                color(0.1, 0.8, 0.1, 1.0),
+                0.04,
+            ));
+        }
         markers
             .spheres
             .push(dot(&d.mass_goal, color(0.9, 0.9, 0.1, 1.0), 0.03));
@@ -1324,9 +1338,9 @@ impl Recorder for McapRecorder {
             q_cmd: tick.q_cmd.map(<[f64]>::to_vec),
             qdot_cmd: tick.qdot_cmd.map(<[f64]>::to_vec),
             flange: Pose::from(&tick.flange),
-            target: Pose::from(&tick.target),
+            target: tick.target.as_ref().map(Pose::from),
             target_seen: tick.target_seen,
-            rig_true: Pose::from(&tick.rig),
+            rig_true: tick.rig.as_ref().map(Pose::from),
             rig_estimate: tick.rig_estimate.as_ref().map(Pose::from),
             min_human_m: fin(tick.truth.human_m),
             min_table_m: fin(tick.truth.table_m),

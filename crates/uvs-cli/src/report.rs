@@ -148,8 +148,8 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         q: &t.q,
         qd: &t.qd,
         flange: t.flange.iso(),
-        target_seen: t.target_seen.then(|| t.target.iso()),
-        rig_true: t.rig_true.iso(),
+        target_seen: t.target.filter(|_| t.target_seen).map(|p| p.iso()),
+        rig_true: t.rig_true.map(|p| p.iso()),
         rig_estimate: t.rig_estimate.map(|p| p.iso()),
         min_human_m: inf(t.min_human_m),
         min_table_m: inf(t.min_table_m),
@@ -228,10 +228,9 @@ impl Series {
             _ => nan3,
         };
         self.t.push(t.t_s);
-        let rig: Isometry3<f64> = t.rig_true.iso();
-        match t.rig_estimate {
-            Some(e) => {
-                let e = e.iso();
+        match t.rig_estimate.zip(t.rig_true) {
+            Some((e, rig)) => {
+                let (e, rig): (Isometry3<f64>, Isometry3<f64>) = (e.iso(), rig.iso());
                 self.calib_rot_deg.push(pose_error(&e, &rig).0);
                 self.calib_ws_mm.push(workspace_error_mm(&e, &rig));
             }
@@ -241,8 +240,10 @@ impl Series {
             }
         }
         let flange = t.flange.iso();
-        let target = t.target.iso();
-        let tracking = if t.mode == Mode::Tracking.name() && t.target_seen {
+        let target = t.target.map(|p| p.iso());
+        let tracking = if let Some(target) =
+            target.filter(|_| t.mode == Mode::Tracking.name() && t.target_seen)
+        {
             let goal = tracking_goal(
                 &target,
                 info.tracking_standoff_m,
@@ -272,7 +273,8 @@ impl Series {
             self.forces[k].push(v);
         }
         self.flange.push(flange.translation.vector);
-        self.target.push(target.translation.vector);
+        self.target
+            .push(target.map_or(nan3, |p| p.translation.vector));
         self.person[0].push(point(&t.person_head));
         self.person[1].push(point(&t.person_hand_left));
         self.person[2].push(point(&t.person_hand_right));

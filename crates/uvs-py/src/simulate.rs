@@ -56,8 +56,13 @@ impl Recorder for Series {
         }
         self.flange
             .extend_from_slice(tick.flange.translation.vector.as_slice());
-        self.target
-            .extend_from_slice(tick.target.translation.vector.as_slice());
+        // A simulation always knows its target; NaN if it ever does not.
+        let target = tick
+            .target
+            .map_or(nalgebra::Vector3::repeat(f64::NAN), |p| {
+                p.translation.vector
+            });
+        self.target.extend_from_slice(target.as_slice());
         self.mode.push(tick.diagnostics.mode);
         self.min_human.push(tick.truth.human_m);
         Ok(())

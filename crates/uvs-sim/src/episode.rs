@@ -33,7 +33,7 @@ use uvs_core::human::{HumanError, HumanModel, SkeletonLayout};
 use uvs_core::kinematics::Kinematics;
 use uvs_core::robot::{Capsule, RobotError, RobotModel};
 
-use crate::metrics::{Metrics, MetricsConfig, Sample, Summary, tracking_goal};
+use crate::metrics::{Metrics, MetricsConfig, Sample, Source, Sources, Summary, tracking_goal};
 use crate::reach::GoalReach;
 use crate::rendered::{PrintedMarker, RenderedRig, Scene};
 use crate::scenario::{Camera, CameraMode, KINECT_V2_JOINTS, Scenario, TargetSpec};
@@ -238,17 +238,18 @@ pub struct TickRecord<'a> {
     pub link_poses: &'a [Isometry3<f64>],
     /// True flange pose.
     pub flange: Isometry3<f64>,
-    /// True target pose.
-    pub target: Isometry3<f64>,
+    /// True target pose (`None` with live cameras: nobody knows it).
+    pub target: Option<Isometry3<f64>>,
     /// Whether the controller's latest camera frame shows the target in both images.
     pub target_seen: bool,
-    /// True pose of the left camera in base.
-    pub rig: Isometry3<f64>,
+    /// True pose of the left camera in base (`None` with live cameras).
+    pub rig: Option<Isometry3<f64>>,
     /// The controller's estimate of it.
     pub rig_estimate: Option<Isometry3<f64>>,
-    /// The person's true joints (Kinect v2 order, base).
+    /// The person's true joints (Kinect v2 order, base); with a live skeleton, the joints the
+    /// tracker last reported (NaN before its first frame).
     pub person: &'a [Vector3<f64>; KINECT_V2_JOINTS],
-    /// The person's true capsules.
+    /// The person's true capsules (with a live skeleton: of the joints it last reported).
     pub person_capsules: &'a [Capsule],
     /// The robot's true collision capsules (link index, capsule in base).
     pub robot_capsules: &'a [(usize, Capsule)],
@@ -328,6 +329,16 @@ pub trait Arm {
     fn command(&mut self, t_s: f64, q_cmd: Option<&[f64]>);
 }
 
+/// A sensor outside the simulator — a live camera pair, a skeleton tracker, a replay of one —
+/// that an episode takes its readings from instead of synthesising them
+/// ([`Episode::with_camera_feed`], [`Episode::with_skeleton_feed`]). The readings carry capture
+/// times on the episode's clock (s since its first tick).
+pub trait Feed<T> {
+    /// The next reading that has arrived by `t_s` and was not handed out yet, oldest first;
+    /// `None` when there is none. Called once per tick: it must not block.
+    fn poll(&mut self, t_s: f64) -> Option<T>;
+}
+
 /// A scenario being played.
 pub struct Episode {
     scenario: Scenario,
@@ -397,6 +408,12 @@ pub struct Episode {
     /// Whether frames of the cameras and the skeleton tracker reach the controller.
     deliver_cameras: bool,
     deliver_skeleton: bool,
+    /// Live sensors, in place of the simulated ones.
+    camera_feed: Option<Box<dyn Feed<CameraFrame> + Send>>,
+    skeleton_feed: Option<Box<dyn Feed<SkeletonReading> + Send>>,
+    /// With a live skeleton: the joints it last reported (the person the truth is graded
+    /// against; NaN before the first frame).
+    live_person: [Vector3<f64>; KINECT_V2_JOINTS],
 }
 
 impl std::fmt::Debug for Episode {
@@ -597,6 +614,18 @@ impl Episode {
                 rig_move_times_s,
                 tracking_standoff_m: config.tracking_standoff_m,
                 orientation_offset: config.impedance.orientation_offset,
+                sources: Sources {
+                    cameras: if options.cameras {
+                        Source::Simulated
+                    } else {
+                        Source::None
+                    },
+                    skeleton: if options.skeleton {
+                        Source::Simulated
+                    } else {
+                        Source::None
+                    },
+                },
             },
             ticks_total,
         );
@@ -696,6 +725,9 @@ impl Episode {
             calibration_worker,
             deliver_cameras: options.cameras,
             deliver_skeleton: options.skeleton,
+            camera_feed: None,
+            skeleton_feed: None,
+            live_person: [Vector3::repeat(f64::NAN); KINECT_V2_JOINTS],
             model,
         })
     }
@@ -709,6 +741,39 @@ impl Episode {
         self.arm = Some(arm);
         self.calibration_worker.set_adopt(Adopt::WhenReady);
         self
+    }
+
+    /// Take the controller's camera frames from `feed` (live cameras) instead of the
+    /// simulated rig. Nothing is then known of the target or the rig: the metrics grade no
+    /// tracking or calibration accuracy, and the script's rig moves are not expected. Call it
+    /// before the first tick.
+    #[must_use]
+    pub fn with_camera_feed(mut self, feed: Box<dyn Feed<CameraFrame> + Send>) -> Self {
+        self.camera_feed = Some(feed);
+        self.deliver_cameras = true;
+        self.set_sources(|s| s.cameras = Source::Live);
+        self
+    }
+
+    /// Take the controller's skeleton frames from `feed` (a live tracker) instead of the
+    /// simulated one. The person the distances are graded against is then the one the tracker
+    /// last reported: there is no other truth of a real person. Call it before the first tick.
+    #[must_use]
+    pub fn with_skeleton_feed(mut self, feed: Box<dyn Feed<SkeletonReading> + Send>) -> Self {
+        self.skeleton_feed = Some(feed);
+        self.deliver_skeleton = true;
+        self.set_sources(|s| s.skeleton = Source::Live);
+        self
+    }
+
+    fn set_sources(&mut self, change: impl FnOnce(&mut Sources)) {
+        let mut config = self.metrics.config().clone();
+        change(&mut config.sources);
+        if config.sources.cameras == Source::Live {
+            // The script's rig moves are the simulated rig's, not the real one's.
+            config.rig_move_times_s.clear();
+        }
+        self.metrics = Metrics::new(config, self.ticks_total);
     }
 
     /// The calibration worker's counters.
@@ -812,11 +877,23 @@ impl Episode {
 
         // Script: the person and the target at t.
         let clock = Instant::now();
-        let person = self.scenario.person_skeleton(t);
-        let n = self
-            .human
-            .capsules(&person, &mut self.person_capsules)
-            .unwrap_or(0);
+        // A live skeleton's frame: the person of this tick is the one it reported last.
+        let live_skeleton = self.skeleton_feed.as_mut().and_then(|f| f.poll(t));
+        if let Some(s) = &live_skeleton {
+            self.live_person = s.joints;
+        }
+        let person = if self.skeleton_feed.is_some() {
+            self.live_person
+        } else {
+            self.scenario.person_skeleton(t)
+        };
+        let n = if person[0].x.is_finite() {
+            self.human
+                .capsules(&person, &mut self.person_capsules)
+                .unwrap_or(0)
+        } else {
+            0
+        };
         self.world.set_human_capsules(&self.person_capsules[..n]);
         let target = self.scenario.target_pose(t);
         self.world.set_target_pose(Some(target));
@@ -859,7 +936,7 @@ impl Episode {
         // Sensors.
         let clock = Instant::now();
         let mut capture = None;
-        if self.camera.capture_due(t) {
+        if self.camera_feed.is_none() && self.camera.capture_due(t) {
             let tip_link = self.model.links().len().saturating_sub(1);
             self.occluders_target.clear();
             self.occluders_marker.clear();
@@ -918,13 +995,20 @@ impl Episode {
         }
         // Captured either way (the random streams stay the same); delivered if the cell has
         // cameras.
-        let frame = self.camera.deliver(t).filter(|_| self.deliver_cameras);
+        let frame = match self.camera_feed.as_mut() {
+            Some(feed) => feed.poll(t),
+            None => self.camera.deliver(t).filter(|_| self.deliver_cameras),
+        };
         if let Some(f) = &frame {
             self.target_seen = f.target_left.iter().any(Option::is_some)
                 && f.target_right.iter().any(Option::is_some);
         }
-        self.skeleton.sample(t, &person);
-        let skeleton = self.skeleton.deliver(t).filter(|_| self.deliver_skeleton);
+        let skeleton = if self.skeleton_feed.is_some() {
+            live_skeleton
+        } else {
+            self.skeleton.sample(t, &person);
+            self.skeleton.deliver(t).filter(|_| self.deliver_skeleton)
+        };
         if skeleton.is_some() {
             self.last_skeleton = skeleton;
         }
@@ -1004,7 +1088,8 @@ impl Episode {
         let rig_estimate = self.controller.base_T_cam();
         let tracking = diagnostics.mode == Mode::Tracking;
         let mut acquisition_floor_s = None;
-        let goal_reachable = if tracking && self.target_seen {
+        let truth_of_target = self.camera_feed.is_none();
+        let goal_reachable = if tracking && self.target_seen && truth_of_target {
             let config = self.controller.config();
             let goal = tracking_goal(
                 &target,
@@ -1056,8 +1141,8 @@ impl Episode {
             q: &self.q_true,
             qd: &self.qd,
             flange,
-            target_seen: self.target_seen.then_some(target),
-            rig_true: rig,
+            target_seen: (self.target_seen && truth_of_target).then_some(target),
+            rig_true: truth_of_target.then_some(rig),
             rig_estimate,
             min_human_m: truth.human_m,
             min_table_m: truth.table_m,
@@ -1085,9 +1170,9 @@ impl Episode {
             diagnostics: &diagnostics,
             link_poses: self.kin.link_poses(),
             flange,
-            target,
+            target: truth_of_target.then_some(target),
             target_seen: self.target_seen,
-            rig,
+            rig: truth_of_target.then_some(rig),
             rig_estimate,
             person: &person,
             person_capsules: &self.person_capsules[..n],

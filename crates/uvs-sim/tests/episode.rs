@@ -10,10 +10,13 @@
 
 use std::collections::BTreeSet;
 
+use uvs_core::controller::CameraFrame;
 use uvs_core::controller::{ControllerConfig, Mode};
-use uvs_sim::episode::{Episode, EpisodeOptions, Event, Recorder, TickRecord};
+use uvs_sim::episode::{Episode, EpisodeOptions, Event, Feed, Recorder, TickRecord};
+use uvs_sim::metrics::Source;
 use uvs_sim::metrics::Summary;
 use uvs_sim::scenario::{CameraMode, Scenario};
+use uvs_sim::sensor::SkeletonReading;
 
 fn run(name: &str, seed: Option<u64>, duration_s: Option<f64>) -> Summary {
     let scenario = Scenario::builtin(name).expect("built-in scenario");
@@ -375,8 +378,13 @@ fn summary_has_exactly_the_documented_fields() {
             "rig_moves",
             "safety",
             "timing",
-            "modes"
+            "modes",
+            "sources"
         ])
+    );
+    assert_eq!(
+        v["sources"],
+        serde_json::json!({"cameras": "simulated", "skeleton": "simulated"})
     );
     assert_eq!(
         keys(&v["tracking"]),
@@ -574,4 +582,103 @@ fn re_estimations_on_the_worker_keep_the_episode_deterministic() {
     println!("first calibration: worker {ta:.3} s, {ea:.2} mm; inline {tc:.3} s, {ec:.2} mm");
     assert!((ta - tc).abs() <= 0.2, "{ta} vs {tc}");
     assert!(ea <= 1.0 && ec <= 1.0, "{ea} / {ec} mm");
+}
+
+/// Live sensors through the `Feed` trait: an episode fed the very frames another one's
+/// simulated sensors delivered, at the same ticks, commands the same arm identically; and it
+/// grades only what it has a truth of (no target or rig with live cameras, no rig moves).
+#[test]
+fn frames_from_feeds_drive_the_controller_exactly_like_its_own_sensors() {
+    #[derive(Default)]
+    struct Delivered {
+        camera: Vec<(usize, CameraFrame)>,
+        skeleton: Vec<(usize, SkeletonReading)>,
+        q_cmd: Vec<f64>,
+        truth_withheld: usize,
+    }
+    impl Recorder for Delivered {
+        type Error = std::convert::Infallible;
+        fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+            if let Some(f) = tick.camera {
+                self.camera.push((tick.index, *f));
+            }
+            if let Some(s) = tick.skeleton {
+                self.skeleton.push((tick.index, *s));
+            }
+            self.q_cmd.extend(tick.q_cmd.into_iter().flatten());
+            self.truth_withheld += usize::from(tick.rig.is_none() && tick.target.is_none());
+            Ok(())
+        }
+    }
+    /// Hands each recorded reading on at the tick it was delivered at.
+    struct Replay<T> {
+        readings: Vec<(usize, T)>,
+        next: usize,
+    }
+    impl<T: Copy> Feed<T> for Replay<T> {
+        fn poll(&mut self, t_s: f64) -> Option<T> {
+            let tick = (t_s / 0.001).round() as usize;
+            let (at, r) = *self.readings.get(self.next)?;
+            (at == tick).then(|| {
+                self.next += 1;
+                r
+            })
+        }
+    }
+    let scenario = Scenario::builtin("rig-move").expect("built-in");
+    let options = || EpisodeOptions {
+        // Past the first rig move (15 s).
+        duration_s: Some(16.0),
+        // Inline: a worker thread adopts at fixed ticks too, but this keeps the comparison to
+        // the feeds alone.
+        defer_calibration: false,
+        ..EpisodeOptions::default()
+    };
+    let mut simulated = Episode::new(&scenario, options()).expect("episode");
+    let mut a = Delivered::default();
+    let sa = match simulated.run(&mut a) {
+        Ok(s) => s,
+        Err(never) => match never {},
+    };
+    assert!(a.camera.len() > 100 && a.skeleton.len() > 100);
+    assert_eq!(a.truth_withheld, 0);
+    let mut live = Episode::new(&scenario, options())
+        .expect("episode")
+        .with_camera_feed(Box::new(Replay {
+            readings: a.camera.clone(),
+            next: 0,
+        }))
+        .with_skeleton_feed(Box::new(Replay {
+            readings: a.skeleton.clone(),
+            next: 0,
+        }));
+    let mut b = Delivered::default();
+    let sb = match live.run(&mut b) {
+        Ok(s) => s,
+        Err(never) => match never {},
+    };
+    assert_eq!(b.camera.len(), a.camera.len());
+    assert_eq!(b.q_cmd, a.q_cmd, "the same frames, the same commands");
+    assert_eq!(b.truth_withheld, b.q_cmd.len() / 6);
+    // What each could grade.
+    assert!(sa.calibration.workspace_error_mm.is_some() && sa.tracking.rms_mm.is_some());
+    assert_eq!(
+        sa.calibration.time_to_first_s,
+        sb.calibration.time_to_first_s
+    );
+    assert!(sb.calibration.workspace_error_mm.is_none() && sb.tracking.rms_mm.is_none());
+    assert!(sb.rig_moves.is_empty() && !sa.rig_moves.is_empty());
+    assert_eq!(sb.sources.cameras, Source::Live);
+    assert_eq!(sb.sources.skeleton, Source::Live);
+    // The person graded against is the one the tracker reported: a noisy skeleton, so the
+    // distances differ from the true person's, but not by much.
+    let (ha, hb) = (
+        sa.safety.min_human_distance_m.expect("a person"),
+        sb.safety.min_human_distance_m.expect("a person"),
+    );
+    assert!((ha - hb).abs() < 0.1, "{ha} vs {hb}");
+    assert_eq!(
+        sa.safety.min_table_clearance_m,
+        sb.safety.min_table_clearance_m
+    );
 }

@@ -61,8 +61,8 @@ pub struct Sample<'a> {
     pub flange: Isometry3<f64>,
     /// True target pose in base when the latest camera frame shows it in both images.
     pub target_seen: Option<Isometry3<f64>>,
-    /// True pose of the left camera in base.
-    pub rig_true: Isometry3<f64>,
+    /// True pose of the left camera in base; `None` when nobody knows it (live cameras).
+    pub rig_true: Option<Isometry3<f64>>,
     /// The controller's estimate of it.
     pub rig_estimate: Option<Isometry3<f64>>,
     /// True smallest distance of the arm to a person (m; infinite without one).
@@ -109,6 +109,34 @@ pub struct MetricsConfig {
     pub tracking_standoff_m: f64,
     /// The controller's orientation offset (desired flange = target · offset).
     pub orientation_offset: UnitQuaternion<f64>,
+    /// Where the sensor data came from.
+    pub sources: Sources,
+}
+
+/// Where a sensor's data came from: what the metrics can grade against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Source {
+    /// Synthesised from the simulator's truth (the script's target, person and rig).
+    #[default]
+    Simulated,
+    /// A real sensor (cameras, a skeleton tracker, a replayed recording of one): nothing is
+    /// known of the world beyond what it reports.
+    Live,
+    /// No sensor: the controller got no such frames.
+    None,
+}
+
+/// Where the cameras' and the skeleton tracker's data came from. With live cameras there is
+/// no truth of the target or the rig, so the tracking and calibration accuracy are absent;
+/// with a live skeleton the person is the one the tracker reported (the distances to people
+/// are to that person).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Sources {
+    /// The stereo cameras.
+    pub cameras: Source,
+    /// The skeleton tracker.
+    pub skeleton: Source,
 }
 
 /// Tracking accuracy (definitions: [`tracking`]). The figures added after the first three
@@ -250,6 +278,9 @@ pub struct Summary {
     pub timing: TimingSummary,
     /// Seconds spent in each mode (every mode listed).
     pub modes: BTreeMap<String, f64>,
+    /// Where the sensor data came from (older summaries: simulated).
+    #[serde(default)]
+    pub sources: Sources,
 }
 
 /// The flange pose the controller tracks for a target at `target`: `standoff_m` out along the
@@ -435,11 +466,8 @@ impl Metrics {
                     m.detected_s = Some(s.t_s);
                 }
                 (Some(_), None) if estimated => {
-                    let errors = s.rig_estimate.map(|e| {
-                        (
-                            pose_error(&e, &s.rig_true).0,
-                            workspace_error_mm(&e, &s.rig_true),
-                        )
+                    let errors = s.rig_estimate.zip(s.rig_true).map(|(e, truth)| {
+                        (pose_error(&e, &truth).0, workspace_error_mm(&e, &truth))
                     });
                     let (rot, ws) = errors.unwrap_or((f64::NAN, f64::NAN));
                     m.recalibrated = Some((s.t_s, rot, ws));
@@ -448,8 +476,8 @@ impl Metrics {
             }
         }
         self.previous_calibration = Some(s.calibration);
-        if let Some(e) = s.rig_estimate {
-            self.last_rig = Some((e, s.rig_true));
+        if let Some(e) = s.rig_estimate.zip(s.rig_true) {
+            self.last_rig = Some(e);
         }
 
         // Tracking.
@@ -602,6 +630,7 @@ impl Metrics {
                 .zip(self.mode_s)
                 .map(|(m, s)| (m.name().to_owned(), s))
                 .collect(),
+            sources: c.sources,
         }
     }
 }
@@ -626,6 +655,7 @@ mod tests {
             rig_move_times_s: vec![1.0],
             tracking_standoff_m: 0.0,
             orientation_offset: UnitQuaternion::identity(),
+            sources: Sources::default(),
         };
         let mut metrics = Metrics::new(config, 10);
         let rig = Isometry3::translation(0.3, -1.5, 1.1);
@@ -648,7 +678,7 @@ mod tests {
                 qd: &[0.0; 6],
                 flange: Isometry3::identity(),
                 target_seen: None,
-                rig_true: rig,
+                rig_true: Some(rig),
                 rig_estimate: Some(rig),
                 min_human_m: f64::INFINITY,
                 min_table_m: 1.0,
