@@ -5,9 +5,10 @@
 //! every tick ([`log`]), the summary and plots ([`plots`]); [`report`] re-derives the summary and
 //! plots from a log; [`demo`] runs the core end to end on a synthetic cell; [`vision`] holds the
 //! camera commands (`calibrate-rig`, `render-board`, `detect`); [`robot`] the robot link
-//! commands (`robot-sim`, `run`).
+//! commands (`robot-sim`, `run`) and [`feeds`] the live cameras and skeleton tracker of `run`.
 
 pub mod demo;
+pub mod feeds;
 pub mod log;
 pub mod plots;
 pub mod report;

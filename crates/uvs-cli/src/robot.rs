@@ -18,6 +18,7 @@ use uvs_sim::episode::{Episode, EpisodeError, EpisodeOptions};
 use uvs_sim::scenario::CameraMode;
 use uvs_sim::worker::WorkerStats;
 
+use crate::feeds;
 use crate::simulate::{self, Outcome, Play};
 
 /// Arguments of `robot-sim`.
@@ -285,26 +286,206 @@ struct RigTable {
 #[serde(deny_unknown_fields)]
 struct CamerasTable {
     #[serde(default)]
-    source: Source,
+    source: CameraSource,
     /// Simulated cameras: `projected` or `rendered` (default: the scenario's).
     mode: Option<String>,
+    /// Live cameras: the left and right camera (a V4L2 device index for `devices`; a video
+    /// file or an image directory, relative to the cell file, for `files`).
+    left: Option<String>,
+    right: Option<String>,
+    /// Live cameras: frame rate (Hz) asked of devices and assumed for image sequences without
+    /// `times.csv`.
+    #[serde(default = "default_fps")]
+    fps: f64,
+    /// Live cameras: time from the middle of the exposure to the grab (s).
+    #[serde(default = "default_exposure_latency")]
+    exposure_latency_s: f64,
 }
 
-#[derive(Debug, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct SkeletonTable {
-    #[serde(default)]
-    source: Source,
+fn default_fps() -> f64 {
+    30.0
+}
+fn default_exposure_latency() -> f64 {
+    0.03
 }
 
 #[derive(Debug, Deserialize, Default, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
-enum Source {
+enum CameraSource {
     /// No frames.
     #[default]
     None,
     /// Frames synthesised from the robot's reported joints and the script.
     Simulated,
+    /// Two V4L2 cameras.
+    Devices,
+    /// Two video files or image sequences, replayed at their own pace.
+    Files,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SkeletonTable {
+    #[serde(default)]
+    source: SkeletonSourceKind,
+    /// `udp`: the address and port the tracker's datagrams come to.
+    #[serde(default = "default_skeleton_bind")]
+    bind: IpAddr,
+    #[serde(default = "default_skeleton_port")]
+    port: u16,
+    /// `file`: the messages to replay, one per line (relative to the cell file).
+    file: Option<PathBuf>,
+    /// Capture-to-send latency of the tracker (s), for messages without a capture time.
+    #[serde(default = "default_skeleton_latency")]
+    latency_s: f64,
+}
+
+impl Default for SkeletonTable {
+    fn default() -> Self {
+        Self {
+            source: SkeletonSourceKind::None,
+            bind: default_skeleton_bind(),
+            port: default_skeleton_port(),
+            file: None,
+            latency_s: default_skeleton_latency(),
+        }
+    }
+}
+
+fn default_skeleton_bind() -> IpAddr {
+    IpAddr::from([127, 0, 0, 1])
+}
+fn default_skeleton_port() -> u16 {
+    9750
+}
+fn default_skeleton_latency() -> f64 {
+    0.05
+}
+
+#[derive(Debug, Deserialize, Default, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+enum SkeletonSourceKind {
+    /// No frames.
+    #[default]
+    None,
+    /// Frames synthesised from the script's person.
+    Simulated,
+    /// JSON datagrams from a tracker.
+    Udp,
+    /// A file of the same messages, replayed.
+    File,
+}
+
+/// The live sensors of a cell, checked before the robot is connected; started once the
+/// episode's t = 0 is known.
+struct LiveSensors {
+    cameras: Option<feeds::CameraFeedConfig>,
+    skeleton: Option<(feeds::SkeletonSource, f64)>,
+}
+
+fn live_sensors(
+    cell: &CellFile,
+    cell_dir: Option<&Path>,
+    scenario: &uvs_sim::scenario::Scenario,
+    at: &dyn Fn(&str) -> String,
+) -> Result<LiveSensors> {
+    let c = &cell.cameras;
+    let live = matches!(c.source, CameraSource::Devices | CameraSource::Files);
+    for (key, given) in [("left", c.left.is_some()), ("right", c.right.is_some())] {
+        if given && !live {
+            bail!(
+                "{}: only for source = \"devices\" or \"files\"",
+                at(&format!("cameras.{key}"))
+            );
+        }
+    }
+    if c.mode.is_some() && c.source != CameraSource::Simulated {
+        bail!("{}: only for source = \"simulated\"", at("cameras.mode"));
+    }
+    let cameras = if live {
+        if !(c.fps.is_finite() && (1.0..=1000.0).contains(&c.fps)) {
+            bail!("{}: {}: expected 1 to 1000 Hz", at("cameras.fps"), c.fps);
+        }
+        if !(c.exposure_latency_s.is_finite() && (0.0..=1.0).contains(&c.exposure_latency_s)) {
+            bail!(
+                "{}: {}: expected 0 to 1 s",
+                at("cameras.exposure_latency_s"),
+                c.exposure_latency_s
+            );
+        }
+        let files = c.source == CameraSource::Files;
+        let side = |key: &str, v: &Option<String>| -> Result<String> {
+            let v = v.as_ref().ok_or_else(|| {
+                anyhow!(
+                    "{}: missing (the {key} camera of source = \"{}\")",
+                    at(&format!("cameras.{key}")),
+                    if files { "files" } else { "devices" }
+                )
+            })?;
+            let key = format!("cameras.{key}");
+            if files {
+                let path = beside(cell_dir, Path::new(v));
+                if !path.exists() {
+                    bail!(
+                        "{}: `{}`: no such file or directory",
+                        at(&key),
+                        path.display()
+                    );
+                }
+                Ok(path.display().to_string())
+            } else if !v.is_empty() && v.chars().all(|ch| ch.is_ascii_digit()) {
+                let device = format!("/dev/video{v}");
+                if !Path::new(&device).exists() {
+                    bail!("{}: `{v}`: there is no {device}", at(&key));
+                }
+                Ok(v.clone())
+            } else {
+                bail!(
+                    "{}: `{v}`: expected a V4L2 device index (`0` for /dev/video0)",
+                    at(&key)
+                )
+            }
+        };
+        let m = &scenario.markers;
+        Some(feeds::CameraFeedConfig {
+            left: side("left", &c.left)?,
+            right: side("right", &c.right)?,
+            files,
+            fps: c.fps,
+            exposure_latency_s: c.exposure_latency_s,
+            dictionary: m.dictionary.clone(),
+            ids: uvs_vision::MarkerIds::new(m.target_id, &m.ee_face_ids)
+                .map_err(|e| anyhow!("{}: markers: {e}", at("script.scenario")))?,
+        })
+    } else {
+        None
+    };
+    let k = &cell.skeleton;
+    if k.file.is_some() && k.source != SkeletonSourceKind::File {
+        bail!("{}: only for source = \"file\"", at("skeleton.file"));
+    }
+    if !(k.latency_s.is_finite() && (0.0..=1.0).contains(&k.latency_s)) {
+        bail!(
+            "{}: {}: expected 0 to 1 s",
+            at("skeleton.latency_s"),
+            k.latency_s
+        );
+    }
+    let skeleton = match k.source {
+        SkeletonSourceKind::Udp => Some(feeds::SkeletonSource::Udp((k.bind, k.port).into())),
+        SkeletonSourceKind::File => {
+            let file = k
+                .file
+                .as_ref()
+                .ok_or_else(|| anyhow!("{}: missing (source = \"file\")", at("skeleton.file")))?;
+            Some(feeds::SkeletonSource::File(beside(cell_dir, file)))
+        }
+        SkeletonSourceKind::None | SkeletonSourceKind::Simulated => None,
+    };
+    Ok(LiveSensors {
+        cameras,
+        skeleton: skeleton.map(|s| (s, k.latency_s)),
+    })
 }
 
 /// Arguments of `run`.
@@ -330,7 +511,22 @@ pub struct RunArgs {
 fn load_cell(path: &Path) -> Result<CellFile> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| anyhow!("--cell {}: cannot read: {e}", path.display()))?;
-    toml::from_str(&text).map_err(|e| anyhow!("--cell {}: {e}", path.display()))
+    // The error names the key (`skeleton.source: unknown variant ...`) as well as the line.
+    let de =
+        toml::Deserializer::parse(&text).map_err(|e| anyhow!("--cell {}: {e}", path.display()))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let key = e.path().to_string();
+        let inner = e.into_inner();
+        let line = inner.span().map_or(String::new(), |s| {
+            format!(
+                " (line {})",
+                text[..s.start.min(text.len())].matches('\n').count() + 1
+            )
+        });
+        let message = inner.message().trim().replace('\n', " ");
+        let key = if key == "." { "the file" } else { &key };
+        anyhow!("--cell {}: {key}{line}: {message}", path.display())
+    })
 }
 
 /// `uvs-cli run`.
@@ -396,8 +592,8 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             seed: cell.script.seed,
             duration_s: args.duration,
             camera,
-            cameras: cell.cameras.source == Source::Simulated,
-            skeleton: cell.skeleton.source == Source::Simulated,
+            cameras: cell.cameras.source == CameraSource::Simulated,
+            skeleton: cell.skeleton.source == SkeletonSourceKind::Simulated,
             ..EpisodeOptions::default()
         },
     )
@@ -412,6 +608,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         ),
     })?;
 
+    let live = live_sensors(&cell, cell_dir.as_deref(), &scenario, &at)?;
     let r = &cell.robot;
     if !(r.connect_timeout_s.is_finite() && (0.0..=600.0).contains(&r.connect_timeout_s)) {
         bail!(
@@ -443,7 +640,28 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             r.connect_timeout_s
         )
     })?;
+    let epoch = arm.epoch();
     let mut episode = episode.with_arm(Box::new(arm));
+    // The live sensors start on the episode's clock; a source that does not open stops `run`
+    // here, before the first command.
+    let mut feed_reports = Vec::new();
+    if let Some(config) = live.cameras {
+        let source = if config.files { "files" } else { "devices" };
+        let feed =
+            feeds::camera_feed(config, epoch).map_err(|e| anyhow!("{}: {e}", at("[cameras]")))?;
+        feed_reports.push(("cameras", source, feed.counters(), feed.error()));
+        episode = episode.with_camera_feed(Box::new(feed));
+    }
+    if let Some((source, latency_s)) = live.skeleton {
+        let name = match source {
+            feeds::SkeletonSource::Udp(_) => "udp",
+            feeds::SkeletonSource::File(_) => "file",
+        };
+        let feed = feeds::skeleton_feed(source, latency_s, epoch)
+            .map_err(|e| anyhow!("{}: {e}", at("[skeleton]")))?;
+        feed_reports.push(("skeleton", name, feed.counters(), feed.error()));
+        episode = episode.with_skeleton_feed(Box::new(feed));
+    }
     let out = args
         .out
         .clone()
@@ -474,9 +692,32 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     let mut json = serde_json::to_value(&played.summary)?;
     add_link_figures(&mut json, &stats, &counters, standstill);
     add_worker_figures(&mut json, &worker);
+    for (sensor, source, counters, error) in &feed_reports {
+        let mut v = counters.json(source);
+        let error = error
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .clone();
+        if let Some(e) = &error {
+            eprintln!("warning: the {sensor} stopped during the run: {e}");
+            v["error"] = json!(e);
+        }
+        json[*sensor] = v;
+    }
     simulate::finish_outputs(&played, json, &out, args.quiet)?;
     if !args.quiet {
         print_link(&stats, &counters, standstill);
+        for (sensor, source, c, _) in &feed_reports {
+            let n = |x: &std::sync::atomic::AtomicU64| x.load(Ordering::Relaxed);
+            println!(
+                "  {:<46} {} ({} pairs) / {} / {}",
+                format!("{sensor} ({source}): delivered / dropped / refused"),
+                n(&c.delivered),
+                n(&c.pairs),
+                n(&c.dropped),
+                n(&c.refused) + n(&c.refused_clock)
+            );
+        }
         println!(
             "  {:<46} {} / {} / {} ({} ticks late)",
             "calibration jobs / applied / stale",

@@ -173,6 +173,11 @@ impl LinkArm {
         ))
     }
 
+    /// Wall time of the episode's t = 0 (the clock live sensors put their readings on).
+    pub fn epoch(&self) -> Instant {
+        self.epoch
+    }
+
     /// The link.
     pub fn link(&self) -> &Arc<RobotLink> {
         &self.link
