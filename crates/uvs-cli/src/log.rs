@@ -370,6 +370,10 @@ struct FilterOut {
     damper_shortfall_mps: Option<f32>,
     margin_shortfall: Option<f32>,
     solves: u32,
+    /// Solves by clarabel (the active-set method's backup); `active_set`: the command is that
+    /// method's exact solution.
+    clarabel_solves: u32,
+    active_set: bool,
 }
 
 #[derive(Serialize)]
@@ -477,6 +481,8 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
             damper_shortfall_mps: f(d.filter.damper_shortfall),
             margin_shortfall: f(d.filter.margin_shortfall),
             solves: d.filter.solves,
+            clarabel_solves: d.filter.clarabel_solves,
+            active_set: d.filter.active_set,
         },
     }
 }

@@ -507,6 +507,19 @@ fn mark(ok: bool) -> &'static str {
     if ok { "met" } else { "NOT MET" }
 }
 
+/// A table cell for a list: its first few items, and how many more `summary.json` holds.
+fn first_few(items: &[String]) -> String {
+    const SHOWN: usize = 4;
+    match items.len() {
+        0 => "-".to_string(),
+        n if n <= SHOWN => items.join(", "),
+        n => format!(
+            "{}, ... ({n} in all, in summary.json)",
+            items[..SHOWN].join(", ")
+        ),
+    }
+}
+
 /// The summary as a readable table, each safety bound marked.
 pub fn print_table(s: &Summary, info: &RunInfo) {
     println!(
@@ -514,6 +527,20 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         s.scenario, s.seed, s.duration_s, s.ticks
     );
     let row = |k: &str, v: String| println!("  {k:<46} {v}");
+    let src = s.sources;
+    if src != uvs_sim::metrics::Sources::default() {
+        let name = |x: uvs_sim::metrics::Source| format!("{x:?}").to_lowercase();
+        println!(
+            "sensors: cameras {}, skeleton {}{}",
+            name(src.cameras),
+            name(src.skeleton),
+            if src.cameras == uvs_sim::metrics::Source::Live {
+                " (no truth of the target or the rig: their accuracy is not graded)"
+            } else {
+                ""
+            }
+        );
+    }
     println!("tracking");
     row("position error RMS", opt(s.tracking.rms_mm, 1.0, "mm", 1));
     row("position error p95", opt(s.tracking.p95_mm, 1.0, "mm", 1));
@@ -565,20 +592,12 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         .collect();
     row(
         "acquisitions (at: settled after, move floor)",
-        if settle.is_empty() {
-            "-".to_string()
-        } else {
-            settle.join(", ")
-        },
+        first_few(&settle),
     );
     let recoveries: Vec<String> = t.recovery_s.iter().map(|r| opt(*r, 1.0, "s", 2)).collect();
     row(
         &format!("constrained {:.1} s; recoveries", t.constrained_s),
-        if recoveries.is_empty() {
-            "-".to_string()
-        } else {
-            recoveries.join(", ")
-        },
+        first_few(&recoveries),
     );
     println!("calibration");
     row(

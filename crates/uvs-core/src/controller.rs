@@ -692,6 +692,7 @@ fn empty_filter_report() -> FilterReport {
         min_distance_m: f64::INFINITY,
         correction_norm: 0.0,
         iterations: 0,
+        active_set: false,
         solver_status: None,
         polished: false,
         relaxed_acceleration: false,
@@ -699,6 +700,7 @@ fn empty_filter_report() -> FilterReport {
         damper_shortfall: 0.0,
         margin_shortfall: 0.0,
         solves: 0,
+        clarabel_solves: 0,
     }
 }
 

@@ -22,6 +22,7 @@ pub mod human;
 pub mod ik;
 pub mod impedance;
 pub mod kinematics;
+pub mod qp;
 pub mod registration;
 pub mod robot;
 pub mod safety;

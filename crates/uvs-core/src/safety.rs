@@ -42,7 +42,15 @@
 //!   distances are evaluated at the command, which must not run away from an arm that cannot
 //!   follow it. It yields to the bounds above rather than empty the box.
 //!
-//! Solver: clarabel, built once in [`SafetyFilter::new`] with a fixed number of rows
+//! Solver: the dual active-set method of [`crate::qp`] (Goldfarb–Idnani), exact and
+//! allocation-free, sized once in [`SafetyFilter::new`]; on these problems a solve takes a few
+//! µs. In the default scenario the controller tick's p99 is 108 µs with it against 1662 µs with
+//! clarabel alone, the maximum 298 against 3752 µs (`cargo bench -p uvs-sim --bench episode`,
+//! release, side by side in one run) ([`FilterReport::active_set`]). When it gives up
+//! (degenerate cycling, never seen in the tests), clarabel solves the same problem as below
+//! ([`QpSolver::Clarabel`] makes clarabel the first solver).
+//!
+//! clarabel, the backup, is built once in [`SafetyFilter::new`] with a fixed number of rows
 //! (`2·dof + max_dampers`, plus one per enabled margin) and a fixed dense sparsity pattern
 //! (explicit zeros in unused damper rows, `0·q̇ ≤ 1`), presolve and equilibration off (the
 //! setup-time scaling would be stale for the next tick's data), so that each tick only calls
@@ -61,9 +69,10 @@
 //! the solver on most ticks (the acceleration bound clips `q̇_des` far more often than a damper
 //! binds).
 //!
-//! Allocation: our code allocates nothing per tick. clarabel 0.11.1 does: its internal timers
-//! re-create a hash-map entry in every `solve` (one allocation per solve, two on a filter's first
-//! solve; measured in `tests/safety.rs`). The shortcut paths allocate nothing.
+//! Allocation: nothing per tick, the active-set solves included. clarabel 0.11.1 allocates
+//! when it runs: its internal timers re-create a hash-map entry in every `solve` (one
+//! allocation per solve, two on a filter's first solve; [`FilterReport::clarabel_solves`]
+//! counts them).
 //!
 //! Infeasible ticks (a person closing in faster than the arm can retreat within its
 //! acceleration limits): solved once more with the acceleration bound widened by
@@ -81,13 +90,14 @@
 //! no command could meet — a person closing in on a link the joints can hardly move — relax
 //! the table's row by as much: the same scenario once went 2.7 cm into the table.
 //!
-//! Failure: when clarabel fails, returns a point that violates the constraints by more than
-//! the tolerance, or cannot solve the fallback either, the output is the safe stop: every joint
+//! Failure: when neither solver gives a point within the constraints' tolerance, or the
+//! fallback cannot be solved either, the output is the safe stop: every joint
 //! decelerated towards 0 at `a_max`, within the velocity limits and never past a position
 //! limit. The unfiltered command is never passed on. The output is never NaN.
 
 use crate::distance::{Obstacle, ObstacleKind, PairDistance, PairOther};
 use crate::kinematics::{Kinematics, KinematicsError};
+use crate::qp::{DenseQp, QpOutcome, QpProblem};
 use crate::robot::RobotModel;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -225,6 +235,19 @@ impl FromStr for SafetyFilterKind {
     }
 }
 
+/// Which solver the QP filter asks first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum QpSolver {
+    /// The exact dual active-set method of [`crate::qp`], with clarabel as its backup when it
+    /// gives up (degenerate cycling): allocation-free, a few µs on these problems.
+    #[default]
+    ActiveSet,
+    /// clarabel's interior-point method (with the active-set polish) on every solve: the
+    /// filter's solver before the active-set method; kept for comparison
+    /// (`cargo bench -p uvs-sim --bench episode`).
+    Clarabel,
+}
+
 /// Security and influence distances of one kind of pair (m, between surfaces).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DamperDistances {
@@ -295,6 +318,8 @@ pub struct SafetyFilterConfig {
     pub max_dampers: usize,
     /// Iteration budget of the interior-point solver (≥ 1). Default 50 (it needs 8–15).
     pub max_iterations: u32,
+    /// The solver asked first. Default [`QpSolver::ActiveSet`].
+    pub solver: QpSolver,
     /// Keep one joint away from zero (an elbow singularity) with a row of its own. Default
     /// `None` (the filter knows no robot); the controller's default sets it for the TX90's q3.
     pub elbow_margin: Option<JointMargin>,
@@ -338,6 +363,7 @@ impl Default for SafetyFilterConfig {
             joint_acceleration_limit_radps2: 10.0,
             max_dampers: 16,
             max_iterations: 50,
+            solver: QpSolver::ActiveSet,
             constraint_tolerance: 1e-6,
             elbow_margin: None,
             base_column: None,
@@ -534,11 +560,14 @@ pub struct FilterReport {
     pub min_distance_m: f64,
     /// `‖q̇_out − q̇_des‖` (rad/s, Euclidean over the joints).
     pub correction_norm: f64,
-    /// Interior-point iterations (0 when the solver did not run).
+    /// Steps of the active-set method, or clarabel's interior-point iterations when clarabel
+    /// gave the command (0 when no solver ran).
     pub iterations: u32,
+    /// Whether the command is the active-set method's solution (exact, see [`crate::qp`]).
+    pub active_set: bool,
     /// clarabel's status when it ran, `None` otherwise.
     pub solver_status: Option<SolverStatus>,
-    /// Whether the solver's point was replaced by the active-set polish (the exact solution of
+    /// Whether clarabel's point was replaced by the active-set polish (the exact solution of
     /// the QP on the constraints the solver found active, checked against every constraint).
     pub polished: bool,
     /// Whether the dampers could only be met with the acceleration bound widened by
@@ -554,9 +583,12 @@ pub struct FilterReport {
     /// In such a tick, how far the command falls short of a margin that yielded (rad/s for
     /// the elbow, m/s for the base column); 0 when the margins held.
     pub margin_shortfall: f64,
-    /// clarabel solves this tick (0 to 4: the QP, the QP with the widened bound, the fallback
-    /// with hard margins, and with yielding ones); clarabel allocates once per solve.
+    /// QP solves this tick (0 to 4: the QP, the QP with the widened bound, the fallback with
+    /// hard margins, and with yielding ones), by the active-set method or clarabel.
     pub solves: u32,
+    /// Of those, the ones clarabel did (when the active-set method gave up: degenerate
+    /// cycling). clarabel allocates once per solve; the active-set method never does.
+    pub clarabel_solves: u32,
 }
 
 /// One tick's input. Every vector has one entry per joint, in coordinate order.
@@ -628,6 +660,15 @@ pub struct SafetyFilter {
     fallback_q: Vec<f64>,
     /// Diagonal of the fallback's cost: 1 per joint, then each shortfall's weight.
     fallback_p: Vec<f64>,
+    /// The exact solver of both problems (clarabel above is its backup), and the dense data
+    /// of the least-violation problem over `[q̇; t]` (weights, target, box, rows, solution).
+    active_set: DenseQp,
+    lv_w: Vec<f64>,
+    lv_c: Vec<f64>,
+    lv_lo: Vec<f64>,
+    lv_hi: Vec<f64>,
+    lv_rows: Vec<f64>,
+    lv_x: Vec<f64>,
 }
 
 /// What a damper row keeps apart: sets the weight of its shortfall in the least-violation
@@ -802,6 +843,13 @@ impl SafetyFilter {
             fallback_b,
             fallback_q,
             fallback_p,
+            active_set: DenseQp::new(n + md, md),
+            lv_w: vec![1.0; n + md],
+            lv_c: vec![0.0; n + md],
+            lv_lo: vec![0.0; n + md],
+            lv_hi: vec![0.0; n + md],
+            lv_rows: vec![0.0; md * (n + md)],
+            lv_x: vec![0.0; n + md],
         })
     }
 
@@ -1218,6 +1266,8 @@ impl SafetyFilter {
             damper_shortfall: 0.0,
             margin_shortfall: 0.0,
             solves: 0,
+            clarabel_solves: 0,
+            active_set: false,
         };
         let finish = |mut report: FilterReport, out: &mut [f64]| {
             report.correction_norm = out
@@ -1257,28 +1307,34 @@ impl SafetyFilter {
         report.dropped_dampers = dropped;
         report.uncontrollable_pairs = uncontrollable;
         let mut relaxed = false;
-        let outcome =
-            loop {
-                let box_ok = in_box(&self.lo, &self.hi);
-                if box_ok && (0..rows).all(|k| self.damper_slack(k, des) >= 0.0) {
-                    // The unconstrained minimiser is feasible: it is the QP's solution.
-                    out.copy_from_slice(des);
-                    report.status = FilterStatus::Passed;
-                    return finish(report, out);
-                }
-                // The clamp into the box minimises the cost over the box; when it meets every
-                // row too (always when there is none), it is the QP's solution.
-                clamp(&self.lo, &self.hi, out);
-                if (0..rows).all(|k| self.damper_slack(k, out) >= 0.0) {
-                    report.status = FilterStatus::Filtered;
-                    return finish(report, out);
-                }
+        let outcome = loop {
+            let box_ok = in_box(&self.lo, &self.hi);
+            if box_ok && (0..rows).all(|k| self.damper_slack(k, des) >= 0.0) {
+                // The unconstrained minimiser is feasible: it is the QP's solution.
+                out.copy_from_slice(des);
+                report.status = FilterStatus::Passed;
+                return finish(report, out);
+            }
+            // The clamp into the box minimises the cost over the box; when it meets every
+            // row too (always when there is none), it is the QP's solution.
+            clamp(&self.lo, &self.hi, out);
+            if (0..rows).all(|k| self.damper_slack(k, out) >= 0.0) {
+                report.status = FilterStatus::Filtered;
+                return finish(report, out);
+            }
 
-                // Per-tick data of the fixed-pattern QP: A q̇ ≤ b, in the smallest size that
-                // holds this tick's rows.
-                let n = self.dof;
-                let tol = self.config.constraint_tolerance;
-                let outcome =
+            // Per-tick data of the fixed-pattern QP: A q̇ ≤ b, in the smallest size that
+            // holds this tick's rows.
+            let n = self.dof;
+            let tol = self.config.constraint_tolerance;
+            let exact = match self.config.solver {
+                QpSolver::ActiveSet => self.solve_active_set(des, rows, out, &mut report),
+                QpSolver::Clarabel => None,
+            };
+            let outcome =
+                if let Some(outcome) = exact {
+                    outcome
+                } else {
                     match self.tiers.iter_mut().find(|t| t.slots >= rows) {
                         // Unreachable: kind Qp always has a tier of every slot. Stop rather than
                         // pass the command.
@@ -1304,6 +1360,7 @@ impl SafetyFilter {
                                 && solver.update_b(&tier.b).is_ok();
                             if updated {
                                 report.solves += 1;
+                                report.clarabel_solves += 1;
                                 solver.solve();
                                 let status = solver.solution.status;
                                 report.iterations = solver.solution.iterations;
@@ -1350,28 +1407,29 @@ impl SafetyFilter {
                                 Err(SafeStopReason::SolverFailed)
                             }
                         }
-                    };
-                let outcome = outcome.and_then(|()| {
-                    if (0..rows).all(|k| self.damper_slack(k, out) >= -tol) {
-                        Ok(())
-                    } else {
-                        Err(SafeStopReason::InaccurateSolution)
                     }
-                });
-                match outcome {
-                    // Distances before smoothness: when the dampers cannot be met within the
-                    // acceleration bound (the arm is too fast to brake in one tick), drop that bound
-                    // and solve again before falling back to the safe stop.
-                    Err(SafeStopReason::Infeasible) if !relaxed => {
-                        relaxed = true;
-                        report.relaxed_acceleration = true;
-                        if !self.compute_box(model, input, false) {
-                            break outcome;
-                        }
-                    }
-                    other => break other,
+                };
+            let outcome = outcome.and_then(|()| {
+                if (0..rows).all(|k| self.damper_slack(k, out) >= -tol) {
+                    Ok(())
+                } else {
+                    Err(SafeStopReason::InaccurateSolution)
                 }
-            };
+            });
+            match outcome {
+                // Distances before smoothness: when the dampers cannot be met within the
+                // acceleration bound (the arm is too fast to brake in one tick), drop that bound
+                // and solve again before falling back to the safe stop.
+                Err(SafeStopReason::Infeasible) if !relaxed => {
+                    relaxed = true;
+                    report.relaxed_acceleration = true;
+                    if !self.compute_box(model, input, false) {
+                        break outcome;
+                    }
+                }
+                other => break other,
+            }
+        };
         let outcome = match outcome {
             // Even the widened acceleration bound cannot meet every damper (typically a
             // person closing in faster than the arm can back off). Braking to a stop would
@@ -1380,14 +1438,12 @@ impl SafetyFilter {
             Err(SafeStopReason::Infeasible) => {
                 // The margins (elbow, base column) stay hard unless keeping them would leave
                 // the arm well short of backing off from an obstacle: then they yield too.
-                report.solves += 1;
-                let mut solved = self.least_violation(des, margins, rows, out);
+                let mut solved = self.least_violation(des, margins, rows, out, &mut report);
                 if margins > 0
                     && solved
                         .is_none_or(|()| self.shortfall(rows, out, false) > MARGIN_YIELD_SHORTFALL)
                 {
-                    report.solves += 1;
-                    solved = self.least_violation(des, 0, rows, out);
+                    solved = self.least_violation(des, 0, rows, out, &mut report);
                 }
                 match solved {
                     Some(()) => {
@@ -1422,8 +1478,142 @@ impl SafetyFilter {
     /// `lo/hi`): `min ‖q̇ − q̇_des‖² + Σ w_k·(‖g_k‖·t_k)²` s.t. the box, the first `hard` rows
     /// (the margins, or none) as they are, `a_k·q̇ + t_k ≥ b_k` for the others, and `t ≥ 0`
     /// (`w_k` the weight of the row's class, `‖g_k‖·t_k` its shortfall in m/s or rad/s).
-    /// Writes `q̇` (clamped into the box) to `out`; `None` if it did not solve.
+    /// Writes `q̇` (clamped into the box) to `out`; `None` if it did not solve. The active-set
+    /// method first; clarabel if that gives up.
     fn least_violation(
+        &mut self,
+        des: &[f64],
+        hard: usize,
+        rows: usize,
+        out: &mut [f64],
+        report: &mut FilterReport,
+    ) -> Option<()> {
+        report.solves += 1;
+        if self.config.solver == QpSolver::Clarabel {
+            report.clarabel_solves += 1;
+            return self.least_violation_clarabel(des, hard, rows, out);
+        }
+        let n = self.dof;
+        let md = self.slots;
+        let vars = n + md;
+        // Variables [q̇; t_0..t_md]: t_k ≥ 0 for a soft row, fixed at 0 otherwise.
+        self.lv_w[..n].fill(1.0);
+        self.lv_c[..n].copy_from_slice(des);
+        self.lv_lo[..n].copy_from_slice(&self.lo);
+        self.lv_hi[..n].copy_from_slice(&self.hi);
+        for k in 0..md {
+            let soft = k >= hard && k < rows;
+            let norm = self.slot_norm[k];
+            self.lv_w[n + k] = if soft {
+                self.slot_class[k].weight() * norm * norm
+            } else {
+                1.0
+            };
+            self.lv_c[n + k] = 0.0;
+            self.lv_lo[n + k] = 0.0;
+            self.lv_hi[n + k] = if soft { f64::INFINITY } else { 0.0 };
+        }
+        for k in 0..rows {
+            let row = &mut self.lv_rows[k * vars..(k + 1) * vars];
+            row[..n].copy_from_slice(&self.damper_a[k * n..(k + 1) * n]);
+            row[n..].fill(0.0);
+            if k >= hard {
+                row[n + k] = 1.0;
+            }
+        }
+        let outcome = self.active_set.solve(
+            &QpProblem {
+                weights: &self.lv_w,
+                target: &self.lv_c,
+                lo: &self.lv_lo,
+                hi: &self.lv_hi,
+                rows: &self.lv_rows[..rows * vars],
+                rhs: &self.damper_b[..rows],
+            },
+            &mut self.lv_x,
+        );
+        match outcome {
+            QpOutcome::Solved { steps } => {
+                report.active_set = true;
+                report.iterations = u32::try_from(steps).unwrap_or(u32::MAX);
+                for (j, o) in out.iter_mut().enumerate() {
+                    *o = self.lv_x[j].clamp(self.lo[j], self.hi[j]);
+                }
+                self.hard_rows_hold(hard, rows, out)
+            }
+            // The hard rows cannot be met inside the box.
+            QpOutcome::Infeasible => None,
+            QpOutcome::StepLimit | QpOutcome::BadInput => {
+                report.active_set = false;
+                report.clarabel_solves += 1;
+                self.least_violation_clarabel(des, hard, rows, out)
+            }
+        }
+    }
+
+    /// The hard rows hold to the tolerance at `out` (after the clamp into the box too).
+    fn hard_rows_hold(&self, hard: usize, rows: usize, out: &[f64]) -> Option<()> {
+        let tol = self.config.constraint_tolerance;
+        if (0..hard.min(rows)).any(|k| self.damper_slack(k, out) < -tol) {
+            return None;
+        }
+        Some(())
+    }
+
+    /// The main QP by the active-set method: `Some` when it decided (solved, `out` the solution
+    /// clamped into the box; or infeasible), `None` when it gave up (clarabel then solves).
+    fn solve_active_set(
+        &mut self,
+        des: &[f64],
+        rows: usize,
+        out: &mut [f64],
+        report: &mut FilterReport,
+    ) -> Option<Result<(), SafeStopReason>> {
+        let n = self.dof;
+        report.solves += 1;
+        self.lv_w[..n].fill(1.0);
+        let outcome = self.active_set.solve(
+            &QpProblem {
+                weights: &self.lv_w[..n],
+                target: des,
+                lo: &self.lo,
+                hi: &self.hi,
+                rows: &self.damper_a[..rows * n],
+                rhs: &self.damper_b[..rows],
+            },
+            &mut self.lv_x[..n],
+        );
+        let tol = self.config.constraint_tolerance;
+        match outcome {
+            QpOutcome::Solved { steps } => {
+                let x = &self.lv_x[..n];
+                let within = x
+                    .iter()
+                    .zip(self.lo.iter().zip(&self.hi))
+                    .all(|(v, (l, h))| *v >= l - tol && *v <= h + tol);
+                if !within {
+                    return None;
+                }
+                for (o, (v, (l, h))) in out
+                    .iter_mut()
+                    .zip(x.iter().zip(self.lo.iter().zip(&self.hi)))
+                {
+                    *o = v.clamp(*l, *h);
+                }
+                report.active_set = true;
+                report.iterations = u32::try_from(steps).unwrap_or(u32::MAX);
+                Some(Ok(()))
+            }
+            QpOutcome::Infeasible => {
+                report.active_set = false;
+                Some(Err(SafeStopReason::Infeasible))
+            }
+            QpOutcome::StepLimit | QpOutcome::BadInput => None,
+        }
+    }
+
+    /// [`Self::least_violation`] by clarabel.
+    fn least_violation_clarabel(
         &mut self,
         des: &[f64],
         hard: usize,
@@ -1481,11 +1671,7 @@ impl SafetyFilter {
         }
         // The hard rows must hold to the tolerance, after the clamp too (the problem mixes
         // weights up to 1e8 with equilibration off: do not take the solver's word for it).
-        let tol = self.config.constraint_tolerance;
-        if (0..hard.min(rows)).any(|k| self.damper_slack(k, out) < -tol) {
-            return None;
-        }
-        Some(())
+        self.hard_rows_hold(hard, rows, out)
     }
 }
 

@@ -1,8 +1,8 @@
 //! The hot paths allocate nothing: FK, Jacobians, IK (pose solve and differential step),
 //! triangulation, registration, the target EKF and the online calibrator run under a counting global allocator that must see zero
 //! allocations once the workspaces exist; so does a controller tick (camera frames, skeletons,
-//! online calibration, IK, distances, the virtual mass), except for clarabel's one allocation
-//! per QP solve.
+//! online calibration, IK, distances, the virtual mass, the safety filter's QP by the active-set
+//! method), except for clarabel's one allocation per solve where it stands in for that method.
 //!
 //! One test in its own binary, so no other test thread allocates while it counts.
 
@@ -341,14 +341,16 @@ struct Replay {
     /// Allocations in the counted ticks.
     allocations: usize,
     counted_ticks: usize,
-    /// Counted ticks in which clarabel ran (`filter.iterations > 0`).
+    /// Counted ticks in which a QP solver ran (`filter.iterations > 0`).
     solver_ticks: usize,
     /// Counted ticks in which the filter had to relax the acceleration bound (up to two solves).
     relaxed_ticks: usize,
     /// Ticks that also solved the least-violation fallback.
     fallback_ticks: usize,
-    /// clarabel solves, as the filter reports them.
+    /// QP solves, and those clarabel did (the active-set method's backup), as the filter
+    /// reports them.
     solves: usize,
+    clarabel_solves: usize,
     /// Counted ticks with a human pair reported (inside the influence distance).
     human_pair_ticks: usize,
     min_human_m: f64,
@@ -396,6 +398,7 @@ fn replay(config: &ControllerConfig, rec: &Recording, warmup: usize) -> Replay {
             out.relaxed_ticks += usize::from(d.filter.relaxed_acceleration);
             out.fallback_ticks += usize::from(d.filter.damper_shortfall > 0.0);
             out.solves += d.filter.solves as usize;
+            out.clarabel_solves += d.filter.clarabel_solves as usize;
             out.human_pair_ticks += usize::from(d.min_human_distance_m.is_finite());
             out.min_human_m = out.min_human_m.min(d.min_human_distance_m);
             out.stopped_ticks += usize::from(d.mode == Mode::Stopped);
@@ -432,11 +435,11 @@ fn sweeping_person(t: f64) -> Vec<Vec<Vector3<f64>>> {
 }
 
 /// `Controller::step` allocates nothing per tick in uvs code: with the filter off (fixed and
-/// online calibration) not at all; with the QP at most once per tick in which clarabel ran.
+/// online calibration) not at all; with the QP only where clarabel stood in for the active-set
+/// method.
 fn controller_ticks() {
     let hold = Vector3::new(0.65, 0.0, 0.9);
-    // 4 s of 1 kHz ticks, the last 3 s counted: the warm-up second holds the filter's first
-    // clarabel solve (two allocations; one per solve after that, see `uvs_core::safety`).
+    // 4 s of 1 kHz ticks, the last 3 s counted (a warm-up second).
     let ticks = 4000;
     let warmup = 1000;
 
@@ -464,14 +467,18 @@ fn controller_ticks() {
     };
     let rec = record(&qp, ticks, hold, sweeping_person);
     let r = replay(&qp, &rec, warmup);
-    // clarabel allocates once per solve (a tick that relaxes the acceleration bound solves
-    // twice, the least-violation fallback once or twice more), and once more on the first solve
-    // of a problem: the fallback's may fall in the counted ticks.
-    let solves = r.solves + usize::from(r.fallback_ticks > 0);
+    // The active-set method allocates nothing. clarabel, its backup, allocates once per solve
+    // (twice on a problem's first): only where clarabel ran may a tick allocate.
     eprintln!(
-        "controller, QP filter: {} allocations in {} ticks; clarabel ran in {} ticks \
-         ({} of them solved twice, relaxing the acceleration bound) ({r:?})",
-        r.allocations, r.counted_ticks, r.solver_ticks, r.relaxed_ticks
+        "controller, QP filter: {} allocations in {} ticks; the QP ran in {} ticks \
+         ({} of them solved twice, relaxing the acceleration bound), {} solves, {} by clarabel \
+         ({r:?})",
+        r.allocations,
+        r.counted_ticks,
+        r.solver_ticks,
+        r.relaxed_ticks,
+        r.solves,
+        r.clarabel_solves
     );
     assert!(
         r.human_pair_ticks > 0,
@@ -479,10 +486,10 @@ fn controller_ticks() {
     );
     assert!(r.solver_ticks > 0, "the QP never ran");
     assert!(
-        r.allocations <= solves,
+        r.allocations <= 2 * r.clarabel_solves,
         "{} allocations for {} clarabel solves in {} ticks",
         r.allocations,
-        r.solves,
+        r.clarabel_solves,
         r.solver_ticks
     );
 

@@ -20,7 +20,7 @@ use uvs_core::kinematics::{Kinematics, transform_point};
 use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::{
     ColumnMargin, DamperDistances, FilterInput, FilterReport, FilterStatus, JointMargin,
-    MeasuredJoints, SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig,
+    MeasuredJoints, QpSolver, SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig,
     SafetyFilterKind, static_obstacles,
 };
 use uvs_core::so3;
@@ -326,7 +326,10 @@ fn a_single_damper_projects_onto_its_half_space() {
         assert_eq!(report.status, FilterStatus::Filtered);
         assert_eq!(report.active_dampers, 1);
         assert!(report.iterations > 0);
-        assert!(report.polished, "{report:?}");
+        assert!(
+            report.active_set && report.clarabel_solves == 0,
+            "{report:?}"
+        );
         for j in 0..6 {
             assert!(
                 (out[j] - expected[j]).abs() < 1e-9,
@@ -362,6 +365,16 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
         ..SafetyFilterConfig::default()
     };
     let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    // The same problems by clarabel (with its polish): the filter's solver before the
+    // active-set method, an independent interior-point implementation.
+    let mut by_clarabel = SafetyFilter::new(
+        &model,
+        SafetyFilterConfig {
+            solver: QpSolver::Clarabel,
+            ..cfg
+        },
+    )
+    .expect("valid config");
     let obstacles = [static_obstacle()];
     let (d_s, d_i) = (
         cfg.static_obstacle.security_m,
@@ -369,7 +382,9 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
     );
     let mut rng = StdRng::seed_from_u64(13);
     let mut out = [0.0; 6];
-    let (mut solved, mut polished, mut binding_total) = (0, 0, 0);
+    let mut out_clarabel = [0.0; 6];
+    let mut worst_gap: f64 = 0.0;
+    let (mut solved, mut polished, mut binding_total, mut solver_runs) = (0, 0, 0, 0);
     for case in 0..200 {
         let q = random_q(&model, &mut rng, 0.5);
         kin.forward(&model, &q).expect("valid");
@@ -417,9 +432,24 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
             matches!(report.status, FilterStatus::Filtered | FilterStatus::Passed),
             "case {case}: {report:?}"
         );
+        let theirs = by_clarabel
+            .filter(&model, &kin, &input, velocity_of, &mut out_clarabel)
+            .expect("valid input");
+        assert_eq!(theirs.status, report.status, "case {case}");
+        let gap = out
+            .iter()
+            .zip(&out_clarabel)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            gap < 1e-6,
+            "case {case}: the two solvers differ by {gap} rad/s"
+        );
+        worst_gap = worst_gap.max(gap);
         if report.status == FilterStatus::Filtered {
             solved += 1;
-            polished += usize::from(report.polished);
+            polished += usize::from(report.active_set);
+            solver_runs += usize::from(report.solves > 0);
         }
         let x = DVector::from_row_slice(&out);
         let x_des = DVector::from_row_slice(&des);
@@ -518,8 +548,14 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
             "case {case}: only {feasible} feasible points to compare against"
         );
     }
-    println!("random QPs: {solved} solved, {polished} polished, {binding_total} binding");
-    assert!(solved > 150, "only {solved} of 200 QPs needed the solver");
+    println!(
+        "random QPs: {solved} filtered, {solver_runs} by a solver, {polished} of them by the \
+         active-set method, {binding_total} binding; clarabel within {worst_gap:.1e} rad/s"
+    );
+    assert!(solved > 150, "only {solved} of 200 QPs needed filtering");
+    // Every solve by the exact method: clarabel is only its backup.
+    assert!(solver_runs > 100);
+    assert_eq!(polished, solver_runs);
     assert!(
         binding_total > 200,
         "too few binding constraints: {binding_total}"
@@ -1647,7 +1683,9 @@ fn allocations_per_tick() {
         assert_eq!(report.solves, 0);
         assert_eq!(n, 0, "{expected:?} allocated {n} times");
     }
-    // The clarabel paths: the smallest QP, the largest, the fallback.
+    // The solver's paths: the smallest QP, the largest, the fallback. The active-set method
+    // solves all three and allocates nothing; clarabel (its backup, not called here) would
+    // allocate once per solve (its internal timers re-create a hash-map entry).
     for (label, des, pairs) in [
         ("one row", &towards[..], &one[..]),
         ("ten rows", &towards[..], &ten[..]),
@@ -1659,21 +1697,16 @@ fn allocations_per_tick() {
             let (report, n) = tick(des, pairs);
             assert_eq!(report.status, FilterStatus::Filtered, "{label}: {report:?}");
             assert!(report.iterations > 0, "{label}");
+            assert!(
+                report.active_set && report.clarabel_solves == 0,
+                "{label}: {report:?}"
+            );
             solves = report.solves;
             counts.push(n);
         }
-        println!("{label}: {solves} clarabel solves per tick, allocations per tick {counts:?}");
-        // clarabel 0.11.1 is not allocation-free: its internal timers re-create a hash map
-        // entry in every `solve` (one allocation; two on a solver's first solve). Our code adds
-        // none, and nothing accumulates from tick to tick.
+        println!("{label}: {solves} solves per tick, allocations per tick {counts:?}");
         assert!(solves >= 1);
-        assert!(counts[0] <= 2 * solves as usize, "{label}: {counts:?}");
-        assert!(
-            counts[1..]
-                .iter()
-                .all(|&n| n == counts[1] && n <= solves as usize),
-            "{label}: {counts:?}"
-        );
+        assert!(counts.iter().all(|&n| n == 0), "{label}: {counts:?}");
     }
     // The counter works: a Vec allocates.
     let (_, n) = allocations_in(|| std::hint::black_box(Vec::<u64>::with_capacity(16)));

@@ -3,9 +3,12 @@
 //! Physics is run side by side at the episode default (1 rapier step per tick, 1 solver
 //! iteration) and at finer settings (steps × iterations 1 × 4, 2 × 4). Then the controller
 //! tick's latency with the calibration re-estimations inside the tick and on the worker
-//! thread, side by side: over every tick, over the ticks of a camera frame, and over the ticks
-//! on which the safety filter called no solver.
+//! thread, and with the safety filter's QP solved by the active-set method or by clarabel,
+//! side by side: over every tick, over the ticks of a camera frame, and over the ticks on which
+//! the safety filter called no solver.
 
+use uvs_core::controller::ControllerConfig;
+use uvs_core::safety::QpSolver;
 use uvs_sim::episode::{Episode, EpisodeOptions, Recorder, TickRecord};
 use uvs_sim::scenario::Scenario;
 use uvs_sim::world::WorldConfig;
@@ -72,11 +75,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "\ncontroller tick (µs)            all ticks: p50 / p99 / max     camera-frame ticks: p99 / max   no-solver ticks: p99 / max   solver ticks"
     );
-    for defer in [false, true] {
+    for (defer, solver) in [
+        (false, QpSolver::ActiveSet),
+        (true, QpSolver::ActiveSet),
+        (true, QpSolver::Clarabel),
+    ] {
+        let mut controller = ControllerConfig::default();
+        controller.safety.solver = solver;
         let mut episode = Episode::new(
             &scenario,
             EpisodeOptions {
                 defer_calibration: defer,
+                controller,
                 ..EpisodeOptions::default()
             },
         )?;
@@ -90,10 +100,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let quiet = Percentiles::of(ticks.no_solver);
         println!(
             "{:<30} {:>7.0} / {:>6.0} / {:>6.0}    {:>20.0} / {:>6.0}   {:>14.0} / {:>6.0}   {:>5.1} %",
-            if defer {
-                "re-estimation on the worker"
-            } else {
-                "re-estimation in the tick"
+            match (defer, solver) {
+                (false, _) => "re-estimation in the tick",
+                (true, QpSolver::ActiveSet) => "on the worker, QP active-set",
+                (true, QpSolver::Clarabel) => "on the worker, QP clarabel",
             },
             all.p50,
             all.p99,
