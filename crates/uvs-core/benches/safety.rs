@@ -1,5 +1,6 @@
 //! Benchmark of one safety-filter tick on the TX90 with 0, 4 and 16 damper rows, every damper
-//! row violated by the desired command (so clarabel runs; with 0 rows the exact shortcut runs).
+//! row violated by the desired command (so the solver runs; with 0 rows the exact shortcut
+//! runs), solved by the active-set method (the default) and by clarabel, side by side.
 //! Run with `cargo bench -p uvs-core --bench safety`.
 
 // criterion_group! generates an undocumented function.
@@ -13,7 +14,7 @@ use uvs_core::distance::{Obstacle, ObstacleKind, ObstacleShape, PairDistance, Pa
 use uvs_core::kinematics::{Kinematics, transform_point};
 use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::{
-    FilterInput, FilterStatus, SafetyFilter, SafetyFilterConfig, static_obstacles,
+    FilterInput, FilterStatus, QpSolver, SafetyFilter, SafetyFilterConfig, static_obstacles,
 };
 
 const Q: [f64; 6] = [0.2, 0.3, 1.4, 0.3, 0.9, -0.2];
@@ -70,7 +71,6 @@ fn filter_tick(c: &mut Criterion) {
     let mut kin = Kinematics::new(&model);
     kin.forward(&model, &Q).expect("valid q");
     let cfg = SafetyFilterConfig::default();
-    let mut filter = SafetyFilter::new(&model, cfg).expect("default config");
     let obstacles = [Obstacle {
         shape: ObstacleShape::Capsule(Capsule {
             a: Vector3::zeros(),
@@ -84,7 +84,19 @@ fn filter_tick(c: &mut Criterion) {
     let des = [0.008, -0.006, 0.009, 0.004, 0.008, -0.005];
     let mut out = [0.0; 6];
     let mut group = c.benchmark_group("safety_filter");
-    for count in [0usize, 4, 16] {
+    for (count, solver) in [
+        (0usize, QpSolver::ActiveSet),
+        (4, QpSolver::ActiveSet),
+        (16, QpSolver::ActiveSet),
+        (4, QpSolver::Clarabel),
+        (16, QpSolver::Clarabel),
+    ] {
+        let mut filter =
+            SafetyFilter::new(&model, SafetyFilterConfig { solver, ..cfg }).expect("valid config");
+        let name = match solver {
+            QpSolver::ActiveSet => format!("{count}"),
+            QpSolver::Clarabel => format!("{count}-clarabel"),
+        };
         let pairs = binding_pairs(&model, &kin, &des, count, cfg.static_obstacle.security_m);
         let input = FilterInput {
             q: &Q,
@@ -106,10 +118,10 @@ fn filter_tick(c: &mut Criterion) {
         assert_eq!(report.status, expected, "{report:?}");
         assert_eq!(report.active_dampers, count);
         println!(
-            "safety_filter/{count}: {} damper rows, {} interior-point iterations",
+            "safety_filter/{name}: {} damper rows, {} solver steps or iterations",
             report.active_dampers, report.iterations
         );
-        group.bench_with_input(BenchmarkId::from_parameter(count), &count, |b, _| {
+        group.bench_with_input(BenchmarkId::from_parameter(&name), &count, |b, _| {
             b.iter(|| {
                 black_box(
                     filter
