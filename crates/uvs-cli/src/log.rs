@@ -16,11 +16,12 @@
 //! `null`, and every reader maps `null` back to +∞.
 
 use std::collections::BTreeMap;
+use std::collections::VecDeque;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::mpsc::{Receiver, SyncSender, TrySendError, sync_channel};
 use std::thread::JoinHandle;
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
@@ -915,9 +916,29 @@ struct Channels {
     images: Option<[(u16, u16); 2]>,
 }
 
+/// How the writer's queue behaved (`run` reports it in `summary.json`'s `timing`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct QueueStats {
+    /// Most messages held back at once because the writer's queue was full.
+    pub backlog_max: usize,
+    /// Sends that had to wait for the writer (the backlog was at [`MAX_BACKLOG`]).
+    pub waits: usize,
+}
+
+/// Messages a recorder that must not block holds back before it waits for the writer after
+/// all (about 10 s of ticks: a disk that slow for that long is a fault, not a hiccup).
+pub const MAX_BACKLOG: usize = 100_000;
+
+/// Messages the writer thread's queue holds (about a second of ticks).
+const WRITER_QUEUE: usize = 1024;
+
 /// The MCAP recorder: one message per tick on `/uvs/tick`, the rest as described in the module.
 pub struct McapRecorder {
     queue: Option<SyncSender<Queued>>,
+    /// With [`Self::never_waiting`]: what the full queue could not take yet, oldest first.
+    backlog: VecDeque<Queued>,
+    never_wait: bool,
+    queue_stats: QueueStats,
     thread: Option<JoinHandle<Result<(), RecordError>>>,
     channels: Channels,
     calibration: CalibrationState,
@@ -1008,6 +1029,16 @@ impl McapRecorder {
         info: &RunInfo,
         interrupt: Arc<AtomicBool>,
     ) -> Result<Self, RecordError> {
+        Self::create_with_queue(path, episode, info, interrupt, WRITER_QUEUE)
+    }
+
+    fn create_with_queue(
+        path: &std::path::Path,
+        episode: &Episode,
+        info: &RunInfo,
+        interrupt: Arc<AtomicBool>,
+        queue_len: usize,
+    ) -> Result<Self, RecordError> {
         let file = File::create(path).map_err(mcap::McapError::Io)?;
         let mut writer = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
@@ -1052,8 +1083,9 @@ impl McapRecorder {
             &serde_json::to_vec(info)?,
         )?;
         // Encoding, writing and compressing run in their own thread, off the control loop; the
-        // bounded queue holds about a second of ticks and then makes the episode wait.
-        let (queue, receiver) = sync_channel::<Queued>(1024);
+        // bounded queue holds about a second of ticks and then makes the episode wait (or, for
+        // `run`, holds messages back: `never_waiting`).
+        let (queue, receiver) = sync_channel::<Queued>(queue_len);
         let thread = std::thread::Builder::new()
             .name("mcap-writer".into())
             .spawn(move || writer_thread(writer, receiver, sequence))
@@ -1061,6 +1093,9 @@ impl McapRecorder {
         let s = episode.scenario();
         let mut me = Self {
             queue: Some(queue),
+            backlog: VecDeque::new(),
+            never_wait: false,
+            queue_stats: QueueStats::default(),
             thread: Some(thread),
             channels,
             calibration: CalibrationState::Uncalibrated,
@@ -1086,13 +1121,70 @@ impl McapRecorder {
         Ok(me)
     }
 
+    /// Never make the episode wait for the writer (`run`: the loop is on the wall clock): a
+    /// message the full queue cannot take is held back, in order, and handed on at the next
+    /// send or at [`Self::finish`]; nothing is dropped. Past [`MAX_BACKLOG`] held back, a send
+    /// waits after all (counted in [`QueueStats::waits`]).
+    #[must_use]
+    pub fn never_waiting(mut self) -> Self {
+        self.never_wait = true;
+        self
+    }
+
+    /// How the writer's queue behaved so far.
+    pub fn queue_stats(&self) -> QueueStats {
+        self.queue_stats
+    }
+
     fn send(&mut self, channel: u16, t_s: f64, payload: Payload) -> Result<(), RecordError> {
-        match &self.queue {
-            Some(q) => q
+        let Some(q) = &self.queue else {
+            return Err(RecordError::WriterStopped);
+        };
+        if !self.never_wait {
+            return q
                 .send((channel, t_s, payload))
-                .map_err(|_| RecordError::WriterStopped),
-            None => Err(RecordError::WriterStopped),
+                .map_err(|_| RecordError::WriterStopped);
         }
+        // The held-back messages first, so that the order is kept.
+        while let Some(m) = self.backlog.pop_front() {
+            match q.try_send(m) {
+                Ok(()) => {}
+                Err(TrySendError::Full(m)) => {
+                    self.backlog.push_front(m);
+                    break;
+                }
+                Err(TrySendError::Disconnected(_)) => return Err(RecordError::WriterStopped),
+            }
+        }
+        let message = (channel, t_s, payload);
+        if !self.backlog.is_empty() {
+            self.backlog.push_back(message);
+        } else {
+            match q.try_send(message) {
+                Ok(()) => {}
+                Err(TrySendError::Full(m)) => self.backlog.push_back(m),
+                Err(TrySendError::Disconnected(_)) => return Err(RecordError::WriterStopped),
+            }
+        }
+        self.queue_stats.backlog_max = self.queue_stats.backlog_max.max(self.backlog.len());
+        if self.backlog.len() > MAX_BACKLOG {
+            self.queue_stats.waits += 1;
+            if let Some(m) = self.backlog.pop_front() {
+                q.send(m).map_err(|_| RecordError::WriterStopped)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Hand the writer every held-back message, waiting for it.
+    fn flush_backlog(&mut self) -> Result<(), RecordError> {
+        let Some(q) = &self.queue else {
+            return Err(RecordError::WriterStopped);
+        };
+        while let Some(m) = self.backlog.pop_front() {
+            q.send(m).map_err(|_| RecordError::WriterStopped)?;
+        }
+        Ok(())
     }
 
     fn write_value(&mut self, channel: u16, t_s: f64, value: Value) -> Result<(), RecordError> {
@@ -1105,6 +1197,12 @@ impl McapRecorder {
     /// # Errors
     /// Writing failed.
     pub fn finish(&mut self, summary: Option<&Summary>, t_s: f64) -> Result<(), RecordError> {
+        if self.queue.is_some() {
+            // A refusal means the thread stopped on an error, which the join reports.
+            let _ = self.flush_backlog();
+        }
+        // From here on every send waits: nothing may stay behind in the backlog.
+        self.never_wait = false;
         if let Some(s) = summary
             && self.queue.is_some()
         {
@@ -1533,6 +1631,70 @@ mod tests {
         ] {
             assert_eq!(parse_calibration(&c.to_string()), Some(c));
         }
+    }
+
+    /// A recorder that must not wait, on a queue of one message: the episode never waits for
+    /// the writer, messages are held back, and the log still has every tick, in order, and
+    /// the same summary as a recorder that waits.
+    #[test]
+    fn a_recorder_that_never_waits_loses_nothing() {
+        use uvs_sim::episode::{Episode, EpisodeOptions};
+        let dir = std::env::temp_dir().join(format!("uvs-log-backlog-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let scenario = uvs_sim::scenario::Scenario::builtin("default").expect("built in");
+        let mut logs = Vec::new();
+        for (name, never_wait) in [("waits.mcap", false), ("never.mcap", true)] {
+            let mut episode = Episode::new(
+                &scenario,
+                EpisodeOptions {
+                    duration_s: Some(0.5),
+                    ..EpisodeOptions::default()
+                },
+            )
+            .expect("episode");
+            let info = RunInfo::of(&episode);
+            let path = dir.join(name);
+            let mut r = McapRecorder::create_with_queue(
+                &path,
+                &episode,
+                &info,
+                Arc::new(AtomicBool::new(false)),
+                1,
+            )
+            .expect("log");
+            if never_wait {
+                r = r.never_waiting();
+            }
+            let summary = episode.run(&mut r).expect("recorded");
+            let stats = r.queue_stats();
+            r.finish(Some(&summary), episode.time_s())
+                .expect("finished");
+            let log = crate::report::read(&path).expect("reads");
+            logs.push((log, stats, summary));
+        }
+        let (waits, never) = (&logs[0], &logs[1]);
+        assert_eq!(
+            waits.1,
+            QueueStats::default(),
+            "a waiting recorder holds nothing back"
+        );
+        assert!(
+            never.1.backlog_max > 0 && never.1.waits == 0,
+            "{:?}",
+            never.1
+        );
+        assert_eq!(never.0.ticks, 500);
+        assert_eq!(never.0.damage, None);
+        assert_eq!(
+            never.0.summary, never.2,
+            "the log re-derives the run's summary"
+        );
+        assert_eq!(never.0.logged_summary.as_ref(), Some(&never.2));
+        // The same episode either way (deterministic) but for its wall time.
+        let mut same = waits.0.summary.clone();
+        same.timing = never.0.summary.timing.clone();
+        assert_eq!(same, never.0.summary);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -677,6 +677,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             image_rate: 5.0,
             interrupt,
             command: "run",
+            wall_clock: true,
         },
     );
     // However the run ended: stop the stream, wait for the arm to stand still (bounded).
@@ -692,6 +693,13 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
     let mut json = serde_json::to_value(&played.summary)?;
     add_link_figures(&mut json, &stats, &counters, standstill);
     add_worker_figures(&mut json, &worker);
+    if let (Some(q), Some(timing)) = (
+        played.log_queue,
+        json.get_mut("timing").and_then(|t| t.as_object_mut()),
+    ) {
+        timing.insert("log_backlog_max".into(), json!(q.backlog_max));
+        timing.insert("log_waits".into(), json!(q.waits));
+    }
     for (sensor, source, counters, error) in &feed_reports {
         let mut v = counters.json(source);
         let error = error

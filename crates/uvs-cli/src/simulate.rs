@@ -12,7 +12,7 @@ use uvs_sim::episode::{Episode, EpisodeOptions, Recorder};
 use uvs_sim::metrics::Summary;
 use uvs_sim::scenario::{Scenario, builtin_names};
 
-use crate::log::{McapRecorder, NoLog, RecordError, RunInfo};
+use crate::log::{McapRecorder, NoLog, QueueStats, RecordError, RunInfo};
 use crate::report;
 
 /// Arguments of `simulate`.
@@ -288,6 +288,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             image_rate: args.image_rate,
             interrupt: interrupt_flag(),
             command: "simulate",
+            wall_clock: false,
         },
     )?;
     let json = serde_json::to_value(&played.summary)?;
@@ -319,6 +320,9 @@ pub(crate) struct Play<'a> {
     pub interrupt: Arc<AtomicBool>,
     /// The command's name, for its messages.
     pub command: &'static str,
+    /// The loop is on the wall clock (`run`): the log never makes it wait
+    /// ([`McapRecorder::never_waiting`]).
+    pub wall_clock: bool,
 }
 
 /// What [`play`] produced.
@@ -328,6 +332,8 @@ pub(crate) struct Played {
     pub outcome: Outcome,
     pub wall_s: f64,
     pub plots: Result<Vec<PathBuf>, String>,
+    /// How the log's queue behaved (`None` without a log).
+    pub log_queue: Option<QueueStats>,
 }
 
 /// Run `episode` to its end (or the interrupt), logging every tick to `out/run.mcap` unless
@@ -346,6 +352,7 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
         (run_loop(episode, &mut r, &mut progress), None)
     } else {
         let mut r = match McapRecorder::create(&mcap_path, episode, &info, how.interrupt.clone()) {
+            Ok(r) if how.wall_clock => r.with_image_rate(how.image_rate).never_waiting(),
             Ok(r) => r.with_image_rate(how.image_rate),
             Err(e) => {
                 created.undo(out);
@@ -364,6 +371,7 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
         );
     }
     let summary = episode.summary();
+    let log_queue = recorder.as_ref().map(McapRecorder::queue_stats);
     if let Some(r) = recorder.as_mut() {
         r.finish(Some(&summary), episode.time_s())
             .with_context(|| format!("{}: cannot finish the log", mcap_path.display()))?;
@@ -400,6 +408,7 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
         outcome,
         wall_s,
         plots,
+        log_queue,
     })
 }
 
