@@ -381,3 +381,41 @@ def test_report_survives_damaged_logs(run, tmp_path):
         assert "panicked" not in p.stderr
         s = json.loads((out / "summary.json").read_text())
         assert 0 < s["ticks"] < TICKS, s["ticks"]
+
+
+def test_the_exit_code_is_the_verdict(tmp_path):
+    """Exit 1 when a safety bound is not met (every file still written), for `simulate` and for
+    `report` on its log; exit 0 when every bound is met (the other tests)."""
+    text = (ROOT / "data" / "scenarios" / "human-avoid.toml").read_text()
+    # A protective distance the person is always inside: the bound cannot be met.
+    path = tmp_path / "too-close.toml"
+    path.write_text(text.replace('name = "human-avoid"', 'name = "too-close"')
+                    + '\n[controller]\nprotective_distance_m = 0.9\n')
+    out = tmp_path / "run"
+    p = cli("simulate", "--scenario", path, "--duration", 1.0, "--out", out)
+    assert p.returncode == 1, p.stderr
+    assert "NOT MET" in p.stdout and "exit 1" in p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["safety"]["min_human_distance_m"] < 0.9 and s["ticks"] == 1000
+    assert (out / "run.mcap").exists() and (out / "plots").is_dir()
+    r = cli("report", out / "run.mcap", "--out", tmp_path / "rep", "--quiet")
+    assert r.returncode == 1, r.stderr
+
+
+def test_a_closed_stdout_does_not_stop_the_run(tmp_path):
+    """`uvs-cli simulate | head -1`: nobody reads stdout any more; the run still finishes its
+    log and summary and exits 0, without a panic."""
+    out = tmp_path / "run"
+    # A pipe whose reading end is closed before the run writes a line: every write fails.
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    p = subprocess.Popen([str(BIN), "simulate", "--scenario", "default", "--duration", "1",
+                          "--out", str(out)], stdout=write_end, stderr=subprocess.PIPE)
+    os.close(write_end)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 0, err
+    assert b"panicked" not in err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["ticks"] == 1000
+    rep = cli("report", out / "run.mcap", "--out", tmp_path / "rep")
+    assert rep.returncode == 0 and "equals the one the run logged" in rep.stdout

@@ -134,6 +134,8 @@ def test_run_over_tcp_calibrates_and_tracks_like_simulate(tmp_path, robot_sim):
     t = s["timing"]
     assert t["calibration_jobs"] >= 1 and t["calibration_jobs_applied"] >= 1, t
     assert t["calibration_jobs"] - t["calibration_jobs_applied"] - t["calibration_jobs_stale"] in (0, 1), t
+    # The log never made the loop wait for the disk (it holds messages back instead).
+    assert t["log_waits"] == 0 and t["log_backlog_max"] >= 0, t
     # The log is a run log `report` can read: it re-derives the same summary.
     rep = cli("report", out / "run.mcap", "--out", tmp_path / "rep")
     assert rep.returncode == 0, rep.stderr

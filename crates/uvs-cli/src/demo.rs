@@ -219,57 +219,61 @@ pub fn demo(args: &DemoArgs) -> Result<()> {
     let rms_mm =
         (errors_mm.iter().map(|e| e * e).sum::<f64>() / errors_mm.len().max(1) as f64).sqrt();
 
-    println!(
+    out!(
         "uvs demo — TX90, stereo rig 640x480 f=554 px b=0.2 m, noise {} px, seed {}",
-        args.noise_px, args.seed
+        args.noise_px,
+        args.seed
     );
-    println!();
-    println!(
-        "calibration from the arm's own motion (eqs. 1-12, then maximum likelihood in pixels)"
-    );
-    println!("  pairs used                  {:>10}", p_cam.len());
-    println!(
+    out!();
+    out!("calibration from the arm's own motion (eqs. 1-12, then maximum likelihood in pixels)");
+    out!("  pairs used                  {:>10}", p_cam.len());
+    out!(
         "  spread of the pairs (m)     {:>10.3} {:.3} {:.3}",
-        fit.singular_values_a.x, fit.singular_values_a.y, fit.singular_values_a.z
+        fit.singular_values_a.x,
+        fit.singular_values_a.y,
+        fit.singular_values_a.z
     );
-    println!("                                     SVD         ML");
-    println!(
+    out!("                                     SVD         ML");
+    out!(
         "  rotation error (deg)        {:>10.3} {:>10.3}",
-        svd_errors.0, ml_errors.0
+        svd_errors.0,
+        ml_errors.0
     );
-    println!(
+    out!(
         "  translation error (mm)      {:>10.2} {:>10.2}",
-        svd_errors.1, ml_errors.1
+        svd_errors.1,
+        ml_errors.1
     );
-    println!(
+    out!(
         "  workspace RMS error (mm)    {:>10.2} {:>10.2}",
-        svd_errors.2, ml_errors.2
+        svd_errors.2,
+        ml_errors.2
     );
-    println!(
+    out!(
         "  ML 1-sigma, largest axis (deg / mm)    {:.3} / {:.2}",
         ml_estimate.rotation_std_deg.max(),
         ml_estimate.translation_std_mm.max()
     );
-    println!();
-    println!("tracking a target on a {radius} m circle at {speed} m/s, {frames} camera frames");
-    println!("  frames without the target   {lost:>10}");
+    out!();
+    out!("tracking a target on a {radius} m circle at {speed} m/s, {frames} camera frames");
+    out!("  frames without the target   {lost:>10}");
     let rms = |v: &[f64]| (v.iter().map(|e| e * e).sum::<f64>() / v.len().max(1) as f64).sqrt();
-    println!(
+    out!(
         "  target error rms (mm): raw triangulation {:.2}, EKF {:.2}",
         rms(&raw_mm),
         rms(&filtered_mm)
     );
-    println!("  flange-target error rms (mm){rms_mm:>10.2}");
-    println!(
+    out!("  flange-target error rms (mm){rms_mm:>10.2}");
+    out!(
         "  flange-target error p95 (mm){:>10.2}",
         percentile(&mut errors_mm, 0.95)
     );
-    println!(
+    out!(
         "  IK iterations p50 / max     {:>10} / {}",
         percentile(&mut iterations, 0.5),
         percentile(&mut iterations, 1.0)
     );
-    println!(
+    out!(
         "  IK solve time p50 / p99 (us){:>10.1} / {:.1}",
         percentile(&mut solve_us, 0.5),
         percentile(&mut solve_us, 0.99)

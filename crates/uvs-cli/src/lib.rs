@@ -7,6 +7,19 @@
 //! camera commands (`calibrate-rig`, `render-board`, `detect`); [`robot`] the robot link
 //! commands (`robot-sim`, `run`) and [`feeds`] the live cameras and skeleton tracker of `run`.
 
+/// `println!` that ignores a closed stdout (`uvs-cli simulate | head -1`): the command goes on
+/// and finishes its files instead of panicking on the broken pipe.
+macro_rules! out {
+    () => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout());
+    }};
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 pub mod demo;
 pub mod feeds;
 pub mod log;

@@ -70,7 +70,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Simulate(args) => simulate::simulate(&args),
-        Command::Report(args) => simulate::report_cmd(&args).map(|()| simulate::Outcome::Done),
+        Command::Report(args) => simulate::report_cmd(&args),
         Command::Scenarios => {
             simulate::scenarios();
             Ok(simulate::Outcome::Done)
@@ -87,6 +87,7 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(simulate::Outcome::Done) => ExitCode::SUCCESS,
+        Ok(simulate::Outcome::BoundsNotMet) => ExitCode::from(1),
         Ok(simulate::Outcome::Interrupted) => ExitCode::from(130),
         Err(e) => {
             eprintln!("error: {}", one_line(&format!("{e:#}")));

@@ -146,7 +146,7 @@ pub fn robot_sim(args: &RobotSimArgs) -> Result<Outcome> {
     signal_hook::flag::register(SIGUSR1, estop_on.clone()).context("cannot install SIGUSR1")?;
     signal_hook::flag::register(SIGUSR2, estop_off.clone()).context("cannot install SIGUSR2")?;
     let sim = RobotSim::start(&model, EpisodeOptions::default().world, config)?;
-    println!(
+    out!(
         "robot-sim: {} ({} joints): motion port {}, state port {}; Ctrl-C or SIGTERM stops it, \
          SIGUSR1 engages the e-stop, SIGUSR2 releases it",
         if args.model == "tx90" {
@@ -175,7 +175,7 @@ pub fn robot_sim(args: &RobotSimArgs) -> Result<Outcome> {
         std::thread::sleep(Duration::from_millis(10));
     }
     let c = sim.stop();
-    println!(
+    out!(
         "robot-sim: stopped; {} points taken ({} refused: {} limits, {} velocity, {} queue full, \
          {} e-stop), {} stops, {} connections ({} refused), {} bad frames",
         c.points_accepted,
@@ -717,7 +717,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         print_link(&stats, &counters, standstill);
         for (sensor, source, c, _) in &feed_reports {
             let n = |x: &std::sync::atomic::AtomicU64| x.load(Ordering::Relaxed);
-            println!(
+            out!(
                 "  {:<46} {} ({} pairs) / {} / {}",
                 format!("{sensor} ({source}): delivered / dropped / refused"),
                 n(&c.delivered),
@@ -726,7 +726,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
                 n(&c.refused) + n(&c.refused_clock)
             );
         }
-        println!(
+        out!(
             "  {:<46} {} / {} / {} ({} ticks late)",
             "calibration jobs / applied / stale",
             worker.jobs,
@@ -736,7 +736,9 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         );
         simulate::print_outputs(&out, false, &played.plots);
     }
-    Ok(played.outcome)
+    Ok(played
+        .outcome
+        .with_verdict("run", &played.summary, &played.info))
 }
 
 /// STOP_TRAJECTORY, then wait until the reported joints stop changing (less than 0.1 mrad in
@@ -818,8 +820,8 @@ fn add_worker_figures(json: &mut serde_json::Value, w: &WorkerStats) {
 }
 
 fn print_link(stats: &LoopStats, c: &LinkCounters, standstill: bool) {
-    let row = |k: &str, v: String| println!("  {k:<46} {v}");
-    println!("robot link");
+    let row = |k: &str, v: String| out!("  {k:<46} {v}");
+    out!("robot link");
     row(
         "loop period p50 / p99 / max",
         format!(

@@ -62,11 +62,29 @@ pub struct ReportArgs {
 }
 
 /// How a command ended, for the exit code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
-    /// Done.
+    /// Done (exit 0).
     Done,
-    /// Stopped by Ctrl-C (files finished).
+    /// Done, every file written, but a safety bound was not met (exit 1).
+    BoundsNotMet,
+    /// Stopped by Ctrl-C (files finished; exit 130).
     Interrupted,
+}
+
+impl Outcome {
+    /// [`Outcome::BoundsNotMet`] for a completed run whose summary misses a safety bound (with
+    /// a line on stderr saying so), else `self`.
+    pub fn with_verdict(self, command: &str, s: &Summary, info: &RunInfo) -> Self {
+        if self == Self::Done && !bounds_met(s, info) {
+            eprintln!(
+                "{command}: a safety bound was NOT MET (the table and summary.json say which); exit 1"
+            );
+            Self::BoundsNotMet
+        } else {
+            self
+        }
+    }
 }
 
 /// A scenario by built-in name or path.
@@ -294,7 +312,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     let json = serde_json::to_value(&played.summary)?;
     finish_outputs(&played, json, &out, args.quiet)?;
     if !args.quiet {
-        println!(
+        out!(
             "\n{:.1} s simulated in {:.1} s of wall time (real-time factor {:.2})",
             played.summary.duration_s,
             played.wall_s,
@@ -307,7 +325,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     {
         eprintln!("warning: plots not drawn: {why}");
     }
-    Ok(played.outcome)
+    Ok(played
+        .outcome
+        .with_verdict("simulate", &played.summary, &played.info))
 }
 
 /// How [`play`] runs an episode.
@@ -430,24 +450,25 @@ pub(crate) fn finish_outputs(
 }
 
 pub(crate) fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
-    println!("results in {}/", out.display());
+    out!("results in {}/", out.display());
     if !no_log {
-        println!(
+        out!(
             "  run.mcap       the log (open it in Foxglove; `uvs-cli report` re-derives the rest)"
         );
     }
-    println!("  summary.json   the metrics");
+    out!("  summary.json   the metrics");
     if let Ok(files) = plots {
         let names: Vec<String> = files
             .iter()
             .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
             .collect();
-        println!("  plots/         {}", names.join(", "));
+        out!("  plots/         {}", names.join(", "));
     }
 }
 
-/// `uvs-cli report`.
-pub fn report_cmd(args: &ReportArgs) -> Result<()> {
+/// `uvs-cli report`: the verdict of the log's summary ([`Outcome::BoundsNotMet`] when a
+/// safety bound was not met).
+pub fn report_cmd(args: &ReportArgs) -> Result<Outcome> {
     let log = report::read(&args.mcap)?;
     if let Some(damage) = &log.damage {
         eprintln!("warning: {damage}; the summary and plots cover the ticks before it");
@@ -464,26 +485,26 @@ pub fn report_cmd(args: &ReportArgs) -> Result<()> {
         print_table(&summary, &log.info);
         match &log.logged_summary {
             Some(s) if *s == summary => {
-                println!("\nthe re-derived summary equals the one the run logged")
+                out!("\nthe re-derived summary equals the one the run logged")
             }
             Some(_) => {
-                println!("\nnote: the re-derived summary differs from the one the run logged")
+                out!("\nnote: the re-derived summary differs from the one the run logged")
             }
-            None => println!("\nthe log has no /uvs/summary (the run did not finish)"),
+            None => out!("\nthe log has no /uvs/summary (the run did not finish)"),
         }
         print_outputs(&out, false, &plots);
     }
     if let Err(why) = plots {
         eprintln!("warning: plots not drawn: {why}");
     }
-    Ok(())
+    Ok(Outcome::Done.with_verdict("report", &summary, &log.info))
 }
 
 /// `uvs-cli scenarios`.
 pub fn scenarios() {
     let width = builtin_names().map(|(n, _)| n.len()).max().unwrap_or(0);
     for (name, description) in builtin_names() {
-        println!("{name:width$}  {description}");
+        out!("{name:width$}  {description}");
     }
 }
 
@@ -492,7 +513,7 @@ pub fn check(file: &Path) -> Result<()> {
     let scenario = Scenario::load(file).map_err(|e| anyhow!("{e}"))?;
     // Building the episode checks the URDF, the controller overrides and the sensors too.
     let episode = episode_for(&scenario, None, None, None)?;
-    println!(
+    out!(
         "{}: ok: scenario `{}`, {:.1} s, seed {}, {} DOF, {} rig move(s): {}",
         file.display(),
         scenario.name,
@@ -531,15 +552,18 @@ fn first_few(items: &[String]) -> String {
 
 /// The summary as a readable table, each safety bound marked.
 pub fn print_table(s: &Summary, info: &RunInfo) {
-    println!(
+    out!(
         "\nscenario {} (seed {}): {:.1} s, {} ticks",
-        s.scenario, s.seed, s.duration_s, s.ticks
+        s.scenario,
+        s.seed,
+        s.duration_s,
+        s.ticks
     );
-    let row = |k: &str, v: String| println!("  {k:<46} {v}");
+    let row = |k: &str, v: String| out!("  {k:<46} {v}");
     let src = s.sources;
     if src != uvs_sim::metrics::Sources::default() {
         let name = |x: uvs_sim::metrics::Source| format!("{x:?}").to_lowercase();
-        println!(
+        out!(
             "sensors: cameras {}, skeleton {}{}",
             name(src.cameras),
             name(src.skeleton),
@@ -550,7 +574,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
             }
         );
     }
-    println!("tracking");
+    out!("tracking");
     row("position error RMS", opt(s.tracking.rms_mm, 1.0, "mm", 1));
     row("position error p95", opt(s.tracking.p95_mm, 1.0, "mm", 1));
     row(
@@ -608,7 +632,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         &format!("constrained {:.1} s; recoveries", t.constrained_s),
         first_few(&recoveries),
     );
-    println!("calibration");
+    out!("calibration");
     row(
         "first calibrated after",
         opt(s.calibration.time_to_first_s, 1.0, "s", 2),
@@ -638,8 +662,8 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
             ),
         );
     }
-    println!("safety bounds");
-    let bound = |k: &str, v: String, ok: bool| println!("  {k:<46} {v:<14} {}", mark(ok));
+    out!("safety bounds");
+    let bound = |k: &str, v: String, ok: bool| out!("  {k:<46} {v:<14} {}", mark(ok));
     let pd = info.protective_distance_m;
     match s.safety.min_human_distance_m {
         Some(d) => bound(
@@ -670,7 +694,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         format!("{:.3}", s.safety.max_joint_speed_ratio),
         s.safety.max_joint_speed_ratio <= 1.0,
     );
-    println!(
+    out!(
         "  {:<46} {:<14} {}",
         "all safety bounds",
         "",
@@ -684,7 +708,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         "min |q5| (wrist)",
         opt(s.safety.min_abs_q5_rad, 1.0, "rad", 3),
     );
-    println!("timing");
+    out!("timing");
     row(
         "controller tick p50 / p99",
         format!(
@@ -696,7 +720,7 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         "real-time factor",
         format!("{:.2}", s.timing.realtime_factor),
     );
-    println!("time per mode");
+    out!("time per mode");
     for (mode, t) in &s.modes {
         if *t > 0.0 {
             row(mode, format!("{t:.2} s"));

@@ -198,7 +198,7 @@ pub fn calibrate_rig(args: &CalibrateRigArgs) -> Result<()> {
         bail!("--left {}: no images", args.left);
     };
     let found = |f: fn(&BoardView) -> usize| views.iter().filter(|v| f(v) > 0).count();
-    println!(
+    out!(
         "calibrate-rig: {} view pairs read in {:.1} s; board corners found in {} left, {} right images",
         views.len(),
         started.elapsed().as_secs_f64(),
@@ -213,14 +213,17 @@ pub fn calibrate_rig(args: &CalibrateRigArgs) -> Result<()> {
     file.save(&args.out)?;
     let q = &calibration.quality;
     let rig = &calibration.rig;
-    println!(
+    out!(
         "calibrate-rig: {} views with the board in both images; reprojection RMS left {:.3} px, \
          right {:.3} px, stereo {:.3} px",
-        q.views, q.left_rms_px, q.right_rms_px, q.stereo_rms_px
+        q.views,
+        q.left_rms_px,
+        q.right_rms_px,
+        q.stereo_rms_px
     );
     for (name, c) in [("left", rig.left()), ("right", rig.right())] {
         let d = c.distortion().copied().unwrap_or_default();
-        println!(
+        out!(
             "  {name:5} fx {:.2} fy {:.2} cx {:.2} cy {:.2} px; k1 {:.4} k2 {:.4} p1 {:.5} p2 {:.5}",
             c.fx(),
             c.fy(),
@@ -233,7 +236,7 @@ pub fn calibrate_rig(args: &CalibrateRigArgs) -> Result<()> {
         );
     }
     let t = rig.right_T_left();
-    println!(
+    out!(
         "  baseline {:.4} m, t_lr [{:.4}, {:.4}, {:.4}] m, R_lr {:.3}°",
         rig.baseline_m(),
         t.translation.vector.x,
@@ -241,7 +244,7 @@ pub fn calibrate_rig(args: &CalibrateRigArgs) -> Result<()> {
         t.translation.vector.z,
         t.rotation.angle().to_degrees()
     );
-    println!("calibrate-rig: wrote {}", args.out.display());
+    out!("calibrate-rig: wrote {}", args.out.display());
     Ok(())
 }
 
@@ -300,7 +303,7 @@ pub fn render_board(args: &RenderBoardArgs) -> Result<()> {
     }
     std::fs::rename(&partial, &args.out)
         .with_context(|| format!("--out {}", args.out.display()))?;
-    println!(
+    out!(
         "render-board: {} views of the {}×{} board rendered in {:.1} s; wrote {}/left, {}/right \
          and {}/rig-truth.toml",
         images.len(),
@@ -605,7 +608,7 @@ pub fn detect(args: &DetectArgs) -> Result<()> {
             v.join(" ")
         }
     };
-    println!(
+    out!(
         "detect: {} deliveries ({} pairs) in {wall:.1} s ({:.1}/s); frames left {}, right {}",
         tally.deliveries,
         tally.pairs,
@@ -613,13 +616,13 @@ pub fn detect(args: &DetectArgs) -> Result<()> {
         tally.frames[0],
         tally.frames[1]
     );
-    println!("  markers left (id×frames): {}", seen(0));
-    println!("  markers right (id×frames): {}", seen(1));
+    out!("  markers left (id×frames): {}", seen(0));
+    out!("  markers right (id×frames): {}", seen(1));
     if rig.is_some() {
-        println!("  marker poses triangulated: {}", tally.triangulated);
+        out!("  marker poses triangulated: {}", tally.triangulated);
     }
     if let Some(path) = path {
-        println!("detect: wrote {}", path.display());
+        out!("detect: wrote {}", path.display());
     }
     if interrupt.load(Ordering::SeqCst) {
         eprintln!("detect: interrupted; the log covers the frames read");
