@@ -1059,10 +1059,35 @@ impl Scenario {
     }
 
     fn parse(text: &str, source: &str, dir: Option<&Path>) -> Result<Self, ScenarioError> {
-        let file: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+        let syntax = |e: toml::de::Error| ScenarioError::Parse {
             source_name: source.to_string(),
             key: e.span().and_then(|s| key_at(text, s.start)),
             message: e.to_string().trim_end().to_string(),
+        };
+        let de = toml::Deserializer::parse(text).map_err(syntax)?;
+        // The key path from the deserializer itself (`person.keyframes[3].heading_deg`); a
+        // missing key is named by the message (`missing field `person``) at the table that
+        // lacks it.
+        let file: ScenarioFile = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let line = inner
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let message = inner.message().trim().replace('\n', " ");
+            let (key, message) = match (path.as_str(), message.starts_with("missing field")) {
+                (".", _) => (None, message),
+                (_, true) => (Some(path), message),
+                (_, false) => (
+                    Some(path),
+                    line.map_or(message.clone(), |l| format!("line {l}: {message}")),
+                ),
+            };
+            ScenarioError::Parse {
+                source_name: source.to_string(),
+                key,
+                message,
+            }
         })?;
         Self::validate(file, &Validator { source, dir })
     }

@@ -209,6 +209,36 @@ fn an_unknown_key_is_refused_by_name() {
 }
 
 #[test]
+fn a_missing_key_is_named_at_its_table() {
+    // At the top: named by the message, not at the first key of the file.
+    let text = MINIMAL
+        .lines()
+        .filter(|l| !l.starts_with("description"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let err = parse(&text).expect_err("refused");
+    match &err {
+        ScenarioError::Parse { key, message, .. } => {
+            assert_eq!(key, &None, "{err}");
+            assert!(message.contains("missing field `description`"), "{err}");
+        }
+        other => panic!("{other}"),
+    }
+    // Inside a table: the table is the key.
+    let start = MINIMAL.find("keyframes").expect("has keyframes");
+    let end = start + MINIMAL[start..].find("]\n").expect("list ends") + 2;
+    let text = format!("{}{}", &MINIMAL[..start], &MINIMAL[end..]);
+    let err = parse(&text).expect_err("refused");
+    match &err {
+        ScenarioError::Parse { key, message, .. } => {
+            assert_eq!(key.as_deref(), Some("person"), "{err}");
+            assert!(message.contains("missing field `keyframes`"), "{err}");
+        }
+        other => panic!("{other}"),
+    }
+}
+
+#[test]
 fn a_wrong_type_names_the_key_and_the_expected_type() {
     let text = MINIMAL.replace("duration_s = 10.0", "duration_s = \"ten\"");
     let err = parse(&text).expect_err("refused");
