@@ -419,3 +419,24 @@ def test_a_closed_stdout_does_not_stop_the_run(tmp_path):
     assert s["ticks"] == 1000
     rep = cli("report", out / "run.mcap", "--out", tmp_path / "rep")
     assert rep.returncode == 0 and "equals the one the run logged" in rep.stdout
+
+
+def test_report_keeps_what_is_there_unless_forced(tmp_path):
+    """`report` into a directory that holds a summary (a run's own: `run` adds its link figures
+    there) refuses, before reading the log, unless --force; it lists only what it wrote. A
+    forced re-run with --no-log leaves no empty plots/."""
+    out = tmp_path / "run"
+    assert cli("simulate", "--scenario", "default", "--duration", 0.5, "--out", out,
+               "--quiet").returncode == 0
+    before = (out / "summary.json").read_text()
+    p = cli("report", out / "run.mcap")
+    assert p.returncode == 2 and "summary.json: already there" in p.stderr, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+    assert (out / "summary.json").read_text() == before
+    p = cli("report", out / "run.mcap", "--force")
+    assert p.returncode == 0, p.stderr
+    assert "summary.json" in p.stdout and "run.mcap  " not in p.stdout
+    p = cli("simulate", "--scenario", "default", "--duration", 0.5, "--out", out, "--force",
+            "--no-log", "--quiet")
+    assert p.returncode == 0, p.stderr
+    assert not (out / "plots").exists() and not (out / "run.mcap").exists()

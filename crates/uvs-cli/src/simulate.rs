@@ -56,6 +56,10 @@ pub struct ReportArgs {
     /// Where to write summary.json and plots/ (default: the log's directory).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Replace a summary.json or plots/ already in the output directory (a run's own
+    /// summary.json, with `run`'s link figures, is otherwise kept).
+    #[arg(long)]
+    pub force: bool,
     /// No summary table.
     #[arg(long)]
     pub quiet: bool,
@@ -179,6 +183,9 @@ fn prepare_out(out: &Path, force: bool) -> Result<Created> {
                     let _ = std::fs::remove_file(e.path());
                 }
             }
+            // Gone if it is empty now: a run without a log draws no plots, and leaves no
+            // empty plots/ behind.
+            let _ = std::fs::remove_dir(out.join("plots"));
         }
         return Ok(Created(None));
     }
@@ -451,6 +458,11 @@ pub(crate) fn finish_outputs(
 
 pub(crate) fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
     out!("results in {}/", out.display());
+    print_written(no_log, plots);
+}
+
+/// The files of [`print_outputs`], without the directory line.
+fn print_written(no_log: bool, plots: &Result<Vec<PathBuf>, String>) {
     if !no_log {
         out!(
             "  run.mcap       the log (open it in Foxglove; `uvs-cli report` re-derives the rest)"
@@ -469,17 +481,27 @@ pub(crate) fn print_outputs(out: &Path, no_log: bool, plots: &Result<Vec<PathBuf
 /// `uvs-cli report`: the verdict of the log's summary ([`Outcome::BoundsNotMet`] when a
 /// safety bound was not met).
 pub fn report_cmd(args: &ReportArgs) -> Result<Outcome> {
-    let log = report::read(&args.mcap)?;
-    if let Some(damage) = &log.damage {
-        eprintln!("warning: {damage}; the summary and plots cover the ticks before it");
-    }
-    let summary = log.summary.clone();
     let out = args.out.clone().unwrap_or_else(|| {
         args.mcap
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
     });
+    // Checked before the log is read: a run's own summary.json (with `run`'s link figures,
+    // which the log does not hold) is not replaced by accident.
+    for existing in [out.join("summary.json"), out.join("plots")] {
+        if existing.exists() && !args.force {
+            bail!(
+                "{}: already there; pass --force to replace it, or --out DIR",
+                existing.display()
+            );
+        }
+    }
+    let log = report::read(&args.mcap)?;
+    if let Some(damage) = &log.damage {
+        eprintln!("warning: {damage}; the summary and plots cover the ticks before it");
+    }
+    let summary = log.summary.clone();
     let plots = report::write_outputs(&log, &out)?;
     if !args.quiet {
         print_table(&summary, &log.info);
@@ -492,7 +514,8 @@ pub fn report_cmd(args: &ReportArgs) -> Result<Outcome> {
             }
             None => out!("\nthe log has no /uvs/summary (the run did not finish)"),
         }
-        print_outputs(&out, false, &plots);
+        out!("wrote in {}/", out.display());
+        print_written(true, &plots);
     }
     if let Err(why) = plots {
         eprintln!("warning: plots not drawn: {why}");
