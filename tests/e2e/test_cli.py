@@ -6,6 +6,7 @@ key or path, and leaves no output behind.
 """
 
 import json
+import re
 import os
 import signal
 import subprocess
@@ -254,9 +255,14 @@ def write_bytes(tmp_path, name, data):
 TX90 = (ROOT / "data" / "robots" / "tx90.urdf").read_text()
 
 
-def with_urdf(urdf):
+def with_urdf(urdf, robot="q0_deg = [0.0, 15.0, 85.0, 0.0, 80.0, 0.0]"):
     head, rest = TRACK.split("\n[rig]", 1)
-    return f'{head}\n[robot]\nurdf = "{urdf}"\n\n[rig]{rest}'
+    return f'{head}\n[robot]\nurdf = "{urdf}"\n{robot}\n\n[rig]{rest}'
+
+
+# The TX90 with every collision shape a mesh (as many URDFs ship them).
+MESHES_ONLY = re.sub(r"<geometry><(cylinder|box|sphere)[^>]*/></geometry>",
+                     '<geometry><mesh filename="package://tx90/link.stl"/></geometry>', TX90)
 
 
 BAD = {
@@ -287,6 +293,22 @@ BAD = {
         "--scenario", write(d, "g.toml", with_urdf(str(write(d, "g.urdf", TX90.replace(
             '<cylinder radius="0.075" length="0.24"/>',
             '<cylinder radius="-0.075" length="0.24"/>')))))], "link_4"),
+    # A URDF arm: its start is required (the TX90's would be applied to it); base and tip
+    # only with a URDF; a chain with no usable collision geometry is refused (every distance
+    # would read "nobody near").
+    "urdf without q0": (lambda d: ["--scenario", write(d, "q.toml", with_urdf(
+        str(ROOT / "data" / "robots" / "tx90.urdf"), robot=""))], "robot.q0_deg"),
+    "q0 of the wrong length": (lambda d: ["--scenario", write(d, "l.toml", with_urdf(
+        str(ROOT / "data" / "robots" / "tx90.urdf"), robot="q0_deg = [0.0, 10.0]"))],
+        "robot.q0_deg: 2 value(s) for the robot's 6 joints"),
+    "tip without urdf": (lambda d: ["--scenario", write(d, "t2.toml", TRACK.replace(
+        "\n[rig]", '\n[robot]\ntip = "link_6"\n\n[rig]', 1))], "robot.tip"),
+    "unknown tip": (lambda d: ["--scenario", write(d, "t3.toml", with_urdf(
+        str(ROOT / "data" / "robots" / "tx90.urdf"),
+        robot='q0_deg = [0.0, 15.0, 85.0, 0.0, 80.0, 0.0]\ntip = "no_such_link"'))],
+        "no_such_link"),
+    "meshes only": (lambda d: ["--scenario", write(d, "m.toml", with_urdf(
+        str(write(d, "m.urdf", MESHES_ONLY))))], "no usable collision geometry"),
     "bad duration": (lambda d: ["--scenario", "track", "--duration", -1], "--duration"),
     "unwritable out": (lambda d: ["--scenario", "track", "--out", "/proc/uvs-e2e/run"],
                        "--out /proc/uvs-e2e/run"),

@@ -92,6 +92,14 @@ pub enum EpisodeError {
         /// What it must be.
         expected: &'static str,
     },
+    /// The scenario's start configuration does not fit the robot.
+    #[error("robot.q0_deg: {given} value(s) for the robot's {dof} joints")]
+    Q0Length {
+        /// Values given.
+        given: usize,
+        /// The robot's joint coordinates.
+        dof: usize,
+    },
 }
 
 /// How to run a scenario beyond what its file says.
@@ -450,7 +458,27 @@ pub fn scenario_robot(scenario: &Scenario) -> Result<RobotModel, EpisodeError> {
                 path: path.clone(),
                 reason: e.to_string(),
             })?;
-            Ok(RobotModel::from_urdf_str(&text, path, None, None)?)
+            let model = RobotModel::from_urdf_str(
+                &text,
+                path,
+                scenario.robot_base.as_deref(),
+                scenario.robot_tip.as_deref(),
+            )?;
+            // Without collision geometry every distance is "nobody near": refuse, rather than
+            // call the arm safe.
+            if model.links().iter().all(|l| l.capsules.is_empty()) {
+                let meshes: usize = model.links().iter().map(|l| l.skipped_meshes).sum();
+                return Err(EpisodeError::Urdf {
+                    path: path.clone(),
+                    reason: format!(
+                        "no usable collision geometry on any link of the chain ({meshes} \
+                         collision mesh(es) skipped: uvs reads boxes, cylinders, spheres and \
+                         capsules), so no distance to a person, the table or the arm itself \
+                         could be computed"
+                    ),
+                });
+            }
+            Ok(model)
         }
     }
 }
@@ -481,6 +509,12 @@ impl Episode {
             });
         }
         let model = scenario_robot(scenario)?;
+        if scenario.q0_rad.len() != model.dof() {
+            return Err(EpisodeError::Q0Length {
+                given: scenario.q0_rad.len(),
+                dof: model.dof(),
+            });
+        }
         let mut config = scenario.controller_config(options.controller.clone());
         let mode = options.camera.unwrap_or(scenario.rig.camera);
         if mode == CameraMode::Rendered {

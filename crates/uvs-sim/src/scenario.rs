@@ -180,9 +180,15 @@ struct RobotFile {
     /// URDF path, relative to the scenario file's directory; absent: the built-in TX90.
     #[serde(default)]
     urdf: Option<String>,
-    /// Initial joint positions (deg), one per joint. Default `[0, 0, 90, 0, 90, 0]`.
-    #[serde(default = "default_q0_deg")]
-    q0_deg: Vec<f64>,
+    /// The URDF's base and tip links (default: its root, and the end of its only branch).
+    #[serde(default)]
+    base: Option<String>,
+    #[serde(default)]
+    tip: Option<String>,
+    /// Initial joint positions (deg), one per joint. Default for the TX90 `[0, 15, 85, 0, 80,
+    /// 0]`; required with `urdf` (another arm's start is not the TX90's).
+    #[serde(default)]
+    q0_deg: Option<Vec<f64>>,
     /// Standard deviation of the joint encoder noise (deg, ≥ 0). Default 0.
     #[serde(default)]
     joint_noise_deg: f64,
@@ -192,7 +198,9 @@ impl Default for RobotFile {
     fn default() -> Self {
         Self {
             urdf: None,
-            q0_deg: default_q0_deg(),
+            base: None,
+            tip: None,
+            q0_deg: None,
             joint_noise_deg: 0.0,
         }
     }
@@ -773,6 +781,10 @@ pub struct Scenario {
     /// URDF path (as written; [`Scenario::load`] resolves a relative one against the file's
     /// directory); `None`: the built-in TX90 (`data/robots/tx90.urdf`).
     pub urdf: Option<String>,
+    /// The URDF chain's base link (`None`: its root).
+    pub robot_base: Option<String>,
+    /// The URDF chain's tip link (`None`: the end of its only branch).
+    pub robot_tip: Option<String>,
     /// Initial joint positions (rad).
     pub q0_rad: Vec<f64>,
     /// Joint encoder noise (rad).
@@ -1131,12 +1143,25 @@ impl Scenario {
         let duration_s = v.positive("duration_s", f.duration_s)?;
 
         // Robot.
-        if f.robot.q0_deg.is_empty() {
+        let q0_deg = match (&f.robot.q0_deg, &f.robot.urdf) {
+            (Some(q), _) => q.clone(),
+            (None, None) => default_q0_deg(),
+            (None, Some(_)) => {
+                return Err(v.err(
+                    "robot.q0_deg",
+                    "required with robot.urdf: the arm's start, one value (deg) per joint",
+                ));
+            }
+        };
+        if q0_deg.is_empty() {
             return Err(v.err("robot.q0_deg", "needs one value per joint"));
         }
-        let q0_rad = f
-            .robot
-            .q0_deg
+        for (key, given) in [("robot.base", &f.robot.base), ("robot.tip", &f.robot.tip)] {
+            if given.is_some() && f.robot.urdf.is_none() {
+                return Err(v.err(key, "only with robot.urdf (the TX90's chain is fixed)"));
+            }
+        }
+        let q0_rad = q0_deg
             .iter()
             .enumerate()
             .map(|(i, q)| {
@@ -1484,6 +1509,8 @@ impl Scenario {
             duration_s,
             seed_default: f.seed_default,
             urdf: f.robot.urdf,
+            robot_base: f.robot.base,
+            robot_tip: f.robot.tip,
             q0_rad,
             joint_noise_rad,
             table_height_m,

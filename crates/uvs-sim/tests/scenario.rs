@@ -475,7 +475,7 @@ fn defaults_apply_and_reach_the_controller_config() {
 fn controller_overrides_and_a_relative_urdf_are_applied() {
     let text = MINIMAL.replace(
         "[target]\n",
-        "[robot]\nurdf = \"../robots/tx90.urdf\"\n[controller]\nsafety_filter = \"none\"\nprotective_distance_m = 0.2\nfixed_calibration = true\n[target]\n",
+        "[robot]\nurdf = \"../robots/tx90.urdf\"\nq0_deg = [0.0, 15.0, 85.0, 0.0, 80.0, 0.0]\n[controller]\nsafety_filter = \"none\"\nprotective_distance_m = 0.2\nfixed_calibration = true\n[target]\n",
     );
     let s = parse(&text).expect("valid");
     let c = s.controller_config(uvs_core::controller::ControllerConfig::default());
