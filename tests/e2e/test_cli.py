@@ -262,7 +262,7 @@ def with_urdf(urdf, robot="q0_deg = [0.0, 15.0, 85.0, 0.0, 80.0, 0.0]"):
 
 # The TX90 with every collision shape a mesh (as many URDFs ship them).
 MESHES_ONLY = re.sub(r"<geometry><(cylinder|box|sphere)[^>]*/></geometry>",
-                     '<geometry><mesh filename="package://tx90/link.stl"/></geometry>', TX90)
+                     '<geometry><mesh filename="package://tx90/link.dae"/></geometry>', TX90)
 
 
 BAD = {
@@ -309,6 +309,9 @@ BAD = {
         "no_such_link"),
     "meshes only": (lambda d: ["--scenario", write(d, "m.toml", with_urdf(
         str(write(d, "m.urdf", MESHES_ONLY))))], "no usable collision geometry"),
+    "missing mesh": (lambda d: ["--scenario", write(d, "ms.toml", with_urdf(
+        str(write(d, "ms.urdf", MESHES_ONLY.replace(".dae", ".stl")))))],
+        "not found in robot.package_dirs"),
     "bad duration": (lambda d: ["--scenario", "track", "--duration", -1], "--duration"),
     "unwritable out": (lambda d: ["--scenario", "track", "--out", "/proc/uvs-e2e/run"],
                        "--out /proc/uvs-e2e/run"),
@@ -462,3 +465,46 @@ def test_report_keeps_what_is_there_unless_forced(tmp_path):
             "--no-log", "--quiet")
     assert p.returncode == 0, p.stderr
     assert not (out / "plots").exists() and not (out / "run.mcap").exists()
+
+
+def ascii_stl_box(half):
+    """An ASCII STL of the box with these half extents (m), centred on its frame."""
+    hx, hy, hz = half
+    v = [(sx * hx, sy * hy, sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+    faces = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1),
+             (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)]
+    lines = ["solid box"]
+    for f in faces:
+        lines += ["facet normal 0 0 0", "outer loop"]
+        lines += [f"vertex {v[i][0]} {v[i][1]} {v[i][2]}" for i in f]
+        lines += ["endloop", "endfacet"]
+    return "\n".join(lines + ["endsolid box"]) + "\n"
+
+
+def test_a_urdf_with_stl_collision_meshes_runs_with_real_distances(tmp_path):
+    """The TX90 with its forearm's collision cylinder replaced by an STL mesh, found through
+    `robot.package_dirs`: `check` reports the mesh's capsule, and a run computes distances."""
+    pkg = tmp_path / "pkgs" / "tx90_meshes" / "meshes"
+    pkg.mkdir(parents=True)
+    (pkg / "forearm.stl").write_text(ascii_stl_box((0.07, 0.07, 0.2)))
+    collision = ('<collision>\n      <origin xyz="0 0 0.22" rpy="0 0 0"/>\n'
+                 '      <geometry><cylinder radius="0.075" length="0.24"/>')
+    assert TX90.count(collision) == 1
+    urdf = TX90.replace(collision, collision.replace(
+        '<cylinder radius="0.075" length="0.24"/>',
+        '<mesh filename="package://tx90_meshes/meshes/forearm.stl"/>'))
+    assert urdf != TX90
+    (tmp_path / "arm.urdf").write_text(urdf)
+    scenario = tmp_path / "meshes.toml"
+    scenario.write_text(with_urdf("arm.urdf", robot='q0_deg = [0.0, 15.0, 85.0, 0.0, 80.0, 0.0]\n'
+                                  'package_dirs = ["pkgs"]'))
+    p = cli("check", scenario)
+    assert p.returncode == 0, p.stderr
+    assert "(1 fitted to meshes, 0 meshes skipped)" in p.stdout, p.stdout
+    out = tmp_path / "run"
+    p = cli("simulate", "--scenario", scenario, "--duration", 1.0, "--out", out, "--no-log")
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["safety"]["min_self_distance_m"] is not None
+    assert s["safety"]["min_table_clearance_m"] is not None
+

@@ -536,16 +536,36 @@ pub fn check(file: &Path) -> Result<()> {
     let scenario = Scenario::load(file).map_err(|e| anyhow!("{e}"))?;
     // Building the episode checks the URDF, the controller overrides and the sensors too.
     let episode = episode_for(&scenario, None, None, None)?;
+    let links = episode.model().links();
+    let capsules: usize = links
+        .iter()
+        .map(|l| l.capsules.len() - l.tool_capsules)
+        .sum();
+    let from_meshes: usize = links.iter().map(|l| l.mesh_capsules).sum();
+    let skipped: usize = links.iter().map(|l| l.skipped_meshes).sum();
     out!(
-        "{}: ok: scenario `{}`, {:.1} s, seed {}, {} DOF, {} rig move(s): {}",
+        "{}: ok: scenario `{}`, {:.1} s, seed {}, {} DOF, {} collision capsules ({} fitted to \
+         meshes, {} meshes skipped), {} rig move(s): {}",
         file.display(),
         scenario.name,
         scenario.duration_s,
         scenario.seed_default,
         episode.model().dof(),
+        capsules,
+        from_meshes,
+        skipped,
         scenario.rig_events.len(),
         scenario.description
     );
+    for l in links.iter().filter(|l| l.capsules.is_empty()) {
+        eprintln!(
+            "warning: {}: link `{}` has no collision geometry ({} mesh(es) skipped): \
+             nothing keeps it from people, the table or the arm",
+            file.display(),
+            l.name,
+            l.skipped_meshes
+        );
+    }
     Ok(())
 }
 

@@ -192,6 +192,79 @@ pub struct Capsule {
     pub radius: f64,
 }
 
+impl Capsule {
+    /// A capsule that contains every point of `points` (a mesh's vertices): its segment along
+    /// their principal axis, its radius their largest distance from that axis, its ends pulled
+    /// in as far as the end spheres still hold every point. `None` for no points or a point
+    /// that is not finite.
+    pub fn enclosing(points: &[Vector3<f64>]) -> Option<Self> {
+        if points.is_empty() || !points.iter().all(|p| p.iter().all(|v| v.is_finite())) {
+            return None;
+        }
+        let n = points.len() as f64;
+        let centre = points.iter().sum::<Vector3<f64>>() / n;
+        let scatter = points
+            .iter()
+            .map(|p| (p - centre) * (p - centre).transpose())
+            .sum::<Matrix3<f64>>();
+        let eig = scatter.symmetric_eigen();
+        let (k, _) =
+            eig.eigenvalues
+                .iter()
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |best, (i, v)| {
+                    if *v > best.1 { (i, *v) } else { best }
+                });
+        let axis = eig.eigenvectors.column(k).into_owned();
+        let axis = if axis.norm() > 0.0 {
+            axis.normalize()
+        } else {
+            Vector3::z()
+        };
+        // Axial coordinate and distance from the axis of every point.
+        let along = |p: &Vector3<f64>| (p - centre).dot(&axis);
+        let off = |p: &Vector3<f64>| ((p - centre) - axis * along(p)).norm();
+        let radius = points.iter().map(off).fold(0.0, f64::max);
+        // Point i is inside when its axial coordinate lies within the segment stretched by
+        // the end sphere's half-chord at its distance: lo ≤ t_i + s_i, hi ≥ t_i − s_i.
+        let chord = |p: &Vector3<f64>| (radius * radius - off(p).powi(2)).max(0.0).sqrt();
+        let lo = points
+            .iter()
+            .map(|p| along(p) + chord(p))
+            .fold(f64::INFINITY, f64::min);
+        let hi = points
+            .iter()
+            .map(|p| along(p) - chord(p))
+            .fold(f64::NEG_INFINITY, f64::max);
+        if lo <= hi {
+            return Some(Self {
+                a: centre + axis * lo,
+                b: centre + axis * hi,
+                radius,
+            });
+        }
+        // Short and wide: a sphere about the middle of the points' extent.
+        let mid = centre + axis * (0.5 * (lo + hi));
+        let radius = points.iter().map(|p| (p - mid).norm()).fold(0.0, f64::max);
+        Some(Self {
+            a: mid,
+            b: mid,
+            radius,
+        })
+    }
+}
+
+/// The vertices of a collision mesh, as a [`MeshSource`] hands them to
+/// [`RobotModel::from_urdf_str_with_meshes`]: in the mesh file's own units and frame (the
+/// URDF's `scale` and `origin` are applied by the model).
+pub type MeshVertices = Vec<Vector3<f64>>;
+
+/// Reads the collision meshes a URDF names (`uvs-core` does no I/O: the caller resolves
+/// `package://` and relative paths and reads the file): `Ok(Some(vertices))`, `Ok(None)` to
+/// skip a mesh it cannot read (a format it does not know; counted in [`Link::skipped_meshes`]),
+/// or `Err(reason)` for a file that should be there and is not.
+pub type MeshSource<'a> = dyn FnMut(&str) -> Result<Option<MeshVertices>, String> + 'a;
+
 /// One link of the chain.
 #[derive(Debug, Clone)]
 pub struct Link {
@@ -206,8 +279,11 @@ pub struct Link {
     /// Collision geometry as capsules in the link frame. A URDF `<capsule>` is itself; a
     /// `<cylinder>` becomes the capsule of the same axis, radius and segment length (which
     /// contains it); a `<sphere>` a capsule of zero length; a `<box>` the capsule along its longest
-    /// side that contains it. Meshes are not represented (counted in `skipped_meshes`).
+    /// side that contains it; a `<mesh>` the capsule that contains its vertices
+    /// ([`Capsule::enclosing`]), where the model was built with a [`MeshSource`] that read it.
     pub capsules: Vec<Capsule>,
+    /// Of those, the capsules fitted to meshes.
+    pub mesh_capsules: usize,
     /// Number of collision meshes that were not turned into capsules.
     pub skipped_meshes: usize,
     /// The last this many of `capsules` are a tool mounted on the link
@@ -249,14 +325,19 @@ fn finite_pose(origin: &urdf_rs::Pose) -> bool {
         .all(|v| v.is_finite())
 }
 
-/// The capsules of a link's collision elements and the number of meshes skipped.
+/// The capsules of a link's collision elements, how many came from meshes, and the number of
+/// meshes skipped.
 ///
 /// # Errors
 /// A dimension that is negative, non-finite, or a zero radius (a `<box>` may be flat in one
-/// direction, not in two), or a non-finite placement: the reason names the element and value.
-fn capsules_of(link: &urdf_rs::Link) -> Result<(Vec<Capsule>, usize), String> {
+/// direction, not in two), a non-finite placement or mesh scale, a mesh the source could not
+/// read or without vertices: the reason names the element and value.
+fn capsules_of(
+    link: &urdf_rs::Link,
+    meshes: &mut MeshSource<'_>,
+) -> Result<(Vec<Capsule>, usize, usize), String> {
     let mut capsules = Vec::new();
-    let mut skipped = 0;
+    let (mut skipped, mut from_meshes) = (0, 0);
     let dimension = |what: &str, value: f64, zero_ok: bool| {
         if value.is_finite() && (value > 0.0 || (zero_ok && value == 0.0)) {
             Ok(())
@@ -306,8 +387,35 @@ fn capsules_of(link: &urdf_rs::Link) -> Result<(Vec<Capsule>, usize), String> {
                 axis[longest] = 1.0;
                 (h[longest], others.sqrt(), axis)
             }
-            urdf_rs::Geometry::Mesh { .. } => {
-                skipped += 1;
+            urdf_rs::Geometry::Mesh { filename, scale } => {
+                let Some(vertices) = meshes(filename)
+                    .map_err(|e| format!("{}: `{filename}`: {e}", element("mesh")))?
+                else {
+                    skipped += 1;
+                    continue;
+                };
+                let scale = scale.as_ref().map_or([1.0; 3], |s| s.0);
+                if !scale.iter().all(|v| v.is_finite()) {
+                    return Err(format!(
+                        "{}: `{filename}`: non-finite scale",
+                        element("mesh")
+                    ));
+                }
+                let placed: Vec<Vector3<f64>> = vertices
+                    .iter()
+                    .map(|v| {
+                        let scaled = Vector3::new(v.x * scale[0], v.y * scale[1], v.z * scale[2]);
+                        (placement * nalgebra::Point3::from(scaled)).coords
+                    })
+                    .collect();
+                let capsule = Capsule::enclosing(&placed).ok_or_else(|| {
+                    format!(
+                        "{}: `{filename}`: no vertices, or one not finite",
+                        element("mesh")
+                    )
+                })?;
+                capsules.push(capsule);
+                from_meshes += 1;
                 continue;
             }
         };
@@ -317,10 +425,14 @@ fn capsules_of(link: &urdf_rs::Link) -> Result<(Vec<Capsule>, usize), String> {
             radius,
         });
     }
-    Ok((capsules, skipped))
+    Ok((capsules, from_meshes, skipped))
 }
 
-fn link_of(link: &urdf_rs::Link, source_name: &str) -> Result<Link, RobotError> {
+fn link_of(
+    link: &urdf_rs::Link,
+    source_name: &str,
+    meshes: &mut MeshSource<'_>,
+) -> Result<Link, RobotError> {
     let inertial = &link.inertial;
     let placement = pose_of(&inertial.origin);
     let i = &inertial.inertia;
@@ -330,8 +442,8 @@ fn link_of(link: &urdf_rs::Link, source_name: &str) -> Result<Link, RobotError> 
         i.ixz, i.iyz, i.izz,
     );
     let r = placement.rotation.to_rotation_matrix();
-    let (capsules, skipped_meshes) =
-        capsules_of(link).map_err(|reason| RobotError::BadGeometry {
+    let (capsules, mesh_capsules, skipped_meshes) =
+        capsules_of(link, meshes).map_err(|reason| RobotError::BadGeometry {
             source_name: source_name.to_string(),
             link: link.name.clone(),
             reason,
@@ -342,6 +454,7 @@ fn link_of(link: &urdf_rs::Link, source_name: &str) -> Result<Link, RobotError> 
         com: placement.translation.vector,
         inertia: r.matrix() * local * r.matrix().transpose(),
         capsules,
+        mesh_capsules,
         skipped_meshes,
         tool_capsules: 0,
     })
@@ -366,6 +479,22 @@ impl RobotModel {
         source_name: &str,
         base: Option<&str>,
         tip: Option<&str>,
+    ) -> Result<Self, RobotError> {
+        Self::from_urdf_str_with_meshes(urdf, source_name, base, tip, &mut |_| Ok(None))
+    }
+
+    /// [`Self::from_urdf_str`], with the collision meshes read by `meshes` and each turned into
+    /// the capsule that contains its vertices ([`Capsule::enclosing`]).
+    ///
+    /// # Errors
+    /// As [`Self::from_urdf_str`], and [`RobotError::BadGeometry`] for a mesh `meshes` could
+    /// not read (its reason, the link and the file named) or one without vertices.
+    pub fn from_urdf_str_with_meshes(
+        urdf: &str,
+        source_name: &str,
+        base: Option<&str>,
+        tip: Option<&str>,
+        meshes: &mut MeshSource<'_>,
     ) -> Result<Self, RobotError> {
         let src = || source_name.to_string();
         let robot = urdf_rs::read_from_string(urdf).map_err(|e| RobotError::Parse {
@@ -528,7 +657,7 @@ impl RobotModel {
         }
         let tip_name = chain.last().map_or(base_name, |j| j.child.link.as_str());
 
-        let mut links = vec![link_of(link_by_name[base_name], source_name)?];
+        let mut links = vec![link_of(link_by_name[base_name], source_name, meshes)?];
         let mut joints = Vec::with_capacity(chain.len());
         let mut moving = Vec::new();
         let (mut lower, mut upper, mut velocity) = (Vec::new(), Vec::new(), Vec::new());
@@ -640,7 +769,11 @@ impl RobotModel {
                 q_index,
                 limits,
             });
-            links.push(link_of(link_by_name[j.child.link.as_str()], source_name)?);
+            links.push(link_of(
+                link_by_name[j.child.link.as_str()],
+                source_name,
+                meshes,
+            )?);
         }
         if moving.is_empty() {
             return Err(RobotError::NoMovingJoint {

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix6xX, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use uvs_core::kinematics::{Kinematics, KinematicsError};
-use uvs_core::robot::{JointKind, RobotError, RobotModel};
+use uvs_core::robot::{Capsule, JointKind, RobotError, RobotModel};
 use uvs_core::so3;
 
 fn random_q(model: &RobotModel, rng: &mut StdRng) -> Vec<f64> {
@@ -169,6 +169,128 @@ fn invalid_collision_geometry_is_an_error_naming_the_link() {
         assert!(e.to_string().contains(says), "{geometry}: {e}");
         assert!(e.to_string().starts_with("cell.urdf: "), "{e}");
     }
+}
+
+/// Distance from `p` to the capsule's segment, less its radius (≤ 0: inside).
+fn capsule_gap(c: &Capsule, p: &Vector3<f64>) -> f64 {
+    let ab = c.b - c.a;
+    let t = if ab.norm_squared() > 0.0 {
+        ((p - c.a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (c.a + ab * t)).norm() - c.radius
+}
+
+#[test]
+fn the_enclosing_capsule_holds_every_point_and_fits_a_cylinder() {
+    let mut rng = StdRng::seed_from_u64(5);
+    for case in 0..300 {
+        // Clouds of every shape: long, flat, round, a few points or many, anywhere.
+        let n = rng.random_range(1..400);
+        let scale = Vector3::new(
+            rng.random_range(0.001..0.5),
+            rng.random_range(0.001..0.5),
+            rng.random_range(0.001..0.5),
+        );
+        let rot = UnitQuaternion::from_euler_angles(
+            rng.random_range(-3.0..3.0),
+            rng.random_range(-3.0..3.0),
+            rng.random_range(-3.0..3.0),
+        );
+        let shift = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let points: Vec<Vector3<f64>> = (0..n)
+            .map(|_| {
+                let u = Vector3::new(
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                );
+                rot * u.component_mul(&scale) + shift
+            })
+            .collect();
+        let c = Capsule::enclosing(&points).expect("points");
+        let worst = points
+            .iter()
+            .map(|p| capsule_gap(&c, p))
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(worst <= 1e-9, "case {case}: a point {worst} m outside");
+    }
+    // The vertices of a cylinder (radius 0.05, length 0.4, along x): the capsule is the
+    // cylinder's own axis and radius, its ends pulled in so that the rims still fit.
+    let mut rim = Vec::new();
+    for k in 0..64 {
+        let a = k as f64 * std::f64::consts::TAU / 64.0;
+        for x in [-0.2, 0.2] {
+            rim.push(Vector3::new(x, 0.05 * a.cos(), 0.05 * a.sin()));
+        }
+    }
+    let c = Capsule::enclosing(&rim).expect("points");
+    assert!((c.radius - 0.05).abs() < 1e-9, "{c:?}");
+    assert!(
+        (c.a.x.abs() - 0.2).abs() < 1e-9 && (c.b.x.abs() - 0.2).abs() < 1e-9,
+        "{c:?}"
+    );
+    assert!(Capsule::enclosing(&[]).is_none());
+    assert!(Capsule::enclosing(&[Vector3::new(f64::NAN, 0.0, 0.0)]).is_none());
+}
+
+#[test]
+fn collision_meshes_become_capsules_around_their_placed_vertices() {
+    let urdf = MIXED.replace(
+        r#"<link name="arm"/>"#,
+        r#"<link name="arm"><collision><origin xyz="0 0 0.1" rpy="0 0 0"/><geometry><mesh filename="package://cell/arm.stl" scale="2 2 2"/></geometry></collision><collision><geometry><mesh filename="arm.dae"/></geometry></collision></link>"#,
+    );
+    // A box of 0.1 × 0.1 × 0.3 m in the mesh's own frame: doubled by the scale, lifted 0.1 m.
+    let corners: Vec<Vector3<f64>> = (0..8)
+        .map(|k| {
+            Vector3::new(
+                if k & 1 == 0 { -0.05 } else { 0.05 },
+                if k & 2 == 0 { -0.05 } else { 0.05 },
+                if k & 4 == 0 { -0.15 } else { 0.15 },
+            )
+        })
+        .collect();
+    let mut asked = Vec::new();
+    let model = RobotModel::from_urdf_str_with_meshes(&urdf, "cell.urdf", None, None, &mut |f| {
+        asked.push(f.to_string());
+        Ok(f.ends_with(".stl").then(|| corners.clone()))
+    })
+    .expect("valid");
+    assert_eq!(asked, ["package://cell/arm.stl", "arm.dae"]);
+    let arm = model.links().iter().find(|l| l.name == "arm").expect("arm");
+    assert_eq!(
+        (arm.capsules.len(), arm.mesh_capsules, arm.skipped_meshes),
+        (1, 1, 1)
+    );
+    let c = &arm.capsules[0];
+    for p in &corners {
+        let placed = p * 2.0 + Vector3::new(0.0, 0.0, 0.1);
+        assert!(capsule_gap(c, &placed) <= 1e-9, "{placed:?} outside {c:?}");
+    }
+    // Along z, as wide as the doubled box's half diagonal across.
+    assert!(
+        (c.radius - (0.1f64 * 0.1 * 2.0).sqrt()).abs() < 1e-9,
+        "{c:?}"
+    );
+    // Without a mesh source the meshes are skipped; a source's error names link and file.
+    let plain = RobotModel::from_urdf_str(&urdf, "cell.urdf", None, None).expect("valid");
+    let arm = plain.links().iter().find(|l| l.name == "arm").expect("arm");
+    assert_eq!((arm.capsules.len(), arm.skipped_meshes), (0, 2));
+    let e = RobotModel::from_urdf_str_with_meshes(&urdf, "cell.urdf", None, None, &mut |_| {
+        Err("not found".into())
+    })
+    .expect_err("refused");
+    assert!(
+        matches!(&e, RobotError::BadGeometry { link, .. } if link == "arm")
+            && e.to_string().contains("package://cell/arm.stl")
+            && e.to_string().contains("not found"),
+        "{e}"
+    );
 }
 
 /// Central-difference Jacobian of a point fixed to `link`, through the configuration space.

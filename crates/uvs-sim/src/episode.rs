@@ -16,6 +16,7 @@
 //! A scenario, a seed and the same build give the same episode: every random stream is seeded
 //! from the seed, and nothing depends on wall time except the timings reported.
 
+use std::path::Path;
 use std::time::Instant;
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
@@ -458,11 +459,12 @@ pub fn scenario_robot(scenario: &Scenario) -> Result<RobotModel, EpisodeError> {
                 path: path.clone(),
                 reason: e.to_string(),
             })?;
-            let model = RobotModel::from_urdf_str(
+            let model = RobotModel::from_urdf_str_with_meshes(
                 &text,
                 path,
                 scenario.robot_base.as_deref(),
                 scenario.robot_tip.as_deref(),
+                &mut crate::meshes::reader(Path::new(path), &scenario.package_dirs),
             )?;
             // Without collision geometry every distance is "nobody near": refuse, rather than
             // call the arm safe.

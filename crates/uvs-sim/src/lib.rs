@@ -10,6 +10,7 @@
 //! the tracking goal could be reached.
 
 pub mod episode;
+pub mod meshes;
 pub mod metrics;
 pub mod reach;
 pub mod rendered;

@@ -185,6 +185,10 @@ struct RobotFile {
     base: Option<String>,
     #[serde(default)]
     tip: Option<String>,
+    /// Directories searched, in order, for `package://NAME/…` mesh paths as `DIR/NAME/…`
+    /// (relative to the scenario file), before `ROS_PACKAGE_PATH`.
+    #[serde(default)]
+    package_dirs: Vec<String>,
     /// Initial joint positions (deg), one per joint. Default for the TX90 `[0, 15, 85, 0, 80,
     /// 0]`; required with `urdf` (another arm's start is not the TX90's).
     #[serde(default)]
@@ -200,6 +204,7 @@ impl Default for RobotFile {
             urdf: None,
             base: None,
             tip: None,
+            package_dirs: Vec::new(),
             q0_deg: None,
             joint_noise_deg: 0.0,
         }
@@ -785,6 +790,9 @@ pub struct Scenario {
     pub robot_base: Option<String>,
     /// The URDF chain's tip link (`None`: the end of its only branch).
     pub robot_tip: Option<String>,
+    /// Where `package://` meshes are looked for, in order ([`Scenario::load`] resolves
+    /// relative ones against the file's directory); then `ROS_PACKAGE_PATH`.
+    pub package_dirs: Vec<String>,
     /// Initial joint positions (rad).
     pub q0_rad: Vec<f64>,
     /// Joint encoder noise (rad).
@@ -1121,6 +1129,13 @@ impl Scenario {
                 scenario.urdf = Some(dir.join(urdf).display().to_string());
             }
         }
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            for d in &mut scenario.package_dirs {
+                if Path::new(d.as_str()).is_relative() {
+                    *d = dir.join(d.as_str()).display().to_string();
+                }
+            }
+        }
         Ok(scenario)
     }
 
@@ -1156,8 +1171,12 @@ impl Scenario {
         if q0_deg.is_empty() {
             return Err(v.err("robot.q0_deg", "needs one value per joint"));
         }
-        for (key, given) in [("robot.base", &f.robot.base), ("robot.tip", &f.robot.tip)] {
-            if given.is_some() && f.robot.urdf.is_none() {
+        for (key, given) in [
+            ("robot.base", f.robot.base.is_some()),
+            ("robot.tip", f.robot.tip.is_some()),
+            ("robot.package_dirs", !f.robot.package_dirs.is_empty()),
+        ] {
+            if given && f.robot.urdf.is_none() {
                 return Err(v.err(key, "only with robot.urdf (the TX90's chain is fixed)"));
             }
         }
@@ -1511,6 +1530,7 @@ impl Scenario {
             urdf: f.robot.urdf,
             robot_base: f.robot.base,
             robot_tip: f.robot.tip,
+            package_dirs: f.robot.package_dirs,
             q0_rad,
             joint_noise_rad,
             table_height_m,
