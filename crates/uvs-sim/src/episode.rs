@@ -474,9 +474,9 @@ pub fn scenario_robot(scenario: &Scenario) -> Result<RobotModel, EpisodeError> {
                     path: path.clone(),
                     reason: format!(
                         "no usable collision geometry on any link of the chain ({meshes} \
-                         collision mesh(es) skipped: uvs reads boxes, cylinders, spheres and \
-                         capsules), so no distance to a person, the table or the arm itself \
-                         could be computed"
+                         collision mesh(es) skipped: uvs reads boxes, cylinders, spheres, \
+                         capsules and STL meshes), so no distance to a person, the table or \
+                         the arm itself could be computed"
                     ),
                 });
             }
