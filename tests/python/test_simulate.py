@@ -21,6 +21,7 @@ SUMMARY_KEYS = {
     "safety",
     "timing",
     "modes",
+    "sources",
 }
 REPO = pathlib.Path(__file__).resolve().parents[2]
 MODES = {"uncalibrated", "calibrating", "tracking", "suspect", "recalibrating", "holding", "stopped"}
@@ -58,6 +59,8 @@ def test_summary(run: uvs.SimulationResult) -> None:
     assert s["ticks"] == 1000
     assert s["duration_s"] == pytest.approx(1.0, abs=1e-9)
     assert set(s["modes"]) == MODES
+    # A simulation's sensors are the simulator's: everything has a truth to grade against.
+    assert s["sources"] == {"cameras": "simulated", "skeleton": "simulated"}
     assert sum(s["modes"].values()) == pytest.approx(1.0, abs=1e-9)
     # The per-tick modes add up to the summary's seconds.
     for name, seconds in s["modes"].items():
