@@ -662,6 +662,7 @@ pub struct SafetyFilter {
     fallback_p: Vec<f64>,
     /// The exact solver of both problems (clarabel above is its backup), and the dense data
     /// of the least-violation problem over `[q̇; t]` (weights, target, box, rows, solution).
+    /// `lv_w[..dof]` stays 1: the main QP's weights too.
     active_set: DenseQp,
     lv_w: Vec<f64>,
     lv_c: Vec<f64>,
@@ -1496,8 +1497,8 @@ impl SafetyFilter {
         let n = self.dof;
         let md = self.slots;
         let vars = n + md;
-        // Variables [q̇; t_0..t_md]: t_k ≥ 0 for a soft row, fixed at 0 otherwise.
-        self.lv_w[..n].fill(1.0);
+        // Variables [q̇; t_0..t_md]: t_k ≥ 0 for a soft row, fixed at 0 otherwise. The joints'
+        // weights `lv_w[..n]` are 1, set once at construction.
         self.lv_c[..n].copy_from_slice(des);
         self.lv_lo[..n].copy_from_slice(&self.lo);
         self.lv_hi[..n].copy_from_slice(&self.hi);
@@ -1571,7 +1572,6 @@ impl SafetyFilter {
     ) -> Option<Result<(), SafeStopReason>> {
         let n = self.dof;
         report.solves += 1;
-        self.lv_w[..n].fill(1.0);
         let outcome = self.active_set.solve(
             &QpProblem {
                 weights: &self.lv_w[..n],
