@@ -191,6 +191,9 @@ pub struct DistanceQuery {
     world: Vec<Capsule>,
     /// Index pairs into `local` of the link–link pairs to check.
     self_pairs: Vec<(usize, usize)>,
+    /// Per capsule of `local`: its table distance is structural and never reported
+    /// ([`RobotModel::table_exempt_capsules`]).
+    table_exempt: Vec<bool>,
     max_obstacles: usize,
     pairs: Vec<PairDistance>,
 }
@@ -342,6 +345,7 @@ impl DistanceQuery {
             world: local.iter().map(|(_, c)| *c).collect(),
             local,
             self_pairs,
+            table_exempt: model.table_exempt_capsules(),
             max_obstacles,
             pairs: Vec::with_capacity(capacity),
         })
@@ -365,7 +369,9 @@ impl DistanceQuery {
     }
 
     /// Every pair within the influence distance, for the robot at `link_poses` (from
-    /// [`crate::kinematics::Kinematics::link_poses`]) among `obstacles`. Allocation-free.
+    /// [`crate::kinematics::Kinematics::link_poses`]) among `obstacles`, but the table pairs of
+    /// the capsules that stand on it by construction
+    /// ([`RobotModel::table_exempt_capsules`]). Allocation-free.
     pub fn compute(
         &mut self,
         link_poses: &[Isometry3<f64>],
@@ -400,7 +406,11 @@ impl DistanceQuery {
         for (k, robot) in self.world.iter().enumerate() {
             let link = self.local[k].0;
             let (rc, rr) = sphere(robot);
+            let exempt = self.table_exempt.get(k).copied().unwrap_or(false);
             for (index, obstacle) in obstacles.iter().enumerate() {
+                if exempt && obstacle.kind == ObstacleKind::Table {
+                    continue;
+                }
                 let found = match &obstacle.shape {
                     ObstacleShape::Capsule(other) => {
                         let (oc, or) = sphere(other);

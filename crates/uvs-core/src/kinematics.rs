@@ -9,7 +9,9 @@
 //! the base frame, so that `[v; ω] = J · q̇`. (Pinocchio calls this `LOCAL_WORLD_ALIGNED`.)
 
 use crate::robot::{JointKind, RobotModel};
-use nalgebra::{Isometry3, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{
+    Isometry3, Matrix6, Matrix6xX, Point3, Translation3, UnitQuaternion, Vector3, Vector6,
+};
 use thiserror::Error;
 
 /// Bad input to a kinematics function.
@@ -207,4 +209,72 @@ pub fn transform_point(base_T_link: &Isometry3<f64>, p_link: &Vector3<f64>) -> V
 /// Pose from a translation and a unit quaternion (convenience for callers and tests).
 pub fn pose(translation: Vector3<f64>, rotation: UnitQuaternion<f64>) -> Isometry3<f64> {
     Isometry3::from_parts(Translation3::from(translation), rotation)
+}
+
+/// The smallest singular value σ of a tip Jacobian (6 × n, n ≥ 6; this module's convention:
+/// linear rows in m/rad, angular rows in rad/rad) and its left singular vector `u`, from the
+/// eigen-decomposition of the 6 × 6 `J·Jᵀ` (stack-allocated). σ = 0 exactly where the arm
+/// cannot move its tip in some direction: the stretched elbow, the aligned wrist, the wrist
+/// centre on the first axis. `None` for n < 6 (σ of `J·Jᵀ` is then always 0) or a Jacobian
+/// that is not finite.
+pub fn smallest_singular_value(jac: &Matrix6xX<f64>) -> Option<(f64, Vector6<f64>)> {
+    if jac.ncols() < 6 || !jac.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    // Column by column: `jac.transpose()` would be a heap matrix.
+    let mut jjt = Matrix6::<f64>::zeros();
+    for col in jac.column_iter() {
+        jjt.ger(1.0, &col, &col, 1.0);
+    }
+    let eig = jjt.symmetric_eigen();
+    let (k, lambda) = eig
+        .eigenvalues
+        .iter()
+        .copied()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    Some((
+        lambda.max(0.0).sqrt(),
+        eig.eigenvectors.column(k).into_owned(),
+    ))
+}
+
+/// The gradient `∂σ/∂q` (per coordinate) of the smallest singular value of the tip Jacobian
+/// `jac` (σ and `u` from [`smallest_singular_value`]) into `grad`, with `v` (length n) as
+/// scratch; allocation-free. `∂σ/∂q_k = uᵀ·(∂J/∂q_k)·v`, `v = Jᵀu/σ` (the right singular
+/// vector), and the Jacobian's own derivative is exact for revolute and prismatic joints alike
+/// from its columns `J_i = [w_i; z_i]` (linear, angular): `∂J_i/∂q_k = [z_k × w_i; z_k × z_i]`
+/// for `k ≤ i`, `[z_i × w_k; 0]` for `k > i`. Where σ is repeated the gradient is that of
+/// one branch. Does nothing to `grad` when σ is 0 or the lengths do not match.
+pub fn smallest_singular_value_gradient(
+    jac: &Matrix6xX<f64>,
+    sigma: f64,
+    u: &Vector6<f64>,
+    v: &mut [f64],
+    grad: &mut [f64],
+) {
+    let n = jac.ncols();
+    if sigma <= 0.0 || v.len() != n || grad.len() != n {
+        return;
+    }
+    for (vi, col) in v.iter_mut().zip(jac.column_iter()) {
+        *vi = col.dot(u) / sigma;
+    }
+    let uv: Vector3<f64> = u.fixed_rows::<3>(0).into_owned();
+    let uw: Vector3<f64> = u.fixed_rows::<3>(3).into_owned();
+    let w = |i: usize| -> Vector3<f64> { jac.fixed_view::<3, 1>(0, i).into_owned() };
+    let z = |i: usize| -> Vector3<f64> { jac.fixed_view::<3, 1>(3, i).into_owned() };
+    for (k, g) in grad.iter_mut().enumerate() {
+        let (wk, zk) = (w(k), z(k));
+        let mut sum = 0.0;
+        for (i, vi) in v.iter().enumerate() {
+            sum += vi
+                * if k <= i {
+                    uv.dot(&zk.cross(&w(i))) + uw.dot(&zk.cross(&z(i)))
+                } else {
+                    uv.dot(&z(i).cross(&wk))
+                };
+        }
+        *g = sum;
+    }
 }

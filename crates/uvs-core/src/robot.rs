@@ -192,11 +192,21 @@ pub struct Capsule {
     pub radius: f64,
 }
 
+/// The most capsules [`Capsule::fit_mesh`] fits to one mesh.
+pub const MAX_CAPSULES_PER_MESH: usize = 3;
+
+/// A capsule's volume (m³).
+fn capsule_volume(c: &Capsule) -> f64 {
+    let r = c.radius;
+    std::f64::consts::PI * r * r * ((c.b - c.a).norm() + 4.0 / 3.0 * r)
+}
+
 impl Capsule {
-    /// A capsule that contains every point of `points` (a mesh's vertices): its segment along
-    /// their principal axis, its radius their largest distance from that axis, its ends pulled
-    /// in as far as the end spheres still hold every point. `None` for no points or a point
-    /// that is not finite.
+    /// A capsule that contains every point of `points` (a mesh's vertices): of the capsules
+    /// along each principal axis of the points and along the frame's x, y and z (a housing
+    /// about a joint axis), the one of least volume. Along an axis, the radius is the points'
+    /// largest distance from it and the ends are pulled in as far as the end spheres still
+    /// hold every point. `None` for no points or a point that is not finite.
     pub fn enclosing(points: &[Vector3<f64>]) -> Option<Self> {
         if points.is_empty() || !points.iter().all(|p| p.iter().all(|v| v.is_finite())) {
             return None;
@@ -208,21 +218,22 @@ impl Capsule {
             .map(|p| (p - centre) * (p - centre).transpose())
             .sum::<Matrix3<f64>>();
         let eig = scatter.symmetric_eigen();
-        let (k, _) =
-            eig.eigenvalues
-                .iter()
-                .enumerate()
-                .fold((0, f64::NEG_INFINITY), |best, (i, v)| {
-                    if *v > best.1 { (i, *v) } else { best }
-                });
-        let axis = eig.eigenvectors.column(k).into_owned();
-        let axis = if axis.norm() > 0.0 {
-            axis.normalize()
-        } else {
-            Vector3::z()
-        };
+        (0..3)
+            .map(|k| eig.eigenvectors.column(k).into_owned())
+            .chain([Vector3::x(), Vector3::y(), Vector3::z()])
+            .filter(|axis| axis.norm() > 0.0)
+            .map(|axis| Self::enclosing_along(points, &centre, &axis.normalize()))
+            .min_by(|a, b| capsule_volume(a).total_cmp(&capsule_volume(b)))
+    }
+
+    /// The capsule along the unit `axis` through `centre` that holds every point.
+    fn enclosing_along(
+        points: &[Vector3<f64>],
+        centre: &Vector3<f64>,
+        axis: &Vector3<f64>,
+    ) -> Self {
         // Axial coordinate and distance from the axis of every point.
-        let along = |p: &Vector3<f64>| (p - centre).dot(&axis);
+        let along = |p: &Vector3<f64>| (p - centre).dot(axis);
         let off = |p: &Vector3<f64>| ((p - centre) - axis * along(p)).norm();
         let radius = points.iter().map(off).fold(0.0, f64::max);
         // Point i is inside when its axial coordinate lies within the segment stretched by
@@ -237,33 +248,107 @@ impl Capsule {
             .map(|p| along(p) - chord(p))
             .fold(f64::NEG_INFINITY, f64::max);
         if lo <= hi {
-            return Some(Self {
+            return Self {
                 a: centre + axis * lo,
                 b: centre + axis * hi,
                 radius,
-            });
+            };
         }
         // Short and wide: a sphere about the middle of the points' extent.
         let mid = centre + axis * (0.5 * (lo + hi));
         let radius = points.iter().map(|p| (p - mid).norm()).fold(0.0, f64::max);
-        Some(Self {
+        Self {
             a: mid,
             b: mid,
             radius,
-        })
+        }
+    }
+
+    /// Up to `max_capsules` capsules whose union contains the surface of the triangle mesh
+    /// (`vertices`, `triangles` as vertex indices): one capsule about every vertex
+    /// ([`Self::enclosing`]), or the mesh cut into 2, 3, … slabs across its principal axis,
+    /// each triangle going whole into the slab of its centroid and each slab getting the
+    /// capsule that holds its triangles' vertices (so every triangle lies in one convex
+    /// capsule). The cut with the least volume wins, each extra capsule counted 15 % dearer. A link's housing at a joint and its tube then get capsules of their own,
+    /// instead of one fat capsule round both (a UR5's upper arm: one capsule of radius 0.100
+    /// m reached 11 mm into the table at its shoulder; its fitted capsules keep clear).
+    /// Vertices no triangle uses go by their own position. `None` for no vertices, a vertex
+    /// that is not finite, or a triangle that names a vertex that is not there.
+    pub fn fit_mesh(
+        vertices: &[Vector3<f64>],
+        triangles: &[[usize; 3]],
+        max_capsules: usize,
+    ) -> Option<Vec<Self>> {
+        let whole = Self::enclosing(vertices)?;
+        if triangles.iter().flatten().any(|&i| i >= vertices.len()) {
+            return None;
+        }
+        let length = (whole.b - whole.a).norm();
+        // A bare point cloud has no surface to cut: only one convex capsule is sure to hold it.
+        if max_capsules <= 1 || length <= 0.0 || triangles.is_empty() {
+            return Some(vec![whole]);
+        }
+        let axis = (whole.b - whole.a) / length;
+        let along = |p: &Vector3<f64>| (p - whole.a).dot(&axis);
+        let (lo, hi) = vertices
+            .iter()
+            .map(along)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| {
+                (lo.min(t), hi.max(t))
+            });
+        let mut used = vec![false; vertices.len()];
+        for &i in triangles.iter().flatten() {
+            used[i] = true;
+        }
+        // Each extra capsule must save 15 % of the volume to be worth its distance queries.
+        let cost = |capsules: &[Self]| {
+            capsules.iter().map(capsule_volume).sum::<f64>() * 1.15f64.powi(capsules.len() as i32)
+        };
+        let mut best = vec![whole];
+        for slabs in 2..=max_capsules {
+            let slab_of = |t: f64| {
+                let s = ((t - lo) / (hi - lo) * slabs as f64).floor();
+                (s.max(0.0) as usize).min(slabs - 1)
+            };
+            let mut groups = vec![Vec::new(); slabs];
+            for tri in triangles {
+                let t = tri.map(|i| vertices[i]);
+                let centroid = (t[0] + t[1] + t[2]) / 3.0;
+                groups[slab_of(along(&centroid))].extend_from_slice(&t);
+            }
+            for (v, _) in vertices.iter().zip(&used).filter(|(_, u)| !**u) {
+                groups[slab_of(along(v))].push(*v);
+            }
+            let capsules: Vec<Self> = groups
+                .iter()
+                .filter(|g| !g.is_empty())
+                .filter_map(|g| Self::enclosing(g))
+                .collect();
+            if cost(&capsules) < cost(&best) {
+                best = capsules;
+            }
+        }
+        Some(best)
     }
 }
 
-/// The vertices of a collision mesh, as a [`MeshSource`] hands them to
-/// [`RobotModel::from_urdf_str_with_meshes`]: in the mesh file's own units and frame (the
-/// URDF's `scale` and `origin` are applied by the model).
-pub type MeshVertices = Vec<Vector3<f64>>;
+/// A collision mesh, as a [`MeshSource`] hands it to [`RobotModel::from_urdf_str_with_meshes`]:
+/// in the mesh file's own units and frame (the URDF's `scale` and `origin` are applied by the
+/// model).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mesh {
+    /// The vertices (mesh units).
+    pub vertices: Vec<Vector3<f64>>,
+    /// The triangles, as indices into `vertices`; empty for a bare point cloud (then one
+    /// capsule holds every vertex).
+    pub triangles: Vec<[usize; 3]>,
+}
 
 /// Reads the collision meshes a URDF names (`uvs-core` does no I/O: the caller resolves
 /// `package://` and relative paths and reads the file): `Ok(Some(vertices))`, `Ok(None)` to
 /// skip a mesh it cannot read (a format it does not know; counted in [`Link::skipped_meshes`]),
 /// or `Err(reason)` for a file that should be there and is not.
-pub type MeshSource<'a> = dyn FnMut(&str) -> Result<Option<MeshVertices>, String> + 'a;
+pub type MeshSource<'a> = dyn FnMut(&str) -> Result<Option<Mesh>, String> + 'a;
 
 /// One link of the chain.
 #[derive(Debug, Clone)]
@@ -279,8 +364,9 @@ pub struct Link {
     /// Collision geometry as capsules in the link frame. A URDF `<capsule>` is itself; a
     /// `<cylinder>` becomes the capsule of the same axis, radius and segment length (which
     /// contains it); a `<sphere>` a capsule of zero length; a `<box>` the capsule along its longest
-    /// side that contains it; a `<mesh>` the capsule that contains its vertices
-    /// ([`Capsule::enclosing`]), where the model was built with a [`MeshSource`] that read it.
+    /// side that contains it; a `<mesh>` up to [`MAX_CAPSULES_PER_MESH`] capsules that contain
+    /// its surface ([`Capsule::fit_mesh`]), where the model was built with a [`MeshSource`]
+    /// that read it.
     pub capsules: Vec<Capsule>,
     /// Of those, the capsules fitted to meshes.
     pub mesh_capsules: usize,
@@ -388,7 +474,7 @@ fn capsules_of(
                 (h[longest], others.sqrt(), axis)
             }
             urdf_rs::Geometry::Mesh { filename, scale } => {
-                let Some(vertices) = meshes(filename)
+                let Some(mesh) = meshes(filename)
                     .map_err(|e| format!("{}: `{filename}`: {e}", element("mesh")))?
                 else {
                     skipped += 1;
@@ -401,21 +487,24 @@ fn capsules_of(
                         element("mesh")
                     ));
                 }
-                let placed: Vec<Vector3<f64>> = vertices
+                let placed: Vec<Vector3<f64>> = mesh
+                    .vertices
                     .iter()
                     .map(|v| {
                         let scaled = Vector3::new(v.x * scale[0], v.y * scale[1], v.z * scale[2]);
                         (placement * nalgebra::Point3::from(scaled)).coords
                     })
                     .collect();
-                let capsule = Capsule::enclosing(&placed).ok_or_else(|| {
-                    format!(
-                        "{}: `{filename}`: no vertices, or one not finite",
-                        element("mesh")
-                    )
-                })?;
-                capsules.push(capsule);
-                from_meshes += 1;
+                let fitted = Capsule::fit_mesh(&placed, &mesh.triangles, MAX_CAPSULES_PER_MESH)
+                    .ok_or_else(|| {
+                        format!(
+                            "{}: `{filename}`: no vertices, one not finite, or a triangle \
+                             naming a vertex that is not there",
+                            element("mesh")
+                        )
+                    })?;
+                from_meshes += fitted.len();
+                capsules.extend(fitted);
                 continue;
             }
         };
@@ -484,7 +573,7 @@ impl RobotModel {
     }
 
     /// [`Self::from_urdf_str`], with the collision meshes read by `meshes` and each turned into
-    /// the capsule that contains its vertices ([`Capsule::enclosing`]).
+    /// capsules that contain its surface ([`Capsule::fit_mesh`]).
     ///
     /// # Errors
     /// As [`Self::from_urdf_str`], and [`RobotError::BadGeometry`] for a mesh `meshes` could
@@ -888,6 +977,73 @@ impl RobotModel {
         for (v, (lo, hi)) in q.iter_mut().zip(self.lower.iter().zip(&self.upper)) {
             *v = v.clamp(*lo, *hi);
         }
+    }
+
+    /// The number of leading links whose height above the base never changes: the base and
+    /// every link after it that only fixed joints and revolute joints about the vertical (the
+    /// base z axis) separate from it (the TX90's base and shoulder, 2; a UR5 from `world`: 3).
+    /// They stand on the table by construction, so the table is no obstacle for them. Such
+    /// axes stay vertical whatever the joints before them do, so the zero configuration
+    /// decides.
+    pub fn height_fixed_links(&self) -> usize {
+        let mut kin = crate::kinematics::Kinematics::new(self);
+        kin.forward_unchecked(self, &vec![0.0; self.dof()]);
+        let poses = kin.link_poses();
+        1 + self
+            .joints
+            .iter()
+            .enumerate()
+            .take_while(|(i, j)| match j.kind {
+                JointKind::Fixed => true,
+                JointKind::Revolute => {
+                    let axis = poses[i + 1].rotation * j.axis.into_inner();
+                    axis.z.abs() > 1.0 - 1e-9
+                }
+                JointKind::Prismatic => false,
+            })
+            .count()
+    }
+
+    /// Per collision capsule (links in chain order, each link's capsules in order): whether
+    /// its distance to the table below the base is structural, so that no joint can widen it
+    /// and no field or damper should push on it. True for the capsules of the links that keep
+    /// their height ([`Self::height_fixed_links`]), and for a housing about the first joint
+    /// that tilts: a capsule of the link that joint moves whose segment lies within its radius
+    /// of the joint's axis (a UR5's shoulder housing, a few millimetres above the table it is
+    /// mounted on, turns about its own axis; the tube and the elbow housing of the same link
+    /// are not exempt, nor is a TX90's upper arm, whose capsule runs from the shoulder to the
+    /// elbow).
+    pub fn table_exempt_capsules(&self) -> Vec<bool> {
+        let fixed = self.height_fixed_links();
+        let mut kin = crate::kinematics::Kinematics::new(self);
+        kin.forward_unchecked(self, &vec![0.0; self.dof()]);
+        let poses = kin.link_poses();
+        // The first tilting joint moves link `fixed`; its axis line in the base frame.
+        let axis = self.joints.get(fixed - 1).and_then(|j| {
+            (j.kind == JointKind::Revolute).then(|| {
+                let pose = &poses[fixed];
+                (pose.translation.vector, pose.rotation * j.axis.into_inner())
+            })
+        });
+        self.links
+            .iter()
+            .enumerate()
+            .flat_map(|(i, link)| {
+                let pose = poses[i];
+                link.capsules.iter().map(move |c| {
+                    if i < fixed {
+                        return true;
+                    }
+                    match axis {
+                        Some((o, z)) if i == fixed => [c.a, c.b].iter().all(|p| {
+                            let r = (pose * nalgebra::Point3::from(*p)).coords - o;
+                            (r - z * r.dot(&z)).norm() <= c.radius
+                        }),
+                        _ => false,
+                    }
+                })
+            })
+            .collect()
     }
 
     /// An upper bound on the distance from the first moving joint to the tip (m): the sum of the

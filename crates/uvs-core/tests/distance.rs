@@ -142,12 +142,17 @@ fn table_and_box_distances_equal_brute_force() {
             .to_vec();
         let capsules: Vec<(usize, Capsule)> =
             query.robot_capsules().map(|(l, c)| (l, *c)).collect();
-        for (link, robot) in capsules {
+        for ((link, robot), exempt) in capsules.into_iter().zip(model.table_exempt_capsules()) {
             let find = |o| {
                 pairs
                     .iter()
                     .find(|p| p.link == link && p.other == PairOther::Obstacle(o))
             };
+            // The base and the shoulder stand on the table: no pair, whatever the joints.
+            if exempt {
+                assert!(link < model.height_fixed_links() && find(0).is_none());
+                continue;
+            }
             let t = find(0).expect("table pair");
             let expected = brute_min(&robot, |p| p.z);
             assert!(

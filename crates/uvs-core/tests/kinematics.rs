@@ -3,8 +3,10 @@
 
 use nalgebra::{Matrix6xX, UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng, rngs::StdRng};
-use uvs_core::kinematics::{Kinematics, KinematicsError};
-use uvs_core::robot::{Capsule, JointKind, RobotError, RobotModel};
+use uvs_core::kinematics::{
+    Kinematics, KinematicsError, smallest_singular_value, smallest_singular_value_gradient,
+};
+use uvs_core::robot::{Capsule, JointKind, MAX_CAPSULES_PER_MESH, Mesh, RobotError, RobotModel};
 use uvs_core::so3;
 
 fn random_q(model: &RobotModel, rng: &mut StdRng) -> Vec<f64> {
@@ -39,6 +41,73 @@ fn tx90_flange_at_zero_is_the_published_point() {
             "joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"
         ]
     );
+}
+
+#[test]
+fn the_links_whose_height_never_changes_are_counted_from_the_axes() {
+    // TX90: the base and the shoulder that J1 turns about the vertical.
+    assert_eq!(RobotModel::tx90().height_fixed_links(), 2);
+    // A world link and a fixed mounting joint, a vertical pan joint, a tilted mounting, a
+    // vertical joint after a horizontal one: world, base, shoulder.
+    let chain = |joints: &str| {
+        let links: String = (0..5).map(|k| format!(r#"<link name="l{k}"/>"#)).collect();
+        format!(r#"<robot name="r">{links}{joints}</robot>"#)
+    };
+    let joint = |k: usize, kind: &str, rpy: &str, axis: &str| {
+        format!(
+            r#"<joint name="j{k}" type="{kind}"><parent link="l{k}"/><child link="l{}"/><origin xyz="0 0 0.1" rpy="{rpy}"/><axis xyz="{axis}"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>"#,
+            k + 1
+        )
+    };
+    let ur_like = chain(
+        &[
+            joint(0, "fixed", "0 0 0", "0 0 1"),
+            joint(1, "revolute", "0 0 0.7", "0 0 1"),
+            joint(2, "revolute", "0 0 0", "0 1 0"),
+            joint(3, "revolute", "0 0 0", "0 0 1"),
+        ]
+        .concat(),
+    );
+    let model = RobotModel::from_urdf_str(&ur_like, "r.urdf", None, None).expect("valid");
+    assert_eq!(model.height_fixed_links(), 3);
+    // The link the first tilting joint (j2, about y) moves: a housing about that axis stands
+    // on the table by construction, a tube off the axis does not.
+    let housed = ur_like.replace(
+        r#"<link name="l3"/>"#,
+        r#"<link name="l3"><collision><origin rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="0.06" length="0.12"/></geometry></collision><collision><origin xyz="0 0 0.25"/><geometry><cylinder radius="0.04" length="0.3"/></geometry></collision></link>"#,
+    );
+    let model = RobotModel::from_urdf_str(&housed, "r.urdf", None, None).expect("valid");
+    assert_eq!(model.table_exempt_capsules(), [true, false]);
+    // The TX90: base and shoulder exempt, its upper arm (shoulder to elbow) not.
+    let tx90 = RobotModel::tx90();
+    let exempt = tx90.table_exempt_capsules();
+    assert_eq!(exempt.len(), 7);
+    assert_eq!(exempt.iter().filter(|e| **e).count(), 2);
+    assert!(exempt[0] && exempt[1]);
+    // A joint axis made vertical by its origin's rotation counts; one tilted by it does not.
+    let turned = chain(
+        &[
+            joint(0, "revolute", "1.5707963267948966 0 0", "0 1 0"),
+            joint(1, "revolute", "0.3 0 0", "0 0 1"),
+            joint(2, "revolute", "0 0 0", "0 0 1"),
+            joint(3, "revolute", "0 0 0", "0 0 1"),
+        ]
+        .concat(),
+    );
+    let model = RobotModel::from_urdf_str(&turned, "r.urdf", None, None).expect("valid");
+    assert_eq!(model.height_fixed_links(), 2);
+    // A lift first: nothing but the base keeps its height.
+    let lift = chain(
+        &[
+            joint(0, "prismatic", "0 0 0", "0 0 1"),
+            joint(1, "revolute", "0 0 0", "0 0 1"),
+            joint(2, "revolute", "0 0 0", "0 1 0"),
+            joint(3, "revolute", "0 0 0", "0 0 1"),
+        ]
+        .concat(),
+    );
+    let model = RobotModel::from_urdf_str(&lift, "r.urdf", None, None).expect("valid");
+    assert_eq!(model.height_fixed_links(), 1);
 }
 
 #[test]
@@ -258,7 +327,11 @@ fn collision_meshes_become_capsules_around_their_placed_vertices() {
     let mut asked = Vec::new();
     let model = RobotModel::from_urdf_str_with_meshes(&urdf, "cell.urdf", None, None, &mut |f| {
         asked.push(f.to_string());
-        Ok(f.ends_with(".stl").then(|| corners.clone()))
+        // A bare point cloud (no triangles): one capsule round every vertex.
+        Ok(f.ends_with(".stl").then(|| Mesh {
+            vertices: corners.clone(),
+            triangles: Vec::new(),
+        }))
     })
     .expect("valid");
     assert_eq!(asked, ["package://cell/arm.stl", "arm.dae"]);
@@ -291,6 +364,101 @@ fn collision_meshes_become_capsules_around_their_placed_vertices() {
             && e.to_string().contains("not found"),
         "{e}"
     );
+}
+
+/// The 8 corners and 12 triangles of a box (centre, half extents), appended to a mesh.
+fn push_box(mesh: &mut Mesh, centre: Vector3<f64>, half: Vector3<f64>) {
+    let base = mesh.vertices.len();
+    for k in 0..8 {
+        let s = |bit: usize| if k & bit == 0 { -1.0 } else { 1.0 };
+        mesh.vertices
+            .push(centre + Vector3::new(s(1) * half.x, s(2) * half.y, s(4) * half.z));
+    }
+    // Two triangles per face: the faces x = ±, y = ±, z = ±.
+    let faces = [
+        [0, 2, 6, 4],
+        [1, 3, 7, 5],
+        [0, 1, 5, 4],
+        [2, 3, 7, 6],
+        [0, 1, 3, 2],
+        [4, 5, 7, 6],
+    ];
+    for f in faces {
+        mesh.triangles.push([base + f[0], base + f[1], base + f[2]]);
+        mesh.triangles.push([base + f[0], base + f[2], base + f[3]]);
+    }
+}
+
+fn in_capsule(c: &Capsule, p: &Vector3<f64>) -> bool {
+    capsule_gap(c, p) <= 1e-9
+}
+
+#[test]
+fn a_mesh_gets_capsules_that_hold_every_triangle() {
+    // A link as arms are built: a housing across each end (about the joint axes, y) and a thin
+    // tube between.
+    let mut mesh = Mesh::default();
+    push_box(
+        &mut mesh,
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(0.07, 0.12, 0.07),
+    );
+    push_box(
+        &mut mesh,
+        Vector3::new(0.0, 0.0, 0.4),
+        Vector3::new(0.06, 0.10, 0.06),
+    );
+    push_box(
+        &mut mesh,
+        Vector3::new(0.0, 0.0, 0.2),
+        Vector3::new(0.03, 0.03, 0.15),
+    );
+    let one = Capsule::enclosing(&mesh.vertices).expect("points");
+    let fitted = Capsule::fit_mesh(&mesh.vertices, &mesh.triangles, MAX_CAPSULES_PER_MESH)
+        .expect("a valid mesh");
+    assert!(fitted.len() > 1, "{fitted:?}");
+    let volume = |c: &Capsule| {
+        std::f64::consts::PI * c.radius.powi(2) * ((c.b - c.a).norm() + 4.0 / 3.0 * c.radius)
+    };
+    let total: f64 = fitted.iter().map(volume).sum();
+    assert!(
+        total < 0.85 * volume(&one),
+        "fitted {total:.5} m³, one capsule {:.5} m³",
+        volume(&one)
+    );
+    // Every point of every triangle is in some capsule (points sampled on each triangle, its
+    // corners and edges included).
+    let mut rng = StdRng::seed_from_u64(7);
+    for (k, tri) in mesh.triangles.iter().enumerate() {
+        let corners = tri.map(|i| mesh.vertices[i]);
+        for n in 0..400 {
+            let (u, v): (f64, f64) = match n {
+                0 => (0.0, 0.0),
+                1 => (1.0, 0.0),
+                2 => (0.0, 1.0),
+                3..=50 => (rng.random_range(0.0..1.0), 0.0),
+                _ => (rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)),
+            };
+            let (u, v) = if u + v > 1.0 {
+                (1.0 - u, 1.0 - v)
+            } else {
+                (u, v)
+            };
+            let p = corners[0] + (corners[1] - corners[0]) * u + (corners[2] - corners[0]) * v;
+            assert!(
+                fitted.iter().any(|c| in_capsule(c, &p)),
+                "triangle {k}: {p:?} outside every capsule"
+            );
+        }
+    }
+    // One capsule asked for, or no triangles: the enclosing capsule.
+    assert_eq!(
+        Capsule::fit_mesh(&mesh.vertices, &mesh.triangles, 1),
+        Some(vec![one])
+    );
+    assert_eq!(Capsule::fit_mesh(&mesh.vertices, &[], 3), Some(vec![one]));
+    // A triangle naming a vertex that is not there is refused.
+    assert_eq!(Capsule::fit_mesh(&mesh.vertices, &[[0, 1, 99]], 3), None);
 }
 
 /// Central-difference Jacobian of a point fixed to `link`, through the configuration space.
@@ -593,4 +761,83 @@ fn loader_errors_name_the_file_and_the_joint_or_link() {
     // With a tip, the base is the root above it.
     let m = RobotModel::from_urdf_str(&two_roots, "cell.urdf", None, Some("tool")).expect("loads");
     assert_eq!(m.links()[0].name, "world");
+}
+
+/// σ_min of the tip Jacobian at `q`, from nalgebra's SVD (independent of the 6 × 6 route).
+fn sigma_min_svd(model: &RobotModel, q: &[f64]) -> f64 {
+    let mut kin = Kinematics::new(model);
+    kin.forward(model, q).expect("valid q");
+    let j = kin.tip_jacobian(model).clone();
+    j.svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn the_smallest_singular_value_and_its_gradient_match_svd_and_finite_differences() {
+    // The TX90, and a 7-joint arm with a prismatic joint in the middle.
+    let links: String = (0..8).map(|k| format!(r#"<link name="l{k}"/>"#)).collect();
+    let joints: String = [
+        ("revolute", "0 0 0.3", "0 0 1"),
+        ("revolute", "0.1 0 0.2", "0 1 0"),
+        ("prismatic", "0 0 0.3", "0 0 1"),
+        ("revolute", "0 0.05 0.3", "0 1 0"),
+        ("revolute", "0.2 0 0", "1 0 0"),
+        ("revolute", "0.1 0 0", "0 1 0"),
+        ("revolute", "0.08 0 0", "1 0 0"),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(k, (kind, xyz, axis))| {
+        format!(
+            r#"<joint name="j{k}" type="{kind}"><parent link="l{k}"/><child link="l{}"/><origin xyz="{xyz}"/><axis xyz="{axis}"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>"#,
+            k + 1
+        )
+    })
+    .collect();
+    let seven = RobotModel::from_urdf_str(
+        &format!(r#"<robot name="seven">{links}{joints}</robot>"#),
+        "seven.urdf",
+        None,
+        None,
+    )
+    .expect("valid");
+    let mut rng = StdRng::seed_from_u64(3);
+    for model in [RobotModel::tx90(), seven] {
+        let n = model.dof();
+        let mut kin = Kinematics::new(&model);
+        let (mut v, mut grad) = (vec![0.0; n], vec![0.0; n]);
+        for _ in 0..50 {
+            let q: Vec<f64> = (0..n).map(|_| rng.random_range(-1.5..1.5)).collect();
+            kin.forward(&model, &q).expect("valid q");
+            let jac = kin.tip_jacobian(&model).clone();
+            let (sigma, u) = smallest_singular_value(&jac).expect("6 x n, finite");
+            let svd = sigma_min_svd(&model, &q);
+            assert!((sigma - svd).abs() < 1e-9, "{sigma} vs svd {svd}");
+            smallest_singular_value_gradient(&jac, sigma, &u, &mut v, &mut grad);
+            for k in 0..n {
+                let h = 1e-6;
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                qp[k] += h;
+                qm[k] -= h;
+                let fd = (sigma_min_svd(&model, &qp) - sigma_min_svd(&model, &qm)) / (2.0 * h);
+                assert!(
+                    (grad[k] - fd).abs() < 1e-5 * (1.0 + fd.abs()),
+                    "{}: dσ/dq{k} {} vs finite difference {fd} at {q:?}",
+                    model.name(),
+                    grad[k]
+                );
+            }
+        }
+    }
+    // The TX90 stretched (q3 = 0) is singular; fewer than 6 joints has no σ of J·Jᵀ.
+    let tx90 = RobotModel::tx90();
+    let mut kin = Kinematics::new(&tx90);
+    kin.forward(&tx90, &[0.0, 0.3, 0.0, 0.0, 0.8, 0.0])
+        .expect("valid");
+    let (sigma, _) = smallest_singular_value(kin.tip_jacobian(&tx90)).expect("6 x 6");
+    assert!(sigma < 1e-6, "{sigma}");
+    assert!(smallest_singular_value(&Matrix6xX::zeros(5)).is_none());
 }

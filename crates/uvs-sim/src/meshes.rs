@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use nalgebra::Vector3;
-use uvs_core::robot::MeshVertices;
+use uvs_core::robot::Mesh;
 
 /// Where `filename` (as the URDF writes it) is, or why it is not found.
 fn locate(filename: &str, urdf: &Path, package_dirs: &[String]) -> Result<PathBuf, String> {
@@ -52,12 +52,12 @@ fn locate(filename: &str, urdf: &Path, package_dirs: &[String]) -> Result<PathBu
     }
 }
 
-/// The mesh reader for the URDF at `urdf`: its vertices for an STL file, `None` for a format
+/// The mesh reader for the URDF at `urdf`: its vertices and triangles for an STL file, `None` for a format
 /// uvs does not read, an error naming the path for a file that is not there or does not parse.
 pub fn reader<'a>(
     urdf: &'a Path,
     package_dirs: &'a [String],
-) -> impl FnMut(&str) -> Result<Option<MeshVertices>, String> + 'a {
+) -> impl FnMut(&str) -> Result<Option<Mesh>, String> + 'a {
     move |filename: &str| {
         let is_stl = Path::new(filename)
             .extension()
@@ -71,11 +71,13 @@ pub fn reader<'a>(
             std::fs::File::open(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mesh = stl_io::read_stl(&mut file)
             .map_err(|e| format!("{}: not a readable STL file: {e}", path.display()))?;
-        Ok(Some(
-            mesh.vertices
+        Ok(Some(Mesh {
+            vertices: mesh
+                .vertices
                 .iter()
                 .map(|v| Vector3::new(f64::from(v[0]), f64::from(v[1]), f64::from(v[2])))
                 .collect(),
-        ))
+            triangles: mesh.faces.iter().map(|f| f.vertices).collect(),
+        }))
     }
 }

@@ -24,8 +24,10 @@
 //!   ([`World::set_target_pose`]); it has no collider.
 //! * **Contacts.** Link colliders are the model's capsules. Links closer than
 //!   [`WorldConfig::self_min_joint_gap`] joints along the chain never collide (collision groups),
-//!   like uvs-core's distance module. Every contact of a link with the table, the column, a human
-//!   capsule or another link is reported per tick by [`World::contacts`].
+//!   like uvs-core's distance module; the links whose height never changes
+//!   ([`RobotModel::height_fixed_links`]) stand on the table and do not collide with it. Every
+//!   contact of a link with the table, the column, a human capsule or another link is reported
+//!   per tick by [`World::contacts`].
 //!
 //! Outside rapier's own buffers, [`World::step`] allocates only when more than 64 contact pairs
 //! occur in a tick, and [`World::set_human_capsules`] only when a capsule changes its length or
@@ -367,10 +369,17 @@ impl World {
         physics.integration_parameters.dt = TICK_S / config.substeps as f64;
         physics.integration_parameters.num_solver_iterations = config.solver_iterations;
 
-        // Collision groups: link i is bit i and sees links at least `gap` joints away.
+        // Collision groups: link i is bit i and sees links at least `gap` joints away, and the
+        // table unless it stands on it by construction (its height never changes: a capsule
+        // fitted round a shoulder housing may reach into the table top it is mounted on).
         let gap = config.self_min_joint_gap;
+        let height_fixed = model.height_fixed_links();
         let link_groups = |i: usize| {
-            let mut filter = TABLE_BIT | HUMAN_BIT;
+            let mut filter = if i < height_fixed {
+                HUMAN_BIT
+            } else {
+                TABLE_BIT | HUMAN_BIT
+            };
             for j in 0..n_links {
                 if j.abs_diff(i) >= gap {
                     filter |= 1 << j;
@@ -485,7 +494,10 @@ impl World {
             mb.update_rigid_bodies(&mut physics.bodies, true);
         }
 
-        // Mass properties and colliders, link by link.
+        // Mass properties and colliders, link by link. A capsule whose table distance is
+        // structural (a housing about the first tilting joint, fitted a little loose) meets
+        // neither the table nor the column under it.
+        let mut exempt = model.table_exempt_capsules().into_iter();
         for (li, link) in model.links().iter().enumerate() {
             let (handle, body_T_link) = link_bodies[li];
             let bi = parent_of_link[li];
@@ -498,6 +510,7 @@ impl World {
             }
             let own = link.capsules.len().saturating_sub(link.tool_capsules);
             for (k, c) in link.capsules.iter().enumerate() {
+                let structural = exempt.next() == Some(true);
                 let a = body_T_link * nalgebra::Point3::from(c.a);
                 let b = body_T_link * nalgebra::Point3::from(c.b);
                 // A tool (the marker block) meets the table and people, not the arm itself
@@ -506,6 +519,13 @@ impl World {
                     InteractionGroups::new(
                         Group::from_bits_retain(1 << li),
                         Group::from_bits_retain(TABLE_BIT | HUMAN_BIT),
+                        InteractionTestMode::And,
+                    )
+                } else if structural {
+                    let g = link_groups(li);
+                    InteractionGroups::new(
+                        g.memberships,
+                        g.filter & !Group::from_bits_retain(TABLE_BIT | 1),
                         InteractionTestMode::And,
                     )
                 } else {
