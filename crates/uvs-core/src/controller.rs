@@ -1,5 +1,5 @@
 //! The controller: one tick composes calibration, the target filter, the virtual mass, IK and
-//! the QP safety filter under the supervisor modes of DESIGN.md.
+//! the QP safety filter under its supervisor modes ([`Mode`]).
 //!
 //! ```text
 //! camera frame ─► EE marker ─► OnlineCalibrator ─► base_T_cam
@@ -62,7 +62,7 @@ use crate::kinematics::Kinematics;
 use crate::robot::{Capsule, RobotModel};
 use crate::safety::{
     ColumnMargin, DamperDistances, FilterInput, FilterReport, JointMargin, MeasuredJoints,
-    SafetyError, SafetyFilter, SafetyFilterConfig,
+    SafetyError, SafetyFilter, SafetyFilterConfig, SingularMargin,
 };
 use crate::so3;
 use crate::stereo::{StereoPixels, StereoRig};
@@ -139,7 +139,8 @@ pub struct ControllerConfig {
     /// Which pairs the distance query reports (its influence must cover the fields' and the
     /// filter's thresholds; it is raised to them if smaller).
     pub distance: DistanceSettings,
-    /// The QP safety filter (`kind = None` is the paper's behaviour). The default adds, to
+    /// The QP safety filter (`kind = None` is the paper's behaviour). The default (the TX90's;
+    /// [`Self::for_model`] adapts it to another arm) adds, to
     /// [`SafetyFilterConfig::default`], the elbow margin on the TX90's q3 (`|q3| ≥ 0.2 rad`,
     /// damper from 0.6 rad at 0.5 rad/s) and the base-column margin on the flange (radius
     /// `impedance.base_radius_m`, `d_s` 0.02 m, `d_i` 0.15 m): the potential fields act on the
@@ -150,7 +151,8 @@ pub struct ControllerConfig {
     pub table_height_m: Option<f64>,
     /// Links below this index stand on the table by construction and are left out of the
     /// table field and the table clearance: the base, and the shoulder housing that turns about
-    /// the vertical J1 axis (its height never changes). Default 2 (TX90). The safety filter
+    /// the vertical J1 axis (its height never changes). Default 2 (TX90; another arm's from
+    /// [`RobotModel::height_fixed_links`], [`Self::for_model`]). The safety filter
     /// leaves them out by itself (their distance has no joint gradient).
     pub table_ignored_links: usize,
     /// Static boxes in the cell: (pose of the centre in base, half extents in m).
@@ -285,6 +287,47 @@ impl Default for ControllerConfig {
 }
 
 impl ControllerConfig {
+    /// These settings with their arm-specific parts derived from `model`, for an arm other
+    /// than the TX90 the defaults are written for: no named elbow or wrist joint (neither the
+    /// QP's elbow margin nor the impedance's elbow and wrist fields: another arm's q3 and q5
+    /// are not its singularities, and a Panda at its home posture has both at 0) but the
+    /// singular-value margin on the tip Jacobian (the one set, else [`SingularMargin::default`];
+    /// arms of 6 joints or more); the base column as wide as the capsules of the links that stand on the table
+    /// (about the base z axis, at the zero configuration); those links
+    /// ([`RobotModel::height_fixed_links`]) left out of the table field.
+    pub fn for_model(mut self, model: &RobotModel) -> Self {
+        self.safety.elbow_margin = None;
+        self.impedance.elbow_joint = None;
+        self.impedance.wrist_joint = None;
+        if model.dof() < 6 {
+            self.safety.singular_margin = None;
+        } else if self.safety.singular_margin.is_none() {
+            self.safety.singular_margin = Some(SingularMargin::default());
+        }
+        self.table_ignored_links = model.height_fixed_links();
+        let mut kin = Kinematics::new(model);
+        kin.forward_unchecked(model, &vec![0.0; model.dof()]);
+        let radius = model
+            .links()
+            .iter()
+            .zip(kin.link_poses())
+            .take(self.table_ignored_links)
+            .flat_map(|(link, pose)| {
+                link.capsules.iter().flat_map(move |c| {
+                    [c.a, c.b].map(|p| {
+                        let p = pose * Point3::from(p);
+                        p.x.hypot(p.y) + c.radius
+                    })
+                })
+            })
+            .fold(0.0, f64::max);
+        self.impedance.base_radius_m = radius;
+        if let Some(c) = &mut self.safety.base_column {
+            c.radius_m = radius;
+        }
+        self
+    }
+
     /// Check the controller's own settings (the parts check theirs when built).
     pub fn validate(&self) -> Result<(), ControllerError> {
         let positive = [
@@ -368,7 +411,7 @@ const HOME_TOLERANCE_RAD: f64 = 0.02;
 const HOME_GAIN_PER_S: f64 = 2.0;
 const HOME_SPEED_FRACTION: f64 = 0.3;
 
-/// The supervisor's mode (DESIGN.md).
+/// The supervisor's mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     /// No calibration pair yet; exploring.
@@ -1161,11 +1204,9 @@ impl Controller {
         // put every exploration waypoint 90° off, where it was never reached.
         let goal_r = flange_r * self.config.impedance.orientation_offset.inverse();
         let jac = self.kin.tip_jacobian(&self.model);
-        let wrist = self.config.impedance.wrist_joint;
-        let wrist_column = if wrist < jac.ncols() {
-            Vector3::new(jac[(0, wrist)], jac[(1, wrist)], jac[(2, wrist)])
-        } else {
-            Vector3::zeros()
+        let wrist_column = match self.config.impedance.wrist_joint {
+            Some(w) if w < jac.ncols() => Vector3::new(jac[(0, w)], jac[(1, w)], jac[(2, w)]),
+            _ => Vector3::zeros(),
         };
         let shoulder = self
             .kin

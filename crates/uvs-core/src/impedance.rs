@@ -152,12 +152,14 @@ pub struct ImpedanceConfig {
     pub target_feedforward: bool,
     /// Elbow singularity field on |q3| (rad).
     pub elbow: Barrier,
-    /// Index of the elbow joint's coordinate (2 for the TX90's q3).
-    pub elbow_joint: usize,
+    /// Index of the elbow joint's coordinate (`Some(2)` for the TX90's q3); `None`: no elbow
+    /// field (an arm whose elbow singularity is not one joint at zero).
+    pub elbow_joint: Option<usize>,
     /// Wrist singularity field on |q5| (rad).
     pub wrist: Barrier,
-    /// Index of the wrist joint's coordinate (4 for the TX90's q5).
-    pub wrist_joint: usize,
+    /// Index of the wrist joint's coordinate (`Some(4)` for the TX90's q5); `None`: no wrist
+    /// field.
+    pub wrist_joint: Option<usize>,
     /// Index of the link whose origin is the shoulder (the elbow field pulls towards it).
     pub shoulder_link: usize,
     /// Table field on the smallest robot–table distance (m).
@@ -211,13 +213,13 @@ impl Default for ImpedanceConfig {
                 gain_n: 2.0,
                 alpha: 4.0,
             },
-            elbow_joint: 2,
+            elbow_joint: Some(2),
             wrist: Barrier {
                 threshold: 0.15,
                 gain_n: 2.0,
                 alpha: 10.0,
             },
-            wrist_joint: 4,
+            wrist_joint: Some(4),
             shoulder_link: 2,
             table: Barrier {
                 threshold: 0.10,
@@ -483,7 +485,12 @@ impl VirtualMass {
             ),
             ..Forces::default()
         };
-        let q_at = |k: usize| robot.q.get(k).copied().unwrap_or(f64::INFINITY);
+        // A joint that is not named or not there is infinitely far from its singularity.
+        let q_at = |k: Option<usize>| {
+            k.and_then(|k| robot.q.get(k))
+                .copied()
+                .unwrap_or(f64::INFINITY)
+        };
 
         f.elbow_margin_rad = q_at(c.elbow_joint).abs();
         f.elbow = unit_or_zero(robot.p_shoulder - robot.p_flange)

@@ -11,6 +11,7 @@
 //!            ḋ_k ≥ −ξ·(d_k − d_s)/(d_i − d_s)                 (one velocity damper per close pair)
 //!            sign(q_e)·q̇_e ≥ −ξ_q·(|q_e| − q_s)/(q_i − q_s)   (optional: elbow margin)
 //!            ṙ ≥ −ξ·(r − r_s)/(r_i − r_s)                     (optional: tip off the base column)
+//!            σ̇ ≥ −ξ_σ·(σ − σ_s)/(σ_i − σ_s)                  (optional: off every singularity)
 //! ```
 //!
 //! with `ḋ_k = n_kᵀ(J_p(p_robot)·q̇ − v_obstacle)` for an obstacle pair and
@@ -20,16 +21,20 @@
 //! slowly towards the security distance `d_s`, which it then cannot cross (Faverjon and
 //! Tournassoud's velocity damper, as used by Kanoun et al.). Inside `d_s` it demands a retreat.
 //!
-//! The same damper form keeps two margins that are not distances between shapes, each in a row
-//! of its own (config [`SafetyFilterConfig::elbow_margin`] and
-//! [`SafetyFilterConfig::base_column`], both off by default here, on in the controller's
-//! defaults): `|q_e|` of one joint (the TX90's elbow singularity is `q3 = 0`; the row is exact and
-//! linear in q̇, `±e_e`, so the singular direction of the Jacobian at the stretch does not
-//! weaken it), and the tip's distance `r` from the base z axis in the xy-plane minus the column
-//! radius, with gradient `u_xyᵀ·J_p(tip)` (`u_xy` the unit radial direction of the tip).
+//! The same damper form keeps three margins that are not distances between shapes, each in a row
+//! of its own (config [`SafetyFilterConfig::elbow_margin`], [`SafetyFilterConfig::base_column`]
+//! and [`SafetyFilterConfig::singular_margin`], all off by default here; the controller's
+//! settings turn on the first two for the TX90, the last two for any other arm): `|q_e|` of one
+//! named joint (the TX90's elbow singularity is `q3 = 0`; the row is exact and linear in q̇,
+//! `±e_e`, so the singular direction of the Jacobian at the stretch does not weaken it), the
+//! tip's distance `r` from the base z axis in the xy-plane minus the column radius, with
+//! gradient `u_xyᵀ·J_p(tip)` (`u_xy` the unit radial direction of the tip), and the smallest
+//! singular value σ of the tip Jacobian, with its exact gradient
+//! ([`crate::kinematics::smallest_singular_value_gradient`]).
 //!
 //! The box `[lo, hi]` of joint `j` is the intersection of
-//! - the velocity limit `|q̇_j| ≤ v_max,j` (URDF),
+//! - the velocity limit `|q̇_j| ≤ f·v_max,j` (`v_max,j` the URDF's, `f`
+//!   [`SafetyFilterConfig::velocity_limit_fraction`]),
 //! - the acceleration limit `|q̇_j − q̇_prev,j| ≤ a_max·dt` (config; the URDF has none),
 //! - the braking envelope of the position limits: `q̇_j·dt + q̇_j²/(2·a_max) ≤ upper_j − q_j` and
 //!   its mirror at `lower_j`, i.e. after this tick the joint can still stop before its limit at
@@ -96,7 +101,9 @@
 //! limit. The unfiltered command is never passed on. The output is never NaN.
 
 use crate::distance::{Obstacle, ObstacleKind, PairDistance, PairOther};
-use crate::kinematics::{Kinematics, KinematicsError};
+use crate::kinematics::{
+    Kinematics, KinematicsError, smallest_singular_value, smallest_singular_value_gradient,
+};
 use crate::qp::{DenseQp, QpOutcome, QpProblem};
 use crate::robot::RobotModel;
 use clarabel::algebra::CscMatrix;
@@ -276,6 +283,35 @@ pub struct JointMargin {
     pub gain_radps: f64,
 }
 
+/// A velocity damper on the smallest singular value σ of the tip's 6 × n Jacobian
+/// ([`crate::kinematics::smallest_singular_value`]; linear rows in m/rad, angular in rad/rad):
+/// `∇σ·q̇ ≥ −ξ_σ·(σ − σ_s)/(σ_i − σ_s)` below `σ_i`, the row scaled to unit norm. It keeps an arm
+/// out of every singularity its own Jacobian has, whatever joint causes it (a stretched elbow,
+/// aligned wrist axes, the wrist centre over the first axis), without naming a joint: the way to
+/// guard an arm whose singular configurations uvs was not told. A redundant arm is held only
+/// where all its joints together lose a direction. Needs at least 6 joints.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SingularMargin {
+    /// Security value `σ_s` (≥ 0): σ is kept at or above it.
+    pub security: f64,
+    /// Influence value `σ_i` (> `σ_s`): no row above it.
+    pub influence: f64,
+    /// Damper gain `ξ_σ` (per s, > 0): the fastest σ may fall at `σ_i`.
+    pub gain_per_s: f64,
+}
+
+impl Default for SingularMargin {
+    /// σ_s 0.04, σ_i 0.12, ξ_σ 0.3/s: a UR5 and a Panda working with the flange down sit at
+    /// σ ≈ 0.2–0.25; stretching either to the edge of its reach takes σ below 0.05.
+    fn default() -> Self {
+        Self {
+            security: 0.04,
+            influence: 0.12,
+            gain_per_s: 0.3,
+        }
+    }
+}
+
 /// A velocity damper that keeps the tip (flange origin) outside a vertical cylinder about the
 /// base z axis: the margin is the tip's distance from the axis in the xy-plane minus
 /// `radius_m`, with the gain [`SafetyFilterConfig::damper_gain_mps`].
@@ -326,6 +362,14 @@ pub struct SafetyFilterConfig {
     /// Keep the tip off the base column with a row of its own. Default `None`; the
     /// controller's default sets it.
     pub base_column: Option<ColumnMargin>,
+    /// The commanded joint speeds stay within this fraction of the URDF's velocity limits (in
+    /// (0, 1]). Default 0.95: a motor overshoots its command a little (the simulated Panda's
+    /// joints by up to 1 % at their limits), and the limit is the arm's, not the command's.
+    pub velocity_limit_fraction: f64,
+    /// Keep the tip Jacobian's smallest singular value up with a row of its own. Default
+    /// `None`; the controller's settings for an arm other than the TX90 set it
+    /// ([`crate::controller::ControllerConfig::for_model`]).
+    pub singular_margin: Option<SingularMargin>,
     /// Largest constraint violation accepted from the solver (rad/s for the box, m/s per unit
     /// gradient for a damper, > 0); a worse point triggers the safe stop. Default 1e-6.
     pub constraint_tolerance: f64,
@@ -367,6 +411,8 @@ impl Default for SafetyFilterConfig {
             constraint_tolerance: 1e-6,
             elbow_margin: None,
             base_column: None,
+            singular_margin: None,
+            velocity_limit_fraction: 0.95,
             following_window_rad: None,
         }
     }
@@ -453,6 +499,44 @@ impl SafetyFilterConfig {
                     value: m.gain_radps,
                     expected: "a positive finite speed",
                 });
+            }
+        }
+        let f = self.velocity_limit_fraction;
+        if !(f.is_finite() && f > 0.0 && f <= 1.0) {
+            return Err(SafetyError::BadSetting {
+                key: "velocity_limit_fraction",
+                value: f,
+                expected: "a fraction in (0, 1]",
+            });
+        }
+        if let Some(m) = self.singular_margin {
+            for (key, value, ok, expected) in [
+                (
+                    "singular_margin.security",
+                    m.security,
+                    m.security.is_finite() && m.security >= 0.0,
+                    "a finite value >= 0",
+                ),
+                (
+                    "singular_margin.influence",
+                    m.influence,
+                    m.influence.is_finite() && m.influence > m.security,
+                    "a finite value greater than the security value",
+                ),
+                (
+                    "singular_margin.gain_per_s",
+                    m.gain_per_s,
+                    m.gain_per_s.is_finite() && m.gain_per_s > 0.0,
+                    "a positive finite rate",
+                ),
+            ] {
+                if !ok {
+                    return Err(SafetyError::BadSetting {
+                        key,
+                        value,
+                        expected,
+                    });
+                }
             }
         }
         if let Some(w) = self.following_window_rad
@@ -636,6 +720,8 @@ pub struct SafetyFilter {
     hi: Vec<f64>,
     jac: Matrix6xX<f64>,
     row: Vec<f64>,
+    /// Scratch for the singular margin's right singular vector.
+    singular_v: Vec<f64>,
     /// The polished solution (see [`Polish`]).
     polished: Vec<f64>,
     /// Damper rows `a_k` (row-major, `max_dampers × dof`, unit norm) of `a_k·q̇ ≥ b_k`.
@@ -770,8 +856,16 @@ impl SafetyFilter {
                 expected: "the index of one of the model's joint coordinates",
             });
         }
-        let margins =
-            usize::from(config.elbow_margin.is_some()) + usize::from(config.base_column.is_some());
+        if config.singular_margin.is_some() && n < 6 {
+            return Err(SafetyError::BadSetting {
+                key: "singular_margin",
+                value: n as f64,
+                expected: "an arm of at least 6 joints (the tip Jacobian is 6 × dof)",
+            });
+        }
+        let margins = usize::from(config.elbow_margin.is_some())
+            + usize::from(config.base_column.is_some())
+            + usize::from(config.singular_margin.is_some());
         let md = config.max_dampers + margins;
         let m = 2 * n + md;
         let per_col = 2 + md;
@@ -832,6 +926,7 @@ impl SafetyFilter {
             hi: vec![0.0; n],
             jac: Matrix6xX::zeros(n),
             row: vec![0.0; n],
+            singular_v: vec![0.0; n],
             polished: vec![0.0; n],
             damper_a: vec![0.0; md * n],
             damper_b: vec![0.0; md],
@@ -1020,7 +1115,7 @@ impl SafetyFilter {
         let mut ok = true;
         for j in 0..self.dof {
             let (q, v_prev) = (input.q[j], input.qdot_prev[j]);
-            let vmax = model.velocity_limits()[j];
+            let vmax = model.velocity_limits()[j] * self.config.velocity_limit_fraction;
             let up = braking_speed(model.upper_limits()[j] - q, a, dt);
             let down = braking_speed(q - model.lower_limits()[j], a, dt);
             let mut hi = vmax.min(up).min(v_prev + dv);
@@ -1091,7 +1186,8 @@ impl SafetyFilter {
         }
     }
 
-    /// Fill the margin rows (elbow, base column) that are inside their influence, from row 0.
+    /// Fill the margin rows (elbow, base column, singular value) that are inside their
+    /// influence, from row 0.
     /// Returns their number.
     fn build_margins(
         &mut self,
@@ -1140,6 +1236,32 @@ impl SafetyFilter {
                 if norm >= MIN_DAMPER_GRADIENT {
                     let bound = -self.config.damper_gain_mps * (margin - d.security_m)
                         / (d.influence_m - d.security_m);
+                    for (dst, src) in self.damper_a[k * n..(k + 1) * n].iter_mut().zip(&self.row) {
+                        *dst = src / norm;
+                    }
+                    self.damper_b[k] = bound / norm;
+                    self.slot_class[k] = RowClass::Margin;
+                    self.slot_norm[k] = norm;
+                    k += 1;
+                }
+            }
+        }
+        if let Some(m) = self.config.singular_margin {
+            let tip = kin.link_poses().len() - 1;
+            kin.point_jacobian(model, tip, &Vector3::zeros(), &mut self.jac)?;
+            if let Some((sigma, u)) = smallest_singular_value(&self.jac)
+                && sigma < m.influence
+            {
+                smallest_singular_value_gradient(
+                    &self.jac,
+                    sigma,
+                    &u,
+                    &mut self.singular_v,
+                    &mut self.row,
+                );
+                let norm = self.row.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if sigma > 0.0 && norm >= MIN_DAMPER_GRADIENT {
+                    let bound = -m.gain_per_s * (sigma - m.security) / (m.influence - m.security);
                     for (dst, src) in self.damper_a[k * n..(k + 1) * n].iter_mut().zip(&self.row) {
                         *dst = src / norm;
                     }

@@ -16,12 +16,12 @@ use uvs_core::distance::{
     DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape, PairDistance, PairOther,
 };
 use uvs_core::ik::{IkSettings, IkSolver};
-use uvs_core::kinematics::{Kinematics, transform_point};
+use uvs_core::kinematics::{Kinematics, smallest_singular_value, transform_point};
 use uvs_core::robot::{Capsule, RobotModel};
 use uvs_core::safety::{
     ColumnMargin, DamperDistances, FilterInput, FilterReport, FilterStatus, JointMargin,
     MeasuredJoints, QpSolver, SafeStopReason, SafetyError, SafetyFilter, SafetyFilterConfig,
-    SafetyFilterKind, static_obstacles,
+    SafetyFilterKind, SingularMargin, static_obstacles,
 };
 use uvs_core::so3;
 
@@ -1834,6 +1834,74 @@ fn closed_loop_the_elbow_never_crosses_its_security_margin() {
     }
     assert!(min_q3 >= 0.2 - 1e-9, "{min_q3}");
     assert!(min_q3 < 0.21, "it approaches the margin: {min_q3}");
+}
+
+#[test]
+fn closed_loop_the_singular_value_margin_holds_the_stretch_without_naming_the_elbow() {
+    // Driven to stretch its elbow, the TX90 with only the singular-value margin (no joint named)
+    // stops where σ of its Jacobian meets the security value, on the same side of q3 = 0.
+    let (model, mut kin) = tx90();
+    let margin = SingularMargin::default();
+    let cfg = SafetyFilterConfig {
+        singular_margin: Some(margin),
+        ..SafetyFilterConfig::default()
+    };
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    let mut q = Q_MID.to_vec();
+    q[2] = 0.9;
+    let (mut prev, mut out) = (vec![0.0; 6], vec![0.0; 6]);
+    let (mut min_sigma, mut min_q3, mut rows) = (f64::INFINITY, f64::INFINITY, 0);
+    for _ in 0..6000 {
+        kin.forward(&model, &q).expect("valid");
+        let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
+        let input = FilterInput {
+            q: &q,
+            measured: None,
+            qdot_prev: &prev,
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let (report, allocated) =
+            allocations_in(|| run(&mut filter, &model, &kin, &input, &mut out));
+        assert_eq!(allocated, 0, "the margin row allocates nothing");
+        assert!(
+            matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
+            "{report:?}"
+        );
+        rows = rows.max(report.margin_rows);
+        assert_within_limits(&model, &q, &prev, &out, a_max);
+        for j in 0..6 {
+            q[j] += out[j] * DT;
+        }
+        prev.copy_from_slice(&out);
+        kin.forward(&model, &q).expect("valid");
+        let (sigma, _) = smallest_singular_value(kin.tip_jacobian(&model)).expect("6 joints");
+        min_sigma = min_sigma.min(sigma);
+        min_q3 = min_q3.min(q[2]);
+    }
+    assert_eq!(rows, 1, "one margin row");
+    assert!(min_sigma >= margin.security - 1e-6, "σ {min_sigma}");
+    assert!(
+        min_sigma < margin.security + 0.005,
+        "it approaches the margin: σ {min_sigma}"
+    );
+    assert!(
+        min_q3 > 0.0,
+        "the elbow never reached the stretch: q3 {min_q3}"
+    );
+    // An arm of fewer than 6 joints has no such margin.
+    let planar = RobotModel::from_urdf_str(
+        r#"<robot name="p"><link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#,
+        "p.urdf",
+        None,
+        None,
+    )
+    .expect("valid");
+    let err = SafetyFilter::new(&planar, cfg).expect_err("refused");
+    assert!(err.to_string().contains("singular_margin"), "{err}");
 }
 
 #[test]
