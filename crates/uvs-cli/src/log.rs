@@ -31,7 +31,7 @@ use uvs_core::calibration::{CalibrationState, MAX_MARKER_POINTS};
 use uvs_core::controller::Diagnostics;
 use uvs_core::robot::Capsule;
 use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
-use uvs_sim::metrics::{MetricsConfig, Sources, Summary};
+use uvs_sim::metrics::{MetricsConfig, NamedJoint, Sources, Summary};
 use uvs_sim::world::ContactOther;
 
 /// Rate of `/tf` and `/scene` (Hz).
@@ -70,10 +70,13 @@ pub struct Pose {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 pub struct Xyz {
     /// x.
+    #[serde(deserialize_with = "nan_if_null")]
     pub x: f64,
     /// y.
+    #[serde(deserialize_with = "nan_if_null")]
     pub y: f64,
     /// z.
+    #[serde(deserialize_with = "nan_if_null")]
     pub z: f64,
 }
 
@@ -81,12 +84,16 @@ pub struct Xyz {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 pub struct Quat {
     /// x.
+    #[serde(deserialize_with = "nan_if_null")]
     pub x: f64,
     /// y.
+    #[serde(deserialize_with = "nan_if_null")]
     pub y: f64,
     /// z.
+    #[serde(deserialize_with = "nan_if_null")]
     pub z: f64,
     /// w.
+    #[serde(deserialize_with = "nan_if_null")]
     pub w: f64,
 }
 
@@ -184,6 +191,9 @@ pub struct RunInfo {
     /// Where the sensor data came from (older logs: simulated).
     #[serde(default)]
     pub sources: Sources,
+    /// The joints the summary reports by name (older logs: none).
+    #[serde(default)]
+    pub named_joints: Vec<NamedJoint>,
 }
 
 /// Potential-field thresholds (m).
@@ -227,6 +237,7 @@ impl RunInfo {
             tracking_standoff_m: metrics.tracking_standoff_m,
             orientation_offset: Quat::from(&metrics.orientation_offset),
             sources: metrics.sources,
+            named_joints: metrics.named_joints.clone(),
             protective_distance_m: config.protective_distance_m,
             table_height_m: s.table_height_m,
             field_thresholds_m: FieldThresholds {
@@ -254,6 +265,7 @@ impl RunInfo {
             tracking_standoff_m: self.tracking_standoff_m,
             orientation_offset: self.orientation_offset.unit(),
             sources: self.sources,
+            named_joints: self.named_joints.clone(),
         }
     }
 }
@@ -283,6 +295,8 @@ struct TickOut {
     min_human_m: Option<f64>,
     min_table_m: Option<f64>,
     min_self_m: Option<f64>,
+    /// Smallest singular value of the true tip Jacobian (null: fewer than 6 joints).
+    sigma_min: Option<f64>,
     contacts_started: usize,
     /// Whether the true tracking goal could be reached (judged on tracking ticks).
     goal_reachable: bool,
@@ -502,6 +516,20 @@ pub const FORCE_NAMES: [&str; 10] = [
     "total",
 ];
 
+/// A number the writer could only write as `null` (serde_json's NaN and ±∞) reads back as NaN:
+/// a run whose arm blew up still has a log `report` can read, and NaN fails every bound.
+fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// [`nan_if_null`] for every element.
+fn nans_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    Ok(Vec::<Option<f64>>::deserialize(d)?
+        .into_iter()
+        .map(|v| v.unwrap_or(f64::NAN))
+        .collect())
+}
+
 /// What `report` reads back from a `/uvs/tick` message (unknown fields ignored).
 #[derive(Debug, Clone, Deserialize)]
 pub struct TickIn {
@@ -510,14 +538,17 @@ pub struct TickIn {
     /// Wall time (s).
     pub wall_s: f64,
     /// Controller step (µs).
+    #[serde(deserialize_with = "nan_if_null")]
     pub controller_tick_us: f64,
     /// Mode name.
     pub mode: String,
     /// Calibration state name.
     pub calibration: String,
-    /// True joints (rad).
+    /// True joints (rad; a value that was not finite reads as NaN).
+    #[serde(deserialize_with = "nans_if_null")]
     pub q: Vec<f64>,
-    /// True joint speeds (rad/s).
+    /// True joint speeds (rad/s; likewise).
+    #[serde(deserialize_with = "nans_if_null")]
     pub qd: Vec<f64>,
     /// Flange.
     pub flange: Pose,
@@ -535,6 +566,10 @@ pub struct TickIn {
     pub min_table_m: Option<f64>,
     /// Self.
     pub min_self_m: Option<f64>,
+    /// Smallest singular value of the true tip Jacobian (older logs and arms of fewer than 6
+    /// joints: null).
+    #[serde(default)]
+    pub sigma_min: Option<f64>,
     /// Contacts started.
     pub contacts_started: usize,
     /// Whether the true tracking goal could be reached (logs before it: always).
@@ -1449,6 +1484,7 @@ impl Recorder for McapRecorder {
             min_human_m: fin(tick.truth.human_m),
             min_table_m: fin(tick.truth.table_m),
             min_self_m: fin(tick.truth.self_m),
+            sigma_min: fin(tick.truth.sigma_min),
             contacts_started,
             goal_reachable: tick.goal_reachable,
             acquisition_floor_s: tick.acquisition_floor_s,
@@ -1618,6 +1654,26 @@ mod tests {
         assert_eq!(fin(f64::INFINITY), None);
         assert_eq!(fin(f64::NAN), None);
         assert_eq!(fin(1.5), Some(1.5));
+    }
+
+    #[test]
+    fn a_tick_with_numbers_json_cannot_hold_reads_back_as_nan() {
+        // serde_json writes NaN and ±∞ as null: an arm that blew up writes them.
+        let p = Pose::from(&Isometry3::translation(f64::INFINITY, 0.5, f64::NAN));
+        let text = serde_json::to_string(&p).expect("serialises");
+        assert!(text.contains("null"), "{text}");
+        let back: Pose = serde_json::from_str(&text).expect("parses");
+        assert!(back.position.x.is_nan() && back.position.z.is_nan());
+        assert_eq!(back.position.y, 0.5);
+        let v = serde_json::json!({
+            "t_s": 0.1, "wall_s": 0.1, "controller_tick_us": null, "mode": "tracking",
+            "calibration": "calibrated", "q": [0.1, null], "qd": [null, 2.0],
+            "flange": p, "target_seen": false, "rig_estimate": null, "min_human_m": null,
+            "min_table_m": 0.2, "min_self_m": 0.3, "contacts_started": 0,
+        });
+        let tick: TickIn = serde_json::from_value(v).expect("a tick with nulls parses");
+        assert!(tick.q[1].is_nan() && tick.qd[0].is_nan() && tick.controller_tick_us.is_nan());
+        assert_eq!((tick.q[0], tick.qd[1]), (0.1, 2.0));
     }
 
     #[test]

@@ -154,6 +154,7 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         min_human_m: inf(t.min_human_m),
         min_table_m: inf(t.min_table_m),
         min_self_m: inf(t.min_self_m),
+        sigma_min: t.sigma_min.unwrap_or(f64::NAN),
         controller_tick_us: t.controller_tick_us,
         contacts_started: t.contacts_started,
         goal_reachable: t.goal_reachable,

@@ -572,7 +572,11 @@ pub fn check(file: &Path) -> Result<()> {
 fn opt(v: Option<f64>, scale: f64, unit: &str, digits: usize) -> String {
     v.map_or_else(
         || "-".to_string(),
-        |x| format!("{:.digits$} {unit}", x * scale),
+        |x| {
+            format!("{:.digits$} {unit}", x * scale)
+                .trim_end()
+                .to_string()
+        },
     )
 }
 
@@ -744,13 +748,20 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         mark(bounds_met(s, info))
     );
     row(
-        "min |q3| (elbow)",
-        opt(s.safety.min_abs_q3_rad, 1.0, "rad", 3),
+        "min singular value of the tip Jacobian",
+        opt(s.safety.min_singular_value, 1.0, "", 3),
     );
-    row(
-        "min |q5| (wrist)",
-        opt(s.safety.min_abs_q5_rad, 1.0, "rad", 3),
-    );
+    for named in &info.named_joints {
+        row(
+            &format!("min |q| {} ({})", named.name, named.joint_name),
+            opt(
+                s.safety.min_abs_named_joint_rad.get(&named.name).copied(),
+                1.0,
+                "rad",
+                3,
+            ),
+        );
+    }
     out!("timing");
     row(
         "controller tick p50 / p99",

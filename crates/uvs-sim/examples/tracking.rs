@@ -208,7 +208,7 @@ fn main() -> Result<(), String> {
             fmt(settle, 2),
             fmt(recovery, 2),
             fmt(s.safety.min_human_distance_m, 3),
-            fmt(s.safety.min_abs_q5_rad, 3),
+            fmt(s.safety.min_abs_named_joint_rad.get("wrist").copied(), 3),
         );
         let row = [
             t.steady_rms_mm.unwrap_or(f64::NAN),

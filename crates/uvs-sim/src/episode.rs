@@ -31,10 +31,12 @@ use uvs_core::distance::{
     PairOther,
 };
 use uvs_core::human::{HumanError, HumanModel, SkeletonLayout};
-use uvs_core::kinematics::Kinematics;
+use uvs_core::kinematics::{Kinematics, smallest_singular_value};
 use uvs_core::robot::{Capsule, RobotError, RobotModel};
 
-use crate::metrics::{Metrics, MetricsConfig, Sample, Source, Sources, Summary, tracking_goal};
+use crate::metrics::{
+    Metrics, MetricsConfig, NamedJoint, Sample, Source, Sources, Summary, tracking_goal,
+};
 use crate::reach::GoalReach;
 use crate::rendered::{PrintedMarker, RenderedRig, Scene};
 use crate::scenario::{Camera, CameraMode, KINECT_V2_JOINTS, Scenario, TargetSpec};
@@ -110,7 +112,9 @@ pub struct EpisodeOptions {
     pub seed: Option<u64>,
     /// Episode length (s); `None`: the scenario's `duration_s`.
     pub duration_s: Option<f64>,
-    /// The controller configuration the scenario's overrides are applied to.
+    /// The controller configuration the scenario's overrides are applied to. Its defaults are
+    /// the TX90's; with a scenario's own URDF arm its arm-specific parts are first derived from
+    /// the model ([`ControllerConfig::for_model`]).
     pub controller: ControllerConfig,
     /// The world settings the scenario's cell (table, floor, initial joints) is applied to.
     /// Default: [`WorldConfig::default`] with one 1 ms rapier step per tick and one solver
@@ -219,6 +223,8 @@ pub struct TrueDistances {
     pub table_m: f64,
     /// Link to link (pairs that can collide).
     pub self_m: f64,
+    /// Smallest singular value of the true tip Jacobian (NaN for fewer than 6 joints).
+    pub sigma_min: f64,
 }
 
 /// Everything about one tick, for a [`Recorder`].
@@ -446,6 +452,27 @@ fn seconds(since: Instant) -> f64 {
     since.elapsed().as_secs_f64()
 }
 
+/// The joints the controller's settings treat as singularity margins, by name: the elbow of
+/// the QP's elbow margin (or of the impedance's elbow field), the impedance's wrist.
+fn named_joints(config: &ControllerConfig, model: &RobotModel) -> Vec<NamedJoint> {
+    let elbow = config
+        .safety
+        .elbow_margin
+        .map(|m| m.joint)
+        .or(config.impedance.elbow_joint);
+    [("elbow", elbow), ("wrist", config.impedance.wrist_joint)]
+        .into_iter()
+        .filter_map(|(name, joint)| {
+            let joint = joint?;
+            Some(NamedJoint {
+                name: name.to_string(),
+                joint,
+                joint_name: model.moving_joint(joint)?.name.clone(),
+            })
+        })
+        .collect()
+}
+
 /// The robot model a scenario names (its URDF, or the built-in TX90).
 ///
 /// # Errors
@@ -517,7 +544,12 @@ impl Episode {
                 dof: model.dof(),
             });
         }
-        let mut config = scenario.controller_config(options.controller.clone());
+        // The controller's defaults are the TX90's; another arm gets its own margins.
+        let base = match scenario.urdf {
+            Some(_) => options.controller.clone().for_model(&model),
+            None => options.controller.clone(),
+        };
+        let mut config = scenario.controller_config(base);
         let mode = options.camera.unwrap_or(scenario.rig.camera);
         if mode == CameraMode::Rendered {
             // The detector's corners are the noise now: tell the controller what it measures.
@@ -662,6 +694,7 @@ impl Episode {
                         Source::None
                     },
                 },
+                named_joints: named_joints(&config, &model),
             },
             ticks_total,
         );
@@ -1183,6 +1216,7 @@ impl Episode {
             min_human_m: truth.human_m,
             min_table_m: truth.table_m,
             min_self_m: truth.self_m,
+            sigma_min: truth.sigma_min,
             controller_tick_us,
             contacts_started,
             goal_reachable,
@@ -1369,6 +1403,8 @@ impl Episode {
             human_m: f64::INFINITY,
             table_m: f64::INFINITY,
             self_m: f64::INFINITY,
+            sigma_min: smallest_singular_value(self.kin.tip_jacobian(&self.model))
+                .map_or(f64::NAN, |(sigma, _)| sigma),
         };
         let Ok(pairs) = self
             .truth_query

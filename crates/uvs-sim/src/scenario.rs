@@ -12,8 +12,8 @@
 //! [`Scenario::rig_pose`] and [`Scenario::occluded`] are pure functions of time. Noise is the
 //! sensors' business (seeded from [`Scenario::seed_default`] or the caller's seed).
 //!
-//! Units: SI inside; the file says `deg` in the key name where it takes degrees. Frames follow
-//! DESIGN.md: everything is in the robot `base` frame (z up) unless the key says otherwise; a
+//! Units: SI inside; the file says `deg` in the key name where it takes degrees.
+//! Frames: everything is in the robot `base` frame (z up) unless the key says otherwise; a
 //! person's body frame has x forward, y to their left, z up, its origin on the floor under the
 //! pelvis.
 //!

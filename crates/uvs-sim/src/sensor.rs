@@ -542,7 +542,7 @@ pub struct SkeletonReading {
     pub joints: [Vector3<f64>; KINECT_V2_JOINTS],
 }
 
-/// A Kinect-like skeleton tracker already registered to the robot base (as DESIGN.md assumes):
+/// A Kinect-like skeleton tracker already registered to the robot base:
 /// the true joints plus Gaussian noise, at its rate, after its latency. Allocation-free after
 /// construction.
 #[derive(Debug, Clone)]

@@ -115,8 +115,15 @@ fn default_scenario_meets_every_safety_bound_and_recalibrates() {
         .elbow_margin
         .expect("the TX90's elbow margin")
         .security_rad;
-    let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
+    let q3 = s.safety.min_abs_named_joint_rad["elbow"];
     assert!(q3 >= margin, "min |q3| {q3} below the margin {margin}");
+    // The TX90 names its elbow (q3) and wrist (q5); σ of its Jacobian is reported besides.
+    assert_eq!(
+        s.safety.min_abs_named_joint_rad.keys().collect::<Vec<_>>(),
+        ["elbow", "wrist"]
+    );
+    let sigma = s.safety.min_singular_value.expect("6 joints");
+    assert!(sigma > 0.0 && sigma < 0.5, "min σ {sigma}");
     // A recalibration goes home and explores anew: about 11 s on the simulated arm.
     assert_rig_moves(&s, 1, 20.0, 1.5);
     // The script puts the target where the goal cannot be reached on purpose (below the table,
@@ -243,7 +250,7 @@ fn a_target_out_of_reach_never_stretches_the_elbow_through_the_singularity() {
         .elbow_margin
         .expect("the TX90's elbow margin")
         .security_rad;
-    let q3 = s.safety.min_abs_q3_rad.expect("a TX90");
+    let q3 = s.safety.min_abs_named_joint_rad["elbow"];
     assert!(q3 >= margin, "min |q3| {q3} below the margin {margin}");
     let human = s.safety.min_human_distance_m.expect("a person");
     assert!(human >= protective_m(), "min human distance {human}");
@@ -422,8 +429,8 @@ fn summary_has_exactly_the_documented_fields() {
             "min_human_distance_m",
             "min_table_clearance_m",
             "min_self_distance_m",
-            "min_abs_q3_rad",
-            "min_abs_q5_rad",
+            "min_singular_value",
+            "min_abs_named_joint_rad",
             "joint_limit_violations",
             "max_joint_speed_ratio",
             "contacts"

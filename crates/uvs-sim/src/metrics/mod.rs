@@ -71,6 +71,8 @@ pub struct Sample<'a> {
     pub min_table_m: f64,
     /// True smallest distance between two links that can collide (m).
     pub min_self_m: f64,
+    /// True smallest singular value of the tip Jacobian (NaN: not known).
+    pub sigma_min: f64,
     /// Wall time of the controller's step (µs).
     pub controller_tick_us: f64,
     /// Contacts that started this tick.
@@ -111,6 +113,20 @@ pub struct MetricsConfig {
     pub orientation_offset: UnitQuaternion<f64>,
     /// Where the sensor data came from.
     pub sources: Sources,
+    /// Joints whose distance from zero is a singularity margin the summary reports by name
+    /// (the TX90's elbow and wrist).
+    pub named_joints: Vec<NamedJoint>,
+}
+
+/// A joint the summary reports by name ([`SafetySummary::min_abs_named_joint_rad`]).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct NamedJoint {
+    /// What it guards (`elbow`, `wrist`).
+    pub name: String,
+    /// Index of its coordinate.
+    pub joint: usize,
+    /// The URDF's name of the joint.
+    pub joint_name: String,
 }
 
 /// Where a sensor's data came from: what the metrics can grade against.
@@ -232,10 +248,15 @@ pub struct SafetySummary {
     pub min_table_clearance_m: Option<f64>,
     /// Smallest link–link distance (m).
     pub min_self_distance_m: Option<f64>,
-    /// Smallest |q3| (rad): distance from the stretched-elbow singularity.
-    pub min_abs_q3_rad: Option<f64>,
-    /// Smallest |q5| (rad): distance from the wrist singularity.
-    pub min_abs_q5_rad: Option<f64>,
+    /// Smallest singular value of the tip's 6 × n Jacobian (linear rows m/rad, angular
+    /// rad/rad): how far the arm stayed from every singularity it has. `None` for an arm of
+    /// fewer than 6 joints (and in logs written before it was recorded).
+    #[serde(default)]
+    pub min_singular_value: Option<f64>,
+    /// Smallest |q| of each joint the configuration names (rad): the TX90's `elbow` (q3,
+    /// stretched at 0) and `wrist` (q5, axes 4 and 6 aligned at 0); none for another arm.
+    #[serde(default)]
+    pub min_abs_named_joint_rad: BTreeMap<String, f64>,
     /// Ticks × joints outside the joint limits (by more than 1 µrad).
     pub joint_limit_violations: usize,
     /// Largest |q̇ᵢ| / q̇ᵢ,max.
@@ -353,8 +374,8 @@ pub struct Metrics {
     min_human: f64,
     min_table: f64,
     min_self: f64,
-    min_q3: f64,
-    min_q5: f64,
+    min_sigma: f64,
+    min_named: Vec<f64>,
     limit_violations: usize,
     max_speed_ratio: f64,
     contacts: usize,
@@ -393,6 +414,7 @@ impl Metrics {
         // Reserve for the run asked for, up to a few minutes: past that the buffers grow with
         // the ticks actually run (16 bytes a tick), not with the duration asked for.
         let reserve = expected_ticks.min(PREALLOCATED_TICKS);
+        let min_named = vec![f64::INFINITY; config.named_joints.len()];
         Self {
             config,
             ticks: 0,
@@ -409,8 +431,8 @@ impl Metrics {
             min_human: f64::INFINITY,
             min_table: f64::INFINITY,
             min_self: f64::INFINITY,
-            min_q3: f64::INFINITY,
-            min_q5: f64::INFINITY,
+            min_sigma: f64::INFINITY,
+            min_named,
             limit_violations: 0,
             max_speed_ratio: 0.0,
             contacts: 0,
@@ -512,11 +534,11 @@ impl Metrics {
         self.min_human = self.min_human.min(s.min_human_m);
         self.min_table = self.min_table.min(s.min_table_m);
         self.min_self = self.min_self.min(s.min_self_m);
-        if let Some(q3) = s.q.get(2) {
-            self.min_q3 = self.min_q3.min(q3.abs());
-        }
-        if let Some(q5) = s.q.get(4) {
-            self.min_q5 = self.min_q5.min(q5.abs());
+        self.min_sigma = self.min_sigma.min(s.sigma_min);
+        for (min, named) in self.min_named.iter_mut().zip(&c.named_joints) {
+            if let Some(q) = s.q.get(named.joint) {
+                *min = min.min(q.abs());
+            }
         }
         for (j, &q) in s.q.iter().enumerate() {
             let (lo, hi) = (
@@ -529,7 +551,11 @@ impl Metrics {
         }
         for (qd, vmax) in s.qd.iter().zip(&c.velocity_limits) {
             if *vmax > 0.0 {
-                self.max_speed_ratio = self.max_speed_ratio.max(qd.abs() / vmax);
+                // A speed that is not a number is no speed within the limit.
+                let ratio = qd.abs() / vmax;
+                self.max_speed_ratio =
+                    self.max_speed_ratio
+                        .max(if ratio.is_nan() { f64::INFINITY } else { ratio });
             }
         }
         self.contacts += s.contacts_started;
@@ -610,8 +636,15 @@ impl Metrics {
                 min_human_distance_m: finite_min(self.min_human),
                 min_table_clearance_m: finite_min(self.min_table),
                 min_self_distance_m: finite_min(self.min_self),
-                min_abs_q3_rad: finite_min(self.min_q3),
-                min_abs_q5_rad: finite_min(self.min_q5),
+                min_singular_value: finite_min(self.min_sigma),
+                min_abs_named_joint_rad: self
+                    .config
+                    .named_joints
+                    .iter()
+                    .zip(&self.min_named)
+                    .filter(|(_, m)| m.is_finite())
+                    .map(|(n, m)| (n.name.clone(), *m))
+                    .collect(),
                 joint_limit_violations: self.limit_violations,
                 max_joint_speed_ratio: self.max_speed_ratio,
                 contacts: self.contacts,
@@ -656,6 +689,7 @@ mod tests {
             tracking_standoff_m: 0.0,
             orientation_offset: UnitQuaternion::identity(),
             sources: Sources::default(),
+            named_joints: Vec::new(),
         };
         let mut metrics = Metrics::new(config, 10);
         let rig = Isometry3::translation(0.3, -1.5, 1.1);
@@ -683,6 +717,7 @@ mod tests {
                 min_human_m: f64::INFINITY,
                 min_table_m: 1.0,
                 min_self_m: 1.0,
+                sigma_min: 0.3,
                 controller_tick_us: 1.0,
                 contacts_started: 0,
                 goal_reachable: true,
