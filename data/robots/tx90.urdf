@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Staubli TX90, written for uvs from the published figures in docs FACTS.md (ROS-Industrial
+  Staubli TX90, written for uvs from the published figures in docs/tx90.md (ROS-Industrial
   staubli_tx90_support tx90_macro.xacro; limits from the TX series 90 instruction manual D28082904C).
   Zero pose = "candle" (every link pointing up +z); at q = 0 the flange is at (0.05, 0.05, 1.428) m.
   Singular at q3 = 0 (elbow) and q5 = 0 (wrist).

@@ -449,7 +449,7 @@ impl UpdateCounters {
 
 /// The filtered orientation of the target.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[allow(non_snake_case)] // `cam_R_target`: the project's frame naming (DESIGN.md, Conventions).
+#[allow(non_snake_case)] // `cam_R_target`: the project's frame naming (the README's Conventions).
 pub struct OrientationEstimate {
     /// Rotation mapping target-frame directions into the left-camera frame.
     pub cam_R_target: UnitQuaternion<f64>,

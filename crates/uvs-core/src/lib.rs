@@ -5,7 +5,7 @@
 //! kinematics, the pinhole/stereo camera model, linear triangulation with covariance
 //! propagation, and rigid registration (the paper's SVD method, eqs. 9–12).
 //!
-//! Conventions (see `DESIGN.md` of the project):
+//! Conventions (also in the README):
 //! - SI units inside (m, rad, s); a name carries its frame (`p_cam`, `base_T_cam`).
 //! - `a_T_b` maps a point expressed in frame `b` to frame `a`: `p_a = a_T_b * p_b`.
 //! - Immutable models (`RobotModel`, `StereoRig`) and reusable workspaces (`Kinematics`,

@@ -79,7 +79,7 @@ impl RegistrationSettings {
 
 /// The result of a rigid registration.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[allow(non_snake_case)] // `b_T_a`: the project's transform naming (DESIGN.md, Conventions).
+#[allow(non_snake_case)] // `b_T_a`: the project's transform naming (the README's Conventions).
 pub struct RigidFit {
     /// Maps a point of the `a` frame to the `b` frame: `b_i ≈ b_T_a * a_i` (eq. 9). Its rotation
     /// is proper (det +1) and orthonormal to rounding.
