@@ -200,6 +200,29 @@ def test_report_reproduces_the_summary(run, tmp_path):
     assert logged == run["json"]
 
 
+def test_a_plot_font_that_cannot_be_read_is_a_warning(run, tmp_path):
+    env = dict(os.environ, UVS_PLOT_FONT=str(tmp_path / "no-such-font.ttf"))
+    p = subprocess.run([str(BIN), "report", str(run["out"] / "run.mcap"), "--out",
+                        str(tmp_path / "rep"), "--quiet"], capture_output=True, text=True,
+                       env=env, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "warning: UVS_PLOT_FONT=" in p.stderr and "no-such-font.ttf" in p.stderr, p.stderr
+    # The system font draws them instead.
+    assert len(list((tmp_path / "rep" / "plots").glob("*.png"))) == 6
+
+
+def test_uvs_profile_prints_a_table_of_the_parts(tmp_path):
+    env = dict(os.environ, UVS_PROFILE="1")
+    p = subprocess.run([str(BIN), "simulate", "--scenario", "track", "--duration", "0.2",
+                        "--out", str(tmp_path / "p"), "--quiet", "--no-log"],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr
+    rows = {m.group(1).strip(): float(m.group(3)) for m in re.finditer(
+        r"^  (.+?)\s+(\d+\.\d+) s\s+(\d+\.\d) %$", p.stderr, flags=re.M)}
+    assert {"controller", "physics", "sensors"} <= set(rows), p.stderr
+    assert abs(sum(rows.values()) - 100.0) < 1.0, rows
+
+
 def test_refuses_to_overwrite_without_force(run):
     mcap = run["out"] / "run.mcap"
     before = mcap.stat().st_mtime_ns
@@ -300,7 +323,7 @@ BAD = {
         str(ROOT / "data" / "robots" / "tx90.urdf"), robot=""))], "robot.q0_deg"),
     "q0 of the wrong length": (lambda d: ["--scenario", write(d, "l.toml", with_urdf(
         str(ROOT / "data" / "robots" / "tx90.urdf"), robot="q0_deg = [0.0, 10.0]"))],
-        "robot.q0_deg: 2 value(s) for the robot's 6 joints"),
+        ("l.toml", "robot.q0_deg: 2 value(s) for the robot's 6 joints")),
     "tip without urdf": (lambda d: ["--scenario", write(d, "t2.toml", TRACK.replace(
         "\n[rig]", '\n[robot]\ntip = "link_6"\n\n[rig]', 1))], "robot.tip"),
     "unknown tip": (lambda d: ["--scenario", write(d, "t3.toml", with_urdf(
@@ -331,7 +354,8 @@ def test_bad_input(case, tmp_path):
     assert p.returncode == 2, (p.stdout, p.stderr)
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1, p.stderr
-    assert lines[0].startswith("error: ") and key in lines[0], lines[0]
+    keys = key if isinstance(key, tuple) else (key,)
+    assert lines[0].startswith("error: ") and all(k in lines[0] for k in keys), lines[0]
     assert "panicked" not in p.stderr
     assert not (tmp_path / "out").exists()
 

@@ -31,15 +31,23 @@ fn font() -> Result<(), String> {
     FONT.get_or_init(|| {
         let env = std::env::var("UVS_PLOT_FONT").ok();
         let candidates: Vec<String> = env
-            .into_iter()
+            .iter()
+            .cloned()
             .chain(FONT_PATHS.iter().map(|s| (*s).to_string()))
             .collect();
-        for path in &candidates {
-            if let Ok(bytes) = std::fs::read(path) {
+        for (k, path) in candidates.iter().enumerate() {
+            let registered = std::fs::read(path).map_err(|e| e.to_string()).and_then(|bytes| {
                 let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
-                    return Ok(());
+                plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+                    .map_err(|_| "not a TrueType font".to_string())
+            });
+            match registered {
+                Ok(()) => return Ok(()),
+                // The font asked for is not silently replaced by another.
+                Err(e) if k == 0 && env.is_some() => {
+                    eprintln!("warning: UVS_PLOT_FONT={path}: {e}; trying the system fonts");
                 }
+                Err(_) => {}
             }
         }
         Err(format!(

@@ -107,6 +107,7 @@ pub fn resolve_scenario(arg: &str) -> Result<Scenario> {
 }
 
 pub(crate) fn episode_for(
+    source: &str,
     scenario: &Scenario,
     seed: Option<u64>,
     duration: Option<f64>,
@@ -126,12 +127,38 @@ pub(crate) fn episode_for(
             ..EpisodeOptions::default()
         },
     )
+    // `source` names the file (or the built-in); a robot error names the URDF itself.
     .map_err(|e| match (&e, &scenario.urdf) {
-        (uvs_sim::episode::EpisodeError::Robot(_), Some(path)) => {
-            anyhow!("scenario `{}`: robot.urdf `{path}`: {e}", scenario.name)
+        (uvs_sim::episode::EpisodeError::Robot(_), Some(_)) => {
+            anyhow!("{source}: scenario `{}`: robot.urdf: {e}", scenario.name)
         }
-        _ => anyhow!("scenario `{}`: {e}", scenario.name),
+        _ => anyhow!("{source}: scenario `{}`: {e}", scenario.name),
     })
+}
+
+/// `UVS_PROFILE=1`: where the wall time went, part by part, on stderr.
+fn print_profile(command: &str, p: &uvs_sim::episode::Profile, wall_s: f64) {
+    let parts = [
+        ("script (person, target)", p.script_s),
+        ("sensors", p.sensors_s),
+        ("controller", p.controller_s),
+        ("physics", p.physics_s),
+        ("truth and metrics", p.truth_s),
+        ("recorder", p.recorder_s),
+    ];
+    let counted: f64 = parts.iter().map(|(_, s)| s).sum();
+    eprintln!("{command}: wall time by part ({wall_s:.2} s in all)");
+    for (name, s) in parts.into_iter().chain([(
+        "the rest (loop, log, progress)",
+        (wall_s - counted).max(0.0),
+    )]) {
+        let share = if wall_s > 0.0 {
+            100.0 * s / wall_s
+        } else {
+            0.0
+        };
+        eprintln!("  {name:<32} {s:>8.3} s  {share:>5.1} %");
+    }
 }
 
 /// Directories created by [`prepare_out`], removed again if the run cannot start.
@@ -299,7 +326,13 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             args.image_rate
         );
     }
-    let mut episode = episode_for(&scenario, args.seed, args.duration, args.camera.as_deref())?;
+    let mut episode = episode_for(
+        &args.scenario,
+        &scenario,
+        args.seed,
+        args.duration,
+        args.camera.as_deref(),
+    )?;
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-{}", scenario.name, episode.seed()))
     });
@@ -391,11 +424,7 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
     progress.finish();
     let wall_s = wall.elapsed().as_secs_f64();
     if std::env::var_os("UVS_PROFILE").is_some() {
-        eprintln!(
-            "{}: wall time by part: {:?}",
-            how.command,
-            episode.profile()
-        );
+        print_profile(how.command, episode.profile(), wall_s);
     }
     let summary = episode.summary();
     let log_queue = recorder.as_ref().map(McapRecorder::queue_stats);
@@ -535,7 +564,7 @@ pub fn scenarios() {
 pub fn check(file: &Path) -> Result<()> {
     let scenario = Scenario::load(file).map_err(|e| anyhow!("{e}"))?;
     // Building the episode checks the URDF, the controller overrides and the sensors too.
-    let episode = episode_for(&scenario, None, None, None)?;
+    let episode = episode_for(&file.display().to_string(), &scenario, None, None, None)?;
     let links = episode.model().links();
     let capsules: usize = links
         .iter()
