@@ -188,3 +188,23 @@ def test_bad_input_is_a_value_error():
         uvs.OnlineCalibrator(r, robot, pixel_sigma=0.0)
     with pytest.raises(TypeError):
         uvs.OnlineCalibrator(r, robot, capacity="many")
+
+
+@pytest.mark.parametrize("name", ["capacity", "min_pairs", "consecutive_failures",
+                                  "confirm_frames", "history_len"])
+@pytest.mark.parametrize("value", [-1, 2**64, 2.5])
+def test_counts_out_of_range_are_value_errors(name, value):
+    robot, r = uvs.RobotModel.tx90(), rig()
+    with pytest.raises(ValueError, match=name):
+        uvs.OnlineCalibrator(r, robot, **{name: value})
+    # The same keyword with a good value builds.
+    uvs.OnlineCalibrator(r, robot, **{name: 50})
+
+
+@pytest.mark.parametrize("value", [-1, 2**64])
+def test_ik_iterations_out_of_range_are_value_errors(value):
+    robot = uvs.RobotModel.tx90()
+    q = np.array([0.0, 0.3, 1.2, 0.0, 0.8, 0.0])
+    with pytest.raises(ValueError, match="max_iterations"):
+        robot.ik(robot.fk(q), q, max_iterations=value)
+    assert robot.ik(robot.fk(q), q, max_iterations=5).status == "converged"

@@ -29,6 +29,20 @@ type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 /// `(R, t)` as numpy arrays.
 type RotationTranslation<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
 
+/// A Python integer as a count in `[0, usize::MAX]`; anything else (negative, too large, not
+/// an integer) is a `ValueError` naming `name` (pyo3 alone would raise an `OverflowError`).
+fn count(name: &str, v: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
+    v.map(|v| {
+        v.extract::<usize>().map_err(|_| {
+            PyValueError::new_err(format!(
+                "{name}: expected an integer in [0, {}], got {v}",
+                usize::MAX
+            ))
+        })
+    })
+    .transpose()
+}
+
 /// A checked view of an input array: `expected` gives each dimension (`None` = any size).
 fn shaped<'a>(
     a: &'a ArrayIn<'_>,
@@ -254,7 +268,7 @@ impl RobotModel {
         py: Python<'py>,
         T: ArrayIn<'py>,
         q0: ArrayIn<'py>,
-        max_iterations: Option<usize>,
+        max_iterations: Option<&Bound<'py, PyAny>>,
         position_tolerance: Option<f64>,
         rotation_tolerance: Option<f64>,
         position_weight: Option<f64>,
@@ -264,7 +278,7 @@ impl RobotModel {
         let seed = self.q_vec(&q0, "q0")?;
         let d = IkSettings::default();
         let settings = IkSettings {
-            max_iterations: max_iterations.unwrap_or(d.max_iterations),
+            max_iterations: count("max_iterations", max_iterations)?.unwrap_or(d.max_iterations),
             position_tolerance_m: position_tolerance.unwrap_or(d.position_tolerance_m),
             rotation_tolerance_rad: rotation_tolerance.unwrap_or(d.rotation_tolerance_rad),
             position_weight: position_weight.unwrap_or(d.position_weight),

@@ -14,7 +14,7 @@ use uvs_core::calibration::{
 use uvs_core::robot::RobotModel as CoreModel;
 use uvs_core::stereo::StereoPixels;
 
-use crate::{ArrayIn, RobotModel, StereoRig, array_to_pose, err, pose_to_array, shaped};
+use crate::{ArrayIn, RobotModel, StereoRig, array_to_pose, count, err, pose_to_array, shaped};
 
 /// Corner pixels of one image: `(K, 2)` with `K` = `count`, a NaN row (either coordinate NaN)
 /// for a corner not seen. ±inf is an error: it is no pixel and no "not seen" either.
@@ -217,7 +217,7 @@ impl OnlineCalibrator {
         rig, model, *, marker_side=0.06, flange_T_marker=None, pixel_sigma=None,
         estimate_offset=None, capacity=None, min_pairs=None, min_spread=None,
         min_rotation_spread=None, false_alarm_probability=None, consecutive_failures=None,
-        confirm_frames=None, history_len=1000
+        confirm_frames=None, history_len=None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -227,14 +227,14 @@ impl OnlineCalibrator {
         flange_T_marker: Option<ArrayIn<'_>>,
         pixel_sigma: Option<f64>,
         estimate_offset: Option<bool>,
-        capacity: Option<usize>,
-        min_pairs: Option<usize>,
+        capacity: Option<&Bound<'_, PyAny>>,
+        min_pairs: Option<&Bound<'_, PyAny>>,
         min_spread: Option<f64>,
         min_rotation_spread: Option<f64>,
         false_alarm_probability: Option<f64>,
-        consecutive_failures: Option<usize>,
-        confirm_frames: Option<usize>,
-        history_len: usize,
+        consecutive_failures: Option<&Bound<'_, PyAny>>,
+        confirm_frames: Option<&Bound<'_, PyAny>>,
+        history_len: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let pose = match &flange_T_marker {
             None => Isometry3::identity(),
@@ -248,10 +248,10 @@ impl OnlineCalibrator {
         if let Some(v) = estimate_offset {
             c.solver.estimate_offset = v;
         }
-        if let Some(v) = capacity {
+        if let Some(v) = count("capacity", capacity)? {
             c.pairs.capacity = v;
         }
-        if let Some(v) = min_pairs {
+        if let Some(v) = count("min_pairs", min_pairs)? {
             c.pairs.min_pairs = v;
         }
         if let Some(v) = min_spread {
@@ -263,14 +263,15 @@ impl OnlineCalibrator {
         if let Some(v) = false_alarm_probability {
             c.false_alarm_probability = v;
         }
-        if let Some(v) = consecutive_failures {
+        if let Some(v) = count("consecutive_failures", consecutive_failures)? {
             c.consecutive_failures = v;
         }
-        if let Some(v) = confirm_frames {
+        if let Some(v) = count("confirm_frames", confirm_frames)? {
             c.confirm_frames = v;
         }
         let core_model = model.model.clone();
         let cal = CoreCalibrator::new(rig.rig, marker, &core_model, c).map_err(err)?;
+        let history_len = count("history_len", history_len)?.unwrap_or(1000);
         let history = JointHistory::new(core_model.dof(), history_len).map_err(err)?;
         Ok(Self {
             cal,

@@ -185,14 +185,14 @@ fn write_summary(dir: &Path, json: &str) -> PyResult<()> {
 /// invalid, or an option out of range (named); `OSError` when `out` cannot be created or
 /// written.
 #[pyfunction]
-#[pyo3(signature = (scenario=PathBuf::from("default"), seed=None, duration=None, out=None, keep_every=1))]
+#[pyo3(signature = (scenario=PathBuf::from("default"), seed=None, duration=None, out=None, keep_every=None))]
 pub fn simulate(
     py: Python<'_>,
     scenario: PathBuf,
     seed: Option<&Bound<'_, PyAny>>,
     duration: Option<f64>,
     out: Option<PathBuf>,
-    keep_every: i64,
+    keep_every: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<SimulationResult> {
     let scenario = scenario.display().to_string();
     let seed = seed
@@ -204,11 +204,7 @@ pub fn simulate(
             })
         })
         .transpose()?;
-    let keep_every = usize::try_from(keep_every).map_err(|_| {
-        PyValueError::new_err(format!(
-            "keep_every: expected an integer >= 0, got {keep_every}"
-        ))
-    })?;
+    let keep_every = crate::count("keep_every", keep_every)?.unwrap_or(1);
     // Fail before the run, not after it, when the output directory cannot be made.
     if let Some(dir) = &out {
         std::fs::create_dir_all(dir).map_err(|e| {
