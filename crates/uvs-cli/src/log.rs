@@ -164,7 +164,7 @@ pub struct RunInfo {
     pub duration_s: f64,
     /// Ticks planned.
     pub ticks_total: usize,
-    /// Joint names.
+    /// Names of the joint coordinates, in `q` order (fixed joints left out).
     pub joint_names: Vec<String>,
     /// Link names (the `/tf` frames of the links).
     pub link_names: Vec<String>,
@@ -227,7 +227,7 @@ impl RunInfo {
             dt_s: metrics.dt_s,
             duration_s,
             ticks_total: episode.ticks_total(),
-            joint_names: model.joints().iter().map(|j| j.name.clone()).collect(),
+            joint_names: model.joint_names().map(str::to_string).collect(),
             link_names: model.links().iter().map(|l| l.name.clone()).collect(),
             lower: model.lower_limits().to_vec(),
             upper: model.upper_limits().to_vec(),

@@ -80,16 +80,21 @@ struct Line<'a> {
     dashed: bool,
 }
 
-/// A panel: lines, horizontal reference lines, vertical markers, shaded x-bands (each with a
-/// legend entry per label) and labelled points.
+/// A panel: lines, horizontal reference lines, labelled vertical event lines, shaded x-bands
+/// (each with a legend entry per label) and labelled points.
 struct Panel<'a> {
     title: String,
     x_desc: &'a str,
     y_desc: String,
     lines: Vec<Line<'a>>,
     hlines: Vec<(String, f64, RGBColor)>,
-    vlines: Vec<f64>,
+    /// Events: (time, label written at the top of the line).
+    vlines: Vec<(f64, String)>,
     y_clip: Option<(f64, f64)>,
+    /// Draw y on a log scale (the values must be > 0; the others are left out).
+    log_y: bool,
+    /// What an empty panel says (no finite value in any line).
+    empty_note: String,
     equal_aspect: bool,
     bands: Vec<Band>,
     marks: Vec<Mark>,
@@ -143,18 +148,73 @@ fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     })
 }
 
+/// The legend corner the drawn shapes cross least, and how much they cross it (the sum over
+/// the shapes of the share of their points under it).
+fn emptiest_corner(
+    lines: &[(Vec<(f64, f64)>, bool)],
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> (SeriesLabelPosition, f64) {
+    // A legend takes about the outer 35 % of the width and 30 % of the height.
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    // Each drawn thing counts by the share of its points under the corner, so a reference
+    // line of 21 points weighs as much as a curve of 70,000.
+    let covered = |right: bool, upper: bool| {
+        lines
+            .iter()
+            .filter(|(pts, _)| !pts.is_empty())
+            .map(|(pts, _)| {
+                let inside = pts
+                    .iter()
+                    .filter(|(x, y)| {
+                        let u = (x - x0) / (x1 - x0);
+                        let v = (y - y0) / (y1 - y0);
+                        (if right { u > 0.65 } else { u < 0.35 })
+                            && (if upper { v > 0.7 } else { v < 0.3 })
+                    })
+                    .count();
+                inside as f64 / pts.len() as f64
+            })
+            .sum::<f64>()
+    };
+    corners
+        .into_iter()
+        .map(|(c, right, upper)| (c, covered(right, upper)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap_or((SeriesLabelPosition::UpperRight, 0.0))
+}
+
 fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Res {
+    // On a log scale every value is drawn as its log10 (and labelled back in its units).
+    let to_y = |v: f64| {
+        if !p.log_y {
+            v
+        } else if v > 0.0 {
+            v.log10()
+        } else {
+            f64::NAN
+        }
+    };
+    let ys_of: Vec<Vec<f64>> = p
+        .lines
+        .iter()
+        .map(|l| l.y.iter().map(|v| to_y(*v)).collect())
+        .collect();
     let xs = p
         .lines
         .iter()
         .flat_map(|l| l.x.iter().copied())
         .chain(p.marks.iter().map(|m| m.x));
     let (x0, x1) = range(xs).unwrap_or((0.0, 1.0));
-    let ys = p
-        .lines
+    let ys = ys_of
         .iter()
-        .flat_map(|l| l.y.iter().copied())
-        .chain(p.hlines.iter().map(|h| h.1))
+        .flat_map(|y| y.iter().copied())
+        .chain(p.hlines.iter().map(|h| to_y(h.1)))
         .chain(p.marks.iter().map(|m| m.y));
     let (mut y0, mut y1) = range(ys).unwrap_or((0.0, 1.0));
     if let Some((lo, hi)) = p.y_clip {
@@ -180,19 +240,75 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
         );
         (x0, x1, y0, y1) = (cx - hw, cx + hw, cy - hh, cy + hh);
     }
+    // Where the legend goes: the corner the curves and reference lines cross least; where
+    // they cross every corner, headroom is added above them for it.
+    let mut shapes: Vec<(Vec<(f64, f64)>, bool)> = p
+        .hlines
+        .iter()
+        .map(|h| to_y(h.1))
+        .filter(|y| y.is_finite())
+        .map(|y| {
+            let pts = (0..=20).map(|k| (x0 + (x1 - x0) * f64::from(k) / 20.0, y));
+            (pts.collect(), true)
+        })
+        .collect();
+    for (l, ys) in p.lines.iter().zip(&ys_of) {
+        shapes.extend(runs(l.x, ys).into_iter().map(|r| (r, l.dashed)));
+    }
+    let (mut legend_at, crossed) = emptiest_corner(&shapes, (x0, x1), (y0, y1));
+    // (Not past a clip: a panel zoomed to a range keeps it.)
+    let headroom = y1 + 0.45 * (y1 - y0);
+    if crossed > 0.01
+        && !p.equal_aspect
+        && p.marks.is_empty()
+        && headroom <= p.y_clip.map_or(f64::INFINITY, |c| c.1)
+    {
+        y1 = headroom;
+        legend_at = if matches!(
+            legend_at,
+            SeriesLabelPosition::UpperLeft | SeriesLabelPosition::LowerLeft
+        ) {
+            SeriesLabelPosition::UpperLeft
+        } else {
+            SeriesLabelPosition::UpperRight
+        };
+    }
     let mut chart = ChartBuilder::on(area)
         .caption(&p.title, ("sans-serif", 20))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(65)
         .build_cartesian_2d(x0..x1, y0..y1)?;
-    chart
-        .configure_mesh()
-        .x_desc(p.x_desc)
+    let log_label = |v: &f64| {
+        let x = 10f64.powf(*v);
+        if x >= 10.0 {
+            format!("{x:.0}")
+        } else {
+            let digits = (-x.log10().floor()).max(0.0) as usize + 1;
+            format!("{x:.digits$}")
+        }
+    };
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(p.x_desc)
         .y_desc(p.y_desc.as_str())
         .label_style(("sans-serif", 14))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
+        .light_line_style(WHITE.mix(0.0));
+    if p.log_y {
+        mesh.y_label_formatter(&log_label);
+    }
+    mesh.draw()?;
+    let has_data = ys_of
+        .iter()
+        .zip(&p.lines)
+        .any(|(y, l)| !runs(l.x, y).is_empty());
+    if !has_data && !p.empty_note.is_empty() {
+        let (w, h) = area.dim_in_pixel();
+        area.draw(&Text::new(
+            p.empty_note.clone(),
+            (w as i32 / 2 - 4 * p.empty_note.len() as i32, h as i32 / 2),
+            ("sans-serif", 18).into_font().color(&BLACK.mix(0.6)),
+        ))?;
+    }
     let mut labelled: Vec<&str> = Vec::new();
     for b in &p.bands {
         let color = b.color;
@@ -211,30 +327,43 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
             });
         }
     }
-    for &t in &p.vlines {
+    for (t, label) in &p.vlines {
+        if !(x0..=x1).contains(t) {
+            continue;
+        }
         chart.draw_series(LineSeries::new(
-            vec![(t, y0), (t, y1)],
+            vec![(*t, y0), (*t, y1)],
             ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(1),
+        ))?;
+        chart.draw_series(std::iter::once(
+            EmptyElement::at((*t, y1))
+                + Text::new(label.clone(), (4, 4), ("sans-serif", 13).into_font()),
         ))?;
     }
     for (label, y, c) in &p.hlines {
         let color = *c;
+        let y = to_y(*y);
+        if !y.is_finite() {
+            continue;
+        }
+        let style = ShapeStyle::from(&color).stroke_width(2);
         chart
-            .draw_series(DashedLineSeries::new(
-                vec![(x0, *y), (x1, *y)],
-                6,
-                4,
-                ShapeStyle::from(&color).stroke_width(2),
-            ))?
+            .draw_series(DashedLineSeries::new(vec![(x0, y), (x1, y)], 6, 4, style))?
             .label(label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+            // The legend's sample is dashed like the line.
+            .legend(move |(x, y)| {
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (6, 0)], style)
+                    + PathElement::new(vec![(10, 0), (16, 0)], style)
+                    + PathElement::new(vec![(20, 0), (22, 0)], style)
+            });
     }
-    for l in &p.lines {
+    for (l, ys) in p.lines.iter().zip(&ys_of) {
         let color = l.color;
         // Width 1: plotters joins thick polylines with unbounded miters, which spike at sharp turns.
         let style = ShapeStyle::from(&color).stroke_width(1);
         let mut first = true;
-        for run in runs(l.x, &l.y) {
+        for run in runs(l.x, ys) {
             let series = if run.len() == 1 {
                 chart.draw_series(run.into_iter().map(|pt| Circle::new(pt, 2, style.filled())))?
             } else if l.dashed {
@@ -243,9 +372,14 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
                 chart.draw_series(LineSeries::new(run, style))?
             };
             if first {
-                series
-                    .label(l.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+                let dashed = l.dashed;
+                // The legend's sample is drawn like the line: dashed or solid.
+                let (end, restart) = if dashed { (8, 12) } else { (22, 22) };
+                series.label(l.label.as_str()).legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (end, 0)], style)
+                        + PathElement::new(vec![(restart, 0), (22, 0)], style)
+                });
                 first = false;
             }
         }
@@ -258,10 +392,11 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, p: &Panel<'_>) -> Re
                 + Text::new(m.label.clone(), (7, -16), ("sans-serif", 14)),
         ))?;
     }
-    if !p.lines.is_empty() || !p.hlines.is_empty() {
+    if has_data || !p.hlines.is_empty() {
+        // Off the curves: the corner they cross least.
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_at)
             .label_font(("sans-serif", 14))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
@@ -296,7 +431,11 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
     font()?;
     let info = &log.info;
     let t = &s.t[..];
-    let moves = info.rig_move_times_s.clone();
+    let moves: Vec<(f64, String)> = info
+        .rig_move_times_s
+        .iter()
+        .map(|t| (*t, "rig move".to_string()))
+        .collect();
     let time = "time (s)";
     let mut written = Vec::new();
     let mut go = |name: &str, size, grid, panels: Vec<Panel<'_>>| -> Result<(), String> {
@@ -305,7 +444,7 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         written.push(path);
         Ok(())
     };
-    let panel = |title: &str, y_desc: &str, lines, hlines, vlines: Vec<f64>| Panel {
+    let panel = |title: &str, y_desc: &str, lines, hlines, vlines: Vec<(f64, String)>| Panel {
         title: title.to_string(),
         x_desc: time,
         y_desc: y_desc.to_string(),
@@ -313,6 +452,8 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         hlines,
         vlines,
         y_clip: None,
+        log_y: false,
+        empty_note: "nothing to draw in this run".to_string(),
         equal_aspect: false,
         bands: vec![],
         marks: vec![],
@@ -323,26 +464,36 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         "calibration.png",
         (1200, 800),
         (2, 1),
+        // On a log scale: the steady state (hundredths of a degree, tenths of a millimetre)
+        // stays readable next to a rig move's error of degrees and centimetres.
         vec![
-            panel(
-                "Calibration error: rotation (vertical lines: rig moves)",
-                "rotation error (deg)",
-                vec![line(
-                    "rotation error",
-                    COLORS[0],
-                    t,
-                    s.calib_rot_deg.clone(),
-                )],
-                vec![],
-                moves.clone(),
-            ),
-            panel(
-                "Calibration error over the workspace grid",
-                "workspace RMS error (mm)",
-                vec![line("workspace error", COLORS[1], t, s.calib_ws_mm.clone())],
-                vec![],
-                moves.clone(),
-            ),
+            Panel {
+                log_y: true,
+                empty_note: "no calibration estimate in this run".to_string(),
+                ..panel(
+                    "Calibration error: rotation (log scale)",
+                    "rotation error (deg)",
+                    vec![line(
+                        "rotation error",
+                        COLORS[0],
+                        t,
+                        s.calib_rot_deg.clone(),
+                    )],
+                    vec![],
+                    moves.clone(),
+                )
+            },
+            Panel {
+                log_y: true,
+                empty_note: "no calibration estimate in this run".to_string(),
+                ..panel(
+                    "Calibration error over the workspace grid (log scale)",
+                    "workspace RMS error (mm)",
+                    vec![line("workspace error", COLORS[1], t, s.calib_ws_mm.clone())],
+                    vec![],
+                    moves.clone(),
+                )
+            },
         ],
     )?;
 
@@ -407,6 +558,8 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
             },
             vlines: vec![],
             y_clip: None,
+            log_y: false,
+            empty_note: "the arm was never in tracking mode with the target seen".to_string(),
             equal_aspect: true,
             bands: vec![],
             marks,
@@ -442,6 +595,7 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
         moves.clone(),
     );
     human.y_clip = Some((-0.05, 2.0));
+    human.empty_note = "no person in this run".to_string();
     let mut table = panel(
         "True table clearance",
         "clearance (m)",
@@ -502,6 +656,7 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
     let error_panel = |title: &str, y_clip: Option<(f64, f64)>| Panel {
         y_clip,
         bands: bands.to_vec(),
+        empty_note: "the arm was never in tracking mode with the target seen".to_string(),
         ..panel(
             title,
             "flange to goal (mm)",
