@@ -142,7 +142,11 @@ def test_distances_to_the_table_are_the_closed_form():
     h, influence = 0.2, 0.5
     pairs = robot.distances(Q, table_height=h, influence=influence, self_collision=False)
     got = sorted(p["distance"] for p in pairs)
-    closed = sorted(min(a[2], b[2]) - r - h for _, a, b, r in robot.capsules(Q))
+    # The base and the shoulder stand on the table: never reported.
+    standing = set(robot.link_names[:2])
+    assert standing == {"base_link", "link_1"} and {p["link"] for p in pairs}.isdisjoint(standing)
+    closed = sorted(min(a[2], b[2]) - r - h for link, a, b, r in robot.capsules(Q)
+                    if link not in standing)
     np.testing.assert_allclose(got, [d for d in closed if d <= influence], atol=1e-12)
     assert all(p["other"] == ("table", 0) for p in pairs)
     np.testing.assert_allclose(pairs[0]["normal"], [0, 0, 1])

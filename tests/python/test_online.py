@@ -192,10 +192,11 @@ def test_bad_input_is_a_value_error():
 
 @pytest.mark.parametrize("name", ["capacity", "min_pairs", "consecutive_failures",
                                   "confirm_frames", "history_len"])
-@pytest.mark.parametrize("value", [-1, 2**64, 2.5])
-def test_counts_out_of_range_are_value_errors(name, value):
+@pytest.mark.parametrize("value,error", [(-1, ValueError), (2**64, ValueError),
+                                         (2.5, TypeError), ("many", TypeError)])
+def test_counts_out_of_range_are_value_errors(name, value, error):
     robot, r = uvs.RobotModel.tx90(), rig()
-    with pytest.raises(ValueError, match=name):
+    with pytest.raises(error, match=name):
         uvs.OnlineCalibrator(r, robot, **{name: value})
     # The same keyword with a good value builds.
     uvs.OnlineCalibrator(r, robot, **{name: 50})

@@ -291,10 +291,11 @@ impl ControllerConfig {
     /// than the TX90 the defaults are written for: no named elbow or wrist joint (neither the
     /// QP's elbow margin nor the impedance's elbow and wrist fields: another arm's q3 and q5
     /// are not its singularities, and a Panda at its home posture has both at 0) but the
-    /// singular-value margin on the tip Jacobian (the one set, else [`SingularMargin::default`];
-    /// arms of 6 joints or more); the base column as wide as the capsules of the links that stand on the table
-    /// (about the base z axis, at the zero configuration); those links
-    /// ([`RobotModel::height_fixed_links`]) left out of the table field.
+    /// singular-value margin on the tip Jacobian (the one set, else
+    /// [`SingularMargin::default`]; arms of 6 joints or more); the base column as wide as the
+    /// capsules of the links that stand on the table (about the base z axis, at the zero
+    /// configuration); those links ([`RobotModel::height_fixed_links`]) left out of the table
+    /// field.
     pub fn for_model(mut self, model: &RobotModel) -> Self {
         self.safety.elbow_margin = None;
         self.impedance.elbow_joint = None;

@@ -269,9 +269,10 @@ impl Capsule {
     /// ([`Self::enclosing`]), or the mesh cut into 2, 3, … slabs across its principal axis,
     /// each triangle going whole into the slab of its centroid and each slab getting the
     /// capsule that holds its triangles' vertices (so every triangle lies in one convex
-    /// capsule). The cut with the least volume wins, each extra capsule counted 15 % dearer. A link's housing at a joint and its tube then get capsules of their own,
-    /// instead of one fat capsule round both (a UR5's upper arm: one capsule of radius 0.100
-    /// m reached 11 mm into the table at its shoulder; its fitted capsules keep clear).
+    /// capsule). The cut with the least volume wins, each extra capsule counted 15 % dearer.
+    /// A link's housing at a joint and its tube then get capsules of their own, instead of
+    /// one fat capsule round both (a UR5's upper arm: one capsule of radius 0.100 m reached
+    /// 11 mm into the table at its shoulder; its fitted capsules keep clear).
     /// Vertices no triangle uses go by their own position. `None` for no vertices, a vertex
     /// that is not finite, or a triangle that names a vertex that is not there.
     pub fn fit_mesh(
@@ -345,7 +346,7 @@ pub struct Mesh {
 }
 
 /// Reads the collision meshes a URDF names (`uvs-core` does no I/O: the caller resolves
-/// `package://` and relative paths and reads the file): `Ok(Some(vertices))`, `Ok(None)` to
+/// `package://` and relative paths and reads the file): `Ok(Some(mesh))`, `Ok(None)` to
 /// skip a mesh it cannot read (a format it does not know; counted in [`Link::skipped_meshes`]),
 /// or `Err(reason)` for a file that should be there and is not.
 pub type MeshSource<'a> = dyn FnMut(&str) -> Result<Option<Mesh>, String> + 'a;

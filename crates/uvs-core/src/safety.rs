@@ -301,8 +301,10 @@ pub struct SingularMargin {
 }
 
 impl Default for SingularMargin {
-    /// σ_s 0.04, σ_i 0.12, ξ_σ 0.3/s: a UR5 and a Panda working with the flange down sit at
-    /// σ ≈ 0.2–0.25; stretching either to the edge of its reach takes σ below 0.05.
+    /// σ_s 0.04, σ_i 0.12, ξ_σ 0.3/s: a UR5 and a Panda working with the flange down at
+    /// mid-reach sit at σ ≈ 0.22 (Pinocchio's SVD), and σ is 0 at the edge of the reach (the
+    /// stretched elbow); the TX90 runs its scenarios down to σ = 0.035, held by its elbow
+    /// margin instead.
     fn default() -> Self {
         Self {
             security: 0.04,
@@ -364,7 +366,7 @@ pub struct SafetyFilterConfig {
     pub base_column: Option<ColumnMargin>,
     /// The commanded joint speeds stay within this fraction of the URDF's velocity limits (in
     /// (0, 1]). Default 0.95: a motor overshoots its command a little (the simulated Panda's
-    /// joints by up to 1 % at their limits), and the limit is the arm's, not the command's.
+    /// joints by up to 1.3 % at their limits), and the limit is the arm's, not the command's.
     pub velocity_limit_fraction: f64,
     /// Keep the tip Jacobian's smallest singular value up with a row of its own. Default
     /// `None`; the controller's settings for an arm other than the TX90 set it

@@ -29,10 +29,16 @@ type ArrayIn<'py> = PyArrayLikeDyn<'py, f64, AllowTypeChange>;
 /// `(R, t)` as numpy arrays.
 type RotationTranslation<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
 
-/// A Python integer as a count in `[0, usize::MAX]`; anything else (negative, too large, not
-/// an integer) is a `ValueError` naming `name` (pyo3 alone would raise an `OverflowError`).
+/// A Python integer as a count in `[0, usize::MAX]`: one out of that range is a `ValueError`
+/// naming `name` (pyo3 alone would raise an `OverflowError`), anything but an integer a
+/// `TypeError` naming it.
 fn count(name: &str, v: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
     v.map(|v| {
+        if !v.is_instance_of::<pyo3::types::PyInt>() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "{name}: expected an integer, got {v}"
+            )));
+        }
         v.extract::<usize>().map_err(|_| {
             PyValueError::new_err(format!(
                 "{name}: expected an integer in [0, {}], got {v}",
