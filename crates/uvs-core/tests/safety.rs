@@ -1794,67 +1794,23 @@ fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
     assert_eq!(report.status, FilterStatus::Passed);
 }
 
-#[test]
-fn closed_loop_the_elbow_never_crosses_its_security_margin() {
+/// The TX90 from `Q_MID` with q3 = 0.9, its elbow driven towards the stretch at 1.5 rad/s through
+/// a filter with `cfg` for `ticks` ticks, integrating the commands. Every tick: a passed or
+/// filtered command within the joint limits, no allocation; `observe(q, report)` after each.
+fn drive_to_the_stretch(
+    cfg: SafetyFilterConfig,
+    ticks: usize,
+    mut observe: impl FnMut(&RobotModel, &mut Kinematics, &[f64], &FilterReport),
+) {
     let (model, mut kin) = tx90();
-    let cfg = SafetyFilterConfig {
-        elbow_margin: Some(elbow_margin()),
-        ..SafetyFilterConfig::default()
-    };
-    let a_max = cfg.joint_acceleration_limit_radps2;
-    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
-    let mut q = Q_MID.to_vec();
-    q[2] = 0.9;
-    let mut prev = vec![0.0; 6];
-    let mut out = vec![0.0; 6];
-    let mut min_q3 = f64::INFINITY;
-    for _ in 0..4000 {
-        kin.forward(&model, &q).expect("valid");
-        let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
-        let input = FilterInput {
-            q: &q,
-            measured: None,
-            qdot_prev: &prev,
-            qdot_desired: &des,
-            pairs: &[],
-            obstacles: &[],
-            dt: DT,
-        };
-        let report = run(&mut filter, &model, &kin, &input, &mut out);
-        assert!(
-            matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
-            "{report:?}"
-        );
-        assert_within_limits(&model, &q, &prev, &out, a_max);
-        for j in 0..6 {
-            q[j] += out[j] * DT;
-        }
-        prev.copy_from_slice(&out);
-        min_q3 = min_q3.min(q[2]);
-    }
-    assert!(min_q3 >= 0.2 - 1e-9, "{min_q3}");
-    assert!(min_q3 < 0.21, "it approaches the margin: {min_q3}");
-}
-
-#[test]
-fn closed_loop_the_singular_value_margin_holds_the_stretch_without_naming_the_elbow() {
-    // Driven to stretch its elbow, the TX90 with only the singular-value margin (no joint named)
-    // stops where σ of its Jacobian meets the security value, on the same side of q3 = 0.
-    let (model, mut kin) = tx90();
-    let margin = SingularMargin::default();
-    let cfg = SafetyFilterConfig {
-        singular_margin: Some(margin),
-        ..SafetyFilterConfig::default()
-    };
     let a_max = cfg.joint_acceleration_limit_radps2;
     let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
     let mut q = Q_MID.to_vec();
     q[2] = 0.9;
     let (mut prev, mut out) = (vec![0.0; 6], vec![0.0; 6]);
-    let (mut min_sigma, mut min_q3, mut rows) = (f64::INFINITY, f64::INFINITY, 0);
-    for _ in 0..6000 {
+    let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
+    for _ in 0..ticks {
         kin.forward(&model, &q).expect("valid");
-        let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
         let input = FilterInput {
             q: &q,
             measured: None,
@@ -1866,22 +1822,49 @@ fn closed_loop_the_singular_value_margin_holds_the_stretch_without_naming_the_el
         };
         let (report, allocated) =
             allocations_in(|| run(&mut filter, &model, &kin, &input, &mut out));
-        assert_eq!(allocated, 0, "the margin row allocates nothing");
+        assert_eq!(allocated, 0, "the margin rows allocate nothing");
         assert!(
             matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
             "{report:?}"
         );
-        rows = rows.max(report.margin_rows);
         assert_within_limits(&model, &q, &prev, &out, a_max);
         for j in 0..6 {
             q[j] += out[j] * DT;
         }
         prev.copy_from_slice(&out);
-        kin.forward(&model, &q).expect("valid");
-        let (sigma, _) = smallest_singular_value(kin.tip_jacobian(&model)).expect("6 joints");
+        observe(&model, &mut kin, &q, &report);
+    }
+}
+
+#[test]
+fn closed_loop_the_elbow_never_crosses_its_security_margin() {
+    let cfg = SafetyFilterConfig {
+        elbow_margin: Some(elbow_margin()),
+        ..SafetyFilterConfig::default()
+    };
+    let mut min_q3 = f64::INFINITY;
+    drive_to_the_stretch(cfg, 4000, |_, _, q, _| min_q3 = min_q3.min(q[2]));
+    assert!(min_q3 >= 0.2 - 1e-9, "{min_q3}");
+    assert!(min_q3 < 0.21, "it approaches the margin: {min_q3}");
+}
+
+#[test]
+fn closed_loop_the_singular_value_margin_holds_the_stretch_without_naming_the_elbow() {
+    // Driven to stretch its elbow, the TX90 with only the singular-value margin (no joint named)
+    // stops where σ of its Jacobian meets the security value, on the same side of q3 = 0.
+    let margin = SingularMargin::default();
+    let cfg = SafetyFilterConfig {
+        singular_margin: Some(margin),
+        ..SafetyFilterConfig::default()
+    };
+    let (mut min_sigma, mut min_q3, mut rows) = (f64::INFINITY, f64::INFINITY, 0);
+    drive_to_the_stretch(cfg, 6000, |model, kin, q, report| {
+        rows = rows.max(report.margin_rows);
+        kin.forward(model, q).expect("valid");
+        let (sigma, _) = smallest_singular_value(kin.tip_jacobian(model)).expect("6 joints");
         min_sigma = min_sigma.min(sigma);
         min_q3 = min_q3.min(q[2]);
-    }
+    });
     assert_eq!(rows, 1, "one margin row");
     assert!(min_sigma >= margin.security - 1e-6, "σ {min_sigma}");
     assert!(
