@@ -987,9 +987,18 @@ impl RobotModel {
     /// axes stay vertical whatever the joints before them do, so the zero configuration
     /// decides.
     pub fn height_fixed_links(&self) -> usize {
+        self.height_fixed_at(&self.zero_poses())
+    }
+
+    /// `base_T_link` of every link at the zero configuration.
+    fn zero_poses(&self) -> Vec<Isometry3<f64>> {
         let mut kin = crate::kinematics::Kinematics::new(self);
         kin.forward_unchecked(self, &vec![0.0; self.dof()]);
-        let poses = kin.link_poses();
+        kin.link_poses().to_vec()
+    }
+
+    /// [`Self::height_fixed_links`] from the zero-configuration `poses`.
+    fn height_fixed_at(&self, poses: &[Isometry3<f64>]) -> usize {
         1 + self
             .joints
             .iter()
@@ -1015,10 +1024,8 @@ impl RobotModel {
     /// are not exempt, nor is a TX90's upper arm, whose capsule runs from the shoulder to the
     /// elbow).
     pub fn table_exempt_capsules(&self) -> Vec<bool> {
-        let fixed = self.height_fixed_links();
-        let mut kin = crate::kinematics::Kinematics::new(self);
-        kin.forward_unchecked(self, &vec![0.0; self.dof()]);
-        let poses = kin.link_poses();
+        let poses = self.zero_poses();
+        let fixed = self.height_fixed_at(&poses);
         // The first tilting joint moves link `fixed`; its axis line in the base frame.
         let axis = self.joints.get(fixed - 1).and_then(|j| {
             (j.kind == JointKind::Revolute).then(|| {

@@ -369,17 +369,11 @@ impl World {
         physics.integration_parameters.dt = TICK_S / config.substeps as f64;
         physics.integration_parameters.num_solver_iterations = config.solver_iterations;
 
-        // Collision groups: link i is bit i and sees links at least `gap` joints away, and the
-        // table unless it stands on it by construction (its height never changes: a capsule
-        // fitted round a shoulder housing may reach into the table top it is mounted on).
+        // Collision groups: link i is bit i and sees the table, people and the links at least
+        // `gap` joints away (the capsules that stand on the table lose the table below).
         let gap = config.self_min_joint_gap;
-        let height_fixed = model.height_fixed_links();
         let link_groups = |i: usize| {
-            let mut filter = if i < height_fixed {
-                HUMAN_BIT
-            } else {
-                TABLE_BIT | HUMAN_BIT
-            };
+            let mut filter = TABLE_BIT | HUMAN_BIT;
             for j in 0..n_links {
                 if j.abs_diff(i) >= gap {
                     filter |= 1 << j;
@@ -495,8 +489,9 @@ impl World {
         }
 
         // Mass properties and colliders, link by link. A capsule whose table distance is
-        // structural (a housing about the first tilting joint, fitted a little loose) meets
-        // neither the table nor the column under it.
+        // structural (a link whose height never changes, a housing about the first tilting
+        // joint fitted a little loose: `RobotModel::table_exempt_capsules`) meets neither the
+        // table nor the column under it.
         let mut exempt = model.table_exempt_capsules().into_iter();
         for (li, link) in model.links().iter().enumerate() {
             let (handle, body_T_link) = link_bodies[li];
