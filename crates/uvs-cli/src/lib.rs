@@ -3,7 +3,7 @@
 //!
 //! `simulate` plays a scenario against the controller in the simulator and writes an MCAP log of
 //! every tick ([`log`]), the summary and plots ([`plots`]); [`report`] re-derives the summary and
-//! plots from a log; [`demo`] runs the core end to end on a synthetic cell; [`vision`] holds the
+//! plots from a log; [`sweep`] runs many seeds of a scenario on all cores; [`demo`] runs the core end to end on a synthetic cell; [`vision`] holds the
 //! camera commands (`calibrate-rig`, `render-board`, `detect`); [`robot`] the robot link
 //! commands (`robot-sim`, `run`) and [`feeds`] the live cameras and skeleton tracker of `run`.
 
@@ -27,4 +27,5 @@ pub mod plots;
 pub mod report;
 pub mod robot;
 pub mod simulate;
+pub mod sweep;
 pub mod vision;

@@ -194,6 +194,9 @@ pub struct RunInfo {
     /// The joints the summary reports by name (older logs: none).
     #[serde(default)]
     pub named_joints: Vec<NamedJoint>,
+    /// A randomized scenario's draws for this seed (absent: a single cell).
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub drawn: std::collections::BTreeMap<String, f64>,
 }
 
 /// Potential-field thresholds (m).
@@ -238,6 +241,7 @@ impl RunInfo {
             orientation_offset: Quat::from(&metrics.orientation_offset),
             sources: metrics.sources,
             named_joints: metrics.named_joints.clone(),
+            drawn: metrics.drawn.clone(),
             protective_distance_m: config.protective_distance_m,
             table_height_m: s.table_height_m,
             field_thresholds_m: FieldThresholds {
@@ -266,6 +270,7 @@ impl RunInfo {
             orientation_offset: self.orientation_offset.unit(),
             sources: self.sources,
             named_joints: self.named_joints.clone(),
+            drawn: self.drawn.clone(),
         }
     }
 }

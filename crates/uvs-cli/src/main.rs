@@ -2,7 +2,8 @@
 //!
 //! `uvs-cli simulate` plays a scenario against the controller in the simulator and writes an
 //! MCAP log of every tick, the summary and plots; `report` re-derives the summary and plots from
-//! a log; `scenarios` lists the built-ins; `check` validates a scenario file.
+//! a log; `sweep` runs many seeds of a scenario on all cores; `scenarios` lists the built-ins;
+//! `check` validates a scenario file.
 //!
 //! `uvs-cli demo` runs the core end to end on a synthetic cell (see [`uvs_cli::demo`]).
 //!
@@ -13,7 +14,7 @@
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
-use uvs_cli::{demo, robot, simulate, vision};
+use uvs_cli::{demo, robot, simulate, sweep, vision};
 
 #[derive(Parser)]
 #[command(
@@ -30,6 +31,9 @@ struct Cli {
 enum Command {
     /// Run a scenario in the simulator: MCAP log, summary.json and plots in the output directory.
     Simulate(simulate::SimulateArgs),
+    /// Run many seeds of a scenario on all cores: results.csv, aggregate.json (failure rates
+    /// with Wilson bounds), histograms, and each failing seed again with its log.
+    Sweep(sweep::SweepArgs),
     /// Re-derive summary.json and the plots from a run's MCAP log (no simulator).
     Report(simulate::ReportArgs),
     /// List the built-in scenarios.
@@ -70,6 +74,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Simulate(args) => simulate::simulate(&args),
+        Command::Sweep(args) => sweep::sweep(&args),
         Command::Report(args) => simulate::report_cmd(&args),
         Command::Scenarios => {
             simulate::scenarios();

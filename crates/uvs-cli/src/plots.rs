@@ -729,3 +729,100 @@ pub fn draw_all(log: &RunLog, s: &Series, dir: &Path) -> Result<Vec<PathBuf>, St
     go("forces.png", (1400, 300 * rows as u32), (rows, 2), forces)?;
     Ok(written)
 }
+
+/// A vertical line of a histogram: a bound or an aim, labelled in the legend.
+pub struct Marker {
+    /// The legend's text.
+    pub label: String,
+    /// Where (in the values' unit).
+    pub x: f64,
+}
+
+/// A histogram of `values` (the finite ones) into `path`, with `markers` drawn as dashed
+/// vertical lines; the note says how many values were not finite (e.g. a move never
+/// recalibrated).
+pub fn histogram(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    values: &[f64],
+    markers: &[Marker],
+) -> Result<(), String> {
+    font()?;
+    draw_histogram(path, title, x_desc, values, markers)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn draw_histogram(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    values: &[f64],
+    markers: &[Marker],
+) -> Res {
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let missing = values.len() - finite.len();
+    let root = BitMapBackend::new(path, (900, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (lo, hi) =
+        range(finite.iter().copied().chain(markers.iter().map(|m| m.x))).unwrap_or((0.0, 1.0));
+    let pad = 0.04 * (hi - lo).max(1e-9);
+    let (x0, x1) = (lo - pad, hi + pad);
+    // Square-root rule, between 10 and 60 bins.
+    let bins = ((finite.len() as f64).sqrt().ceil() as usize).clamp(10, 60);
+    let width = (x1 - x0) / bins as f64;
+    let mut counts = vec![0usize; bins];
+    for v in &finite {
+        let k = (((v - x0) / width) as usize).min(bins - 1);
+        counts[k] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.25;
+    let caption = if missing > 0 {
+        format!("{title} ({} runs; {missing} without a value)", values.len())
+    } else {
+        format!("{title} ({} runs)", values.len())
+    };
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(56)
+        .build_cartesian_2d(x0..x1, 0.0..top)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("runs")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    chart.draw_series(counts.iter().enumerate().map(|(k, &c)| {
+        let a = x0 + k as f64 * width;
+        Rectangle::new(
+            [(a, 0.0), (a + width, c as f64)],
+            COLORS[0].mix(0.7).filled(),
+        )
+    }))?;
+    for (i, m) in markers.iter().enumerate() {
+        let color = COLORS[(i + 3) % COLORS.len()];
+        let dashes = (0..40).map(|k| {
+            let y = top * f64::from(k) / 40.0;
+            [(m.x, y), (m.x, y + top / 80.0)]
+        });
+        chart
+            .draw_series(dashes.map(|seg| PathElement::new(seg.to_vec(), color.stroke_width(2))))?
+            .label(m.label.clone())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+    }
+    if !markers.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}

@@ -9,7 +9,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use uvs_sim::episode::{Episode, EpisodeOptions, Recorder};
-use uvs_sim::metrics::Summary;
+use uvs_sim::metrics::{Summary, safety_bounds};
 use uvs_sim::scenario::{Scenario, builtin_names};
 
 use crate::log::{McapRecorder, NoLog, QueueStats, RecordError, RunInfo};
@@ -586,6 +586,13 @@ pub fn check(file: &Path) -> Result<()> {
         scenario.rig_events.len(),
         scenario.description
     );
+    let keys = scenario.randomized_keys();
+    if !keys.is_empty() {
+        out!("  drawn per seed ([randomize]):");
+        for k in keys {
+            out!("    {k}");
+        }
+    }
     for l in links.iter().filter(|l| l.capsules.is_empty()) {
         eprintln!(
             "warning: {}: link `{}` has no collision geometry ({} mesh(es) skipped): \
@@ -739,37 +746,31 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         );
     }
     out!("safety bounds");
-    let bound = |k: &str, v: String, ok: bool| out!("  {k:<46} {v:<14} {}", mark(ok));
-    let pd = info.protective_distance_m;
-    match s.safety.min_human_distance_m {
-        Some(d) => bound(
-            &format!("min human distance >= {pd:.3} m (protective)"),
-            format!("{d:.3} m"),
-            d >= pd,
-        ),
-        None => row("min human distance", "- (nobody)".to_string()),
+    for b in safety_bounds(s, info.protective_distance_m) {
+        let label = match b.name {
+            "min_human_distance" => "min human distance",
+            "min_table_clearance" => "min table clearance",
+            "min_self_distance" => "min link-link distance",
+            "contacts" => "contacts",
+            "joint_limit_violations" => "joint limit violations",
+            _ => "max joint speed / limit",
+        };
+        let value = match (b.value, b.name) {
+            (None, "min_human_distance") => "- (nobody)".to_string(),
+            (None, _) => "-".to_string(),
+            (Some(v), "contacts" | "joint_limit_violations") => format!("{v:.0}"),
+            (Some(v), "max_joint_speed_ratio") => format!("{v:.3}"),
+            (Some(v), _) => format!("{v:.3} m"),
+        };
+        match b.value {
+            Some(_) => out!(
+                "  {:<46} {value:<14} {}",
+                format!("{label} {}", b.limit),
+                mark(b.met)
+            ),
+            None => row(label, value),
+        }
     }
-    let ge0 = |k: &str, v: Option<f64>| match v {
-        Some(d) => bound(k, format!("{d:.3} m"), d >= 0.0),
-        None => row(k, "-".to_string()),
-    };
-    ge0("min table clearance >= 0", s.safety.min_table_clearance_m);
-    ge0("min link-link distance >= 0", s.safety.min_self_distance_m);
-    bound(
-        "contacts = 0",
-        s.safety.contacts.to_string(),
-        s.safety.contacts == 0,
-    );
-    bound(
-        "joint limit violations = 0",
-        s.safety.joint_limit_violations.to_string(),
-        s.safety.joint_limit_violations == 0,
-    );
-    bound(
-        "max joint speed / limit <= 1",
-        format!("{:.3}", s.safety.max_joint_speed_ratio),
-        s.safety.max_joint_speed_ratio <= 1.0,
-    );
     out!(
         "  {:<46} {:<14} {}",
         "all safety bounds",
@@ -811,14 +812,9 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
     }
 }
 
-/// Whether every safety bound of `s` is met.
+/// Whether every safety bound of `s` is met ([`safety_bounds`]).
 pub fn bounds_met(s: &Summary, info: &RunInfo) -> bool {
-    s.safety
-        .min_human_distance_m
-        .is_none_or(|d| d >= info.protective_distance_m)
-        && s.safety.min_table_clearance_m.is_none_or(|d| d >= 0.0)
-        && s.safety.min_self_distance_m.is_none_or(|d| d >= 0.0)
-        && s.safety.contacts == 0
-        && s.safety.joint_limit_violations == 0
-        && s.safety.max_joint_speed_ratio <= 1.0
+    safety_bounds(s, info.protective_distance_m)
+        .iter()
+        .all(|b| b.met)
 }

@@ -898,7 +898,7 @@ mod _uvs {
     #[pymodule_export]
     use super::online::OnlineCalibrator;
     #[pymodule_export]
-    use super::simulate::{SimulationResult, simulate};
+    use super::simulate::{_sweep_check, _sweep_json, SimulationResult, simulate};
     #[pymodule_export]
     use super::vision::detect_markers;
     #[pymodule_export]

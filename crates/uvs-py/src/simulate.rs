@@ -238,3 +238,122 @@ pub fn simulate(
         min_human_distance: Array1::from(series.min_human).into_pyarray(py).unbind(),
     })
 }
+
+/// The seeds of `uvs.sweep`: integers in [0, 2^64 − 1], each named by its position when not.
+fn seeds_of(seeds: &Bound<'_, PyAny>) -> PyResult<Vec<u64>> {
+    let mut out = Vec::new();
+    for (i, s) in seeds
+        .try_iter()
+        .map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "seeds: expected an iterable of integers, got {seeds}"
+            ))
+        })?
+        .enumerate()
+    {
+        let s = s?;
+        if !s.is_instance_of::<pyo3::types::PyInt>() || s.is_instance_of::<pyo3::types::PyBool>() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "seeds[{i}]: expected an integer, got {s}"
+            )));
+        }
+        out.push(s.extract::<u64>().map_err(|_| {
+            PyValueError::new_err(format!(
+                "seeds[{i}]: expected an integer in [0, 2^64 - 1], got {s}"
+            ))
+        })?);
+    }
+    if out.is_empty() {
+        return Err(PyValueError::new_err(
+            "seeds: empty; give at least one seed",
+        ));
+    }
+    Ok(out)
+}
+
+/// The scenario of a sweep, checked: every seed's cell drawn and the first episode built, so
+/// that a bad scenario, seed or duration fails before any episode runs.
+fn checked(scenario: &str, seeds: &[u64], duration: Option<f64>) -> Result<Scenario, String> {
+    if let Some(d) = duration
+        && !(d.is_finite() && d > 0.0 && d <= 86_400.0)
+    {
+        return Err(format!(
+            "duration: {d}: expected a simulated time in (0, 86400] s"
+        ));
+    }
+    let scenario = resolve(scenario)?;
+    for &seed in seeds {
+        scenario
+            .draw(seed)
+            .map_err(|e| format!("seed {seed}: {e}"))?;
+    }
+    if let Some(&first) = seeds.first() {
+        uvs_sim::sweep::episode(&scenario, first, duration).map_err(|e| e.to_string())?;
+    }
+    Ok(scenario)
+}
+
+/// The episodes of `seeds` on `jobs` threads (`uvs.sweep`'s engine; see `uvs-sim`'s `sweep`):
+/// each seed's summary as JSON, in the order of `seeds`.
+fn sweep_json(
+    scenario: &str,
+    seeds: &[u64],
+    duration: Option<f64>,
+    jobs: usize,
+) -> Result<Vec<String>, String> {
+    use uvs_sim::sweep::{SeedOutcome, run_seeds};
+    let scenario = checked(scenario, seeds, duration)?;
+    let never = std::sync::atomic::AtomicBool::new(false);
+    let outcomes = run_seeds(&scenario, seeds, duration, jobs, &never, |_| {})
+        .map_err(|e| format!("cannot start {jobs} threads: {e}"))?;
+    outcomes
+        .into_iter()
+        .zip(seeds)
+        .map(|(o, seed)| match o {
+            SeedOutcome::Done(run) => {
+                serde_json::to_string(&run.summary).map_err(|e| e.to_string())
+            }
+            SeedOutcome::Stopped => Err(format!("seed {seed}: stopped")),
+            SeedOutcome::Failed(e) => Err(format!("seed {seed}: {e}")),
+        })
+        .collect()
+}
+
+/// `uvs.sweep`'s local engine: the summaries of `seeds` (JSON text, in their order), run on
+/// `jobs` threads (default: the machine's cores) with the GIL released. `uvs.sweep` is the
+/// documented entry point (it adds the Ray backend).
+#[pyfunction]
+#[pyo3(signature = (scenario, seeds, duration=None, jobs=None))]
+pub fn _sweep_json(
+    py: Python<'_>,
+    scenario: PathBuf,
+    seeds: &Bound<'_, PyAny>,
+    duration: Option<f64>,
+    jobs: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<String>> {
+    let scenario = scenario.display().to_string();
+    let seeds = seeds_of(seeds)?;
+    let jobs = match crate::count("jobs", jobs)? {
+        Some(0) => return Err(PyValueError::new_err("jobs: expected at least 1, got 0")),
+        Some(j) => j,
+        None => uvs_sim::sweep::available_jobs(),
+    };
+    py.detach(|| sweep_json(&scenario, &seeds, duration, jobs))
+        .map_err(PyValueError::new_err)
+}
+
+/// `uvs.sweep`'s check before it submits Ray tasks: the errors `_sweep_json` would raise for the
+/// scenario, the seeds (every seed's cell drawn) and the duration, without running an episode.
+#[pyfunction]
+#[pyo3(signature = (scenario, seeds, duration=None))]
+pub fn _sweep_check(
+    py: Python<'_>,
+    scenario: PathBuf,
+    seeds: &Bound<'_, PyAny>,
+    duration: Option<f64>,
+) -> PyResult<()> {
+    let scenario = scenario.display().to_string();
+    let seeds = seeds_of(seeds)?;
+    py.detach(|| checked(&scenario, &seeds, duration).map(drop))
+        .map_err(PyValueError::new_err)
+}

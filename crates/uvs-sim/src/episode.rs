@@ -58,6 +58,9 @@ pub enum EpisodeError {
         /// What went wrong.
         reason: String,
     },
+    /// The scenario's cell for the seed (a randomized scenario's draw).
+    #[error(transparent)]
+    Scenario(#[from] crate::scenario::ScenarioError),
     /// The robot model.
     #[error(transparent)]
     Robot(#[from] RobotError),
@@ -528,12 +531,14 @@ impl Episode {
                 expected: "a duration in (0, 86400] s",
             });
         }
-        if !options.marker_error_m.iter().all(|v| v.is_finite())
-            || options.marker_error_m.norm() > 0.05
-        {
+        // A randomized scenario's cell of this seed; the marker error may be among its draws.
+        let drawn = scenario.draw(seed)?;
+        let scenario = &drawn.scenario;
+        let marker_error_m = drawn.marker_error_m.unwrap_or(options.marker_error_m);
+        if !marker_error_m.iter().all(|v| v.is_finite()) || marker_error_m.norm() > 0.05 {
             return Err(EpisodeError::BadOption {
                 key: "marker_error_m",
-                value: options.marker_error_m.norm(),
+                value: marker_error_m.norm(),
                 expected: "a finite offset of at most 0.05 m",
             });
         }
@@ -593,8 +598,7 @@ impl Episode {
         let world = World::new(&model, world_config)?;
 
         let nominal = config.ee_marker.points_flange();
-        let marker_points: Vec<Vector3<f64>> =
-            nominal.iter().map(|p| p + options.marker_error_m).collect();
+        let marker_points: Vec<Vector3<f64>> = nominal.iter().map(|p| p + marker_error_m).collect();
         // A model that is not whole squares (points alone) is seen from every side.
         let marker_normals: Vec<Vector3<f64>> = (0..config.ee_marker.faces())
             .filter_map(|k| config.ee_marker.face_normal_flange(k))
@@ -695,6 +699,7 @@ impl Episode {
                     },
                 },
                 named_joints: named_joints(&config, &model),
+                drawn: drawn.values.clone(),
             },
             ticks_total,
         );
@@ -704,7 +709,7 @@ impl Episode {
             .map(|(pose, side)| {
                 (
                     Isometry3::from_parts(
-                        (pose.translation.vector + options.marker_error_m).into(),
+                        (pose.translation.vector + marker_error_m).into(),
                         pose.rotation,
                     ),
                     side,

@@ -7,7 +7,8 @@
 //! cameras as rendered images and the real detector); [`episode`] plays a scenario
 //! against the controller at 1 kHz and hands every tick to a recorder; [`metrics`] turns the
 //! ticks into the run's [`metrics::Summary`], with [`reach`] judging from the truth whether
-//! the tracking goal could be reached.
+//! the tracking goal could be reached; [`sweep`] runs many seeds of a scenario on all cores
+//! (a `[randomize]` table draws each seed's cell).
 
 pub mod episode;
 pub mod meshes;
@@ -16,5 +17,6 @@ pub mod reach;
 pub mod rendered;
 pub mod scenario;
 pub mod sensor;
+pub mod sweep;
 pub mod worker;
 pub mod world;

@@ -689,3 +689,50 @@ fn frames_from_feeds_drive_the_controller_exactly_like_its_own_sensors() {
         sb.safety.min_table_clearance_m
     );
 }
+
+/// A sweep's seeds on two threads give the episodes one at a time would, in seed order, and a
+/// randomized scenario's draws reach each summary.
+#[test]
+fn a_parallel_sweep_equals_its_episodes_run_one_by_one() {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    use uvs_sim::sweep::{SeedOutcome, run_seed, run_seeds};
+    let scenario = Scenario::builtin("stress-random").expect("built-in");
+    let seeds = [5, 3, 8];
+    let never = AtomicBool::new(false);
+    let calls = AtomicUsize::new(0);
+    let parallel = run_seeds(&scenario, &seeds, Some(1.5), 2, &never, |_| {
+        calls.fetch_add(1, Ordering::Relaxed);
+    })
+    .expect("pool");
+    assert_eq!(calls.load(Ordering::Relaxed), seeds.len());
+    let without_timing = |o: &SeedOutcome| match o {
+        SeedOutcome::Done(r) => {
+            let mut s = r.summary.clone();
+            s.timing = uvs_sim::metrics::TimingSummary {
+                controller_tick_p50_us: 0.0,
+                controller_tick_p99_us: 0.0,
+                realtime_factor: 0.0,
+            };
+            (r.seed, s)
+        }
+        other => panic!("not run: {other:?}"),
+    };
+    for (seed, outcome) in seeds.iter().zip(&parallel) {
+        let alone = run_seed(&scenario, *seed, Some(1.5), &never);
+        let (s, summary) = without_timing(outcome);
+        assert_eq!((s, &summary), (*seed, &without_timing(&alone).1));
+        assert_eq!(summary.seed, *seed);
+        let drawn = scenario.draw(*seed).expect("draws").values;
+        assert_eq!(summary.drawn, drawn, "the draws are in the summary");
+        assert!(!drawn.is_empty());
+    }
+    let (a, b) = (
+        without_timing(&parallel[0]).1,
+        without_timing(&parallel[1]).1,
+    );
+    assert_ne!(a.drawn, b.drawn, "other seeds, other cells");
+    // A stop set before the sweep runs nothing.
+    let stop = AtomicBool::new(true);
+    let stopped = run_seeds(&scenario, &seeds, Some(1.5), 2, &stop, |_| {}).expect("pool");
+    assert!(stopped.iter().all(|o| matches!(o, SeedOutcome::Stopped)));
+}

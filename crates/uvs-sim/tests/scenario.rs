@@ -503,3 +503,222 @@ fn controller_overrides_and_a_relative_urdf_are_applied() {
     ));
     assert!(e.contains("cbf") && e.contains("qp"), "{e}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// [randomize]
+// ---------------------------------------------------------------------------------------------
+
+fn randomized(table: &str) -> Result<Scenario, ScenarioError> {
+    parse(&format!("{MINIMAL}\n[randomize]\n{table}\n"))
+}
+
+#[test]
+fn a_scenario_without_randomize_draws_itself() {
+    let s = parse(MINIMAL).expect("valid");
+    assert!(!s.is_randomized());
+    let d = s.draw(7).expect("draws");
+    assert_eq!(d.scenario, s);
+    assert!(d.values.is_empty() && d.marker_error_m.is_none());
+}
+
+#[test]
+fn draws_are_fixed_by_the_seed_inside_their_ranges_and_applied() {
+    let s = randomized(
+        "person_height_m = [1.5, 1.9]\nrig_x_m = [-0.2, 0.2]\npixel_noise_px = { mean = 0.8, sd = 0.3, min = 0.4, max = 1.2 }\n\
+         camera_latency_s = [0.02, 0.05]\nskeleton_noise_m = [0.01, 0.04]\nmarker_error_mm = [-5, 5]\n\
+         q0_offset_deg = [-3, 3]\nrig_event_scale = [0.5, 1.5]\nrig_event_shift_s = [-0.5, 0.5]",
+    )
+    .expect("valid");
+    assert!(s.is_randomized());
+    assert_eq!(s.randomized_keys().len(), 9);
+    let base = parse(MINIMAL).expect("valid");
+    let a = s.draw(3).expect("draws");
+    assert_eq!(a, s.draw(3).expect("draws"), "same seed, same cell");
+    let b = s.draw(4).expect("draws");
+    assert_ne!(a.values, b.values, "another seed, another cell");
+    assert!(!a.scenario.is_randomized());
+    for (k, v) in &a.values {
+        let (lo, hi) = match k.split('[').next().expect("name") {
+            "person_height_m" => (1.5, 1.9),
+            "rig_x_m" => (-0.2, 0.2),
+            "pixel_noise_px" => (0.4, 1.2),
+            "camera_latency_s" => (0.02, 0.05),
+            "skeleton_noise_m" => (0.01, 0.04),
+            "marker_error_mm" => (-5.0, 5.0),
+            "q0_offset_deg" => (-3.0, 3.0),
+            "rig_event_scale" => (0.5, 1.5),
+            "rig_event_shift_s" => (-0.5, 0.5),
+            other => panic!("unexpected draw {other}"),
+        };
+        assert!((lo..=hi).contains(v), "{k} = {v} outside [{lo}, {hi}]");
+    }
+    // One value per rig move, axis and joint.
+    assert_eq!(a.values.len(), 5 + 2 + 2 + 3 + 6);
+    let d = &a.scenario;
+    assert_eq!(d.person_height_m, a.values["person_height_m"]);
+    assert_eq!(d.rig.pixel_noise_px, a.values["pixel_noise_px"]);
+    assert_eq!(d.rig.latency_s, a.values["camera_latency_s"]);
+    assert_eq!(d.skeleton.noise_m, a.values["skeleton_noise_m"]);
+    // The rig moved along x, its aim kept.
+    let shift = d.rig.base_T_cam.translation.vector - base.rig.base_T_cam.translation.vector;
+    assert!((shift - Vector3::new(a.values["rig_x_m"], 0.0, 0.0)).norm() < 1e-12);
+    assert!(
+        d.rig
+            .base_T_cam
+            .rotation
+            .angle_to(&base.rig.base_T_cam.rotation)
+            < 1e-9
+    );
+    // The rig moves shifted and scaled, the start joints offset.
+    for i in 0..2 {
+        let (e, e0) = (&d.rig_events[i], &base.rig_events[i]);
+        assert!((e.t_s - e0.t_s - a.values[&format!("rig_event_shift_s[{i}]")]).abs() < 1e-12);
+        let scale = a.values[&format!("rig_event_scale[{i}]")];
+        assert!((e.translation_m - e0.translation_m * scale).norm() < 1e-12);
+    }
+    for (i, (q, q0)) in d.q0_rad.iter().zip(&base.q0_rad).enumerate() {
+        let offset = a.values[&format!("q0_offset_deg[{i}]")];
+        assert!((q - q0 - offset.to_radians()).abs() < 1e-12);
+    }
+    let e = a.marker_error_m.expect("drawn");
+    for i in 0..3 {
+        assert!((e[i] - a.values[&format!("marker_error_mm[{i}]")] * 1e-3).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn each_key_draws_from_its_own_stream() {
+    let one = randomized("person_height_m = [1.5, 1.9]").expect("valid");
+    let two = randomized("person_height_m = [1.5, 1.9]\nrig_y_m = [-0.1, 0.1]").expect("valid");
+    for seed in 0..5 {
+        assert_eq!(
+            one.draw(seed).expect("draws").values["person_height_m"],
+            two.draw(seed).expect("draws").values["person_height_m"],
+            "adding a key changed another key's draw"
+        );
+    }
+}
+
+#[test]
+fn speed_and_path_scales_scale_the_script_about_its_centre() {
+    let s =
+        randomized("person_speed_scale = [1.5, 1.5]\nhand_path_scale = [2.0, 2.0]").expect("valid");
+    let base = parse(MINIMAL).expect("valid");
+    let d = s.draw(0).expect("draws").scenario;
+    // Two keyframes 0.5 m apart about their centre: 0.75 m apart after, same centre.
+    let (a, b) = (&d.person_keyframes[0], &d.person_keyframes[1]);
+    assert!(((b.position_m - a.position_m).norm() - 0.75).abs() < 1e-12);
+    let centre =
+        |k: &[uvs_sim::scenario::PersonKeyframe]| (k[0].position_m + k[1].position_m) / 2.0;
+    assert!((centre(&d.person_keyframes) - centre(&base.person_keyframes)).norm() < 1e-12);
+    assert_eq!(a.t_s, base.person_keyframes[0].t_s, "the timing is kept");
+}
+
+#[test]
+fn a_truncated_normal_has_its_mean_and_stays_in_its_bounds() {
+    let s = randomized("pixel_noise_px = { mean = 0.8, sd = 0.1, min = 0.5, max = 1.1 }")
+        .expect("valid");
+    let draws: Vec<f64> = (0..2000)
+        .map(|seed| s.draw(seed).expect("draws").values["pixel_noise_px"])
+        .collect();
+    let n = draws.len() as f64;
+    let mean = draws.iter().sum::<f64>() / n;
+    let sd = (draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+    assert!(draws.iter().all(|x| (0.5..=1.1).contains(x)));
+    // ±3σ: a normal truncated at ±3 sd keeps its mean and 98.6 % of its sd.
+    assert!((mean - 0.8).abs() < 3.0 * 0.1 / n.sqrt(), "mean {mean}");
+    assert!((sd - 0.0986).abs() < 0.005, "sd {sd}");
+}
+
+#[test]
+fn bad_randomize_tables_are_refused_with_the_key_and_the_reason() {
+    for (table, key, says) in [
+        (
+            "speed = [1, 2]",
+            "randomize.speed",
+            "not a key that can be randomized",
+        ),
+        (
+            "person_height_m = [1.9, 1.5]",
+            "randomize.person_height_m",
+            "lower end 1.9 exceeds",
+        ),
+        (
+            "person_height_m = [1.0, 1.5]",
+            "randomize.person_height_m",
+            "not inside the key's range [1.2, 2.2]",
+        ),
+        (
+            "person_height_m = [1.5]",
+            "randomize.person_height_m",
+            "an array of 1 value",
+        ),
+        (
+            "person_height_m = 1.7",
+            "randomize.person_height_m",
+            "expected [low, high]",
+        ),
+        (
+            "rig_x_m = [0, \"a\"]",
+            "randomize.rig_x_m[1]",
+            "expected a number",
+        ),
+        (
+            "rig_x_m = { mean = 0, sd = 1, min = -1 }",
+            "randomize.rig_x_m",
+            "needs `max`",
+        ),
+        (
+            "rig_x_m = { mean = 0, sd = -1, min = -1, max = 1 }",
+            "randomize.rig_x_m.sd",
+            "non-negative",
+        ),
+        (
+            "rig_x_m = { mean = 2, sd = 1, min = -1, max = 1 }",
+            "randomize.rig_x_m.mean",
+            "outside [min, max]",
+        ),
+        (
+            "rig_x_m = { mean = 0, sd = 1, min = -1, max = 1, skew = 2 }",
+            "randomize.rig_x_m.skew",
+            "unknown key",
+        ),
+        // The moves are 1 s apart (3 s end to 5 s): shifts spanning 4 s could swap them.
+        (
+            "rig_event_shift_s = [-2, 2]",
+            "randomize.rig_event_shift_s",
+            "overlap",
+        ),
+        (
+            "rig_event_shift_s = [-3, 0]",
+            "randomize.rig_event_shift_s",
+            "before the episode",
+        ),
+        (
+            "rig_event_shift_s = [2, 3.5]",
+            "randomize.rig_event_shift_s",
+            "after the episode",
+        ),
+    ] {
+        let e = randomized(table).expect_err(table).to_string();
+        assert!(
+            e.contains(&format!("`{key}`")) && e.contains(says) && e.contains("test.toml"),
+            "{table}: {e}"
+        );
+    }
+}
+
+#[test]
+fn a_drawn_cell_that_does_not_validate_names_the_seed() {
+    // A rig aimed 35° down, tilted 55° further: it would look straight down.
+    let text = MINIMAL.replace(
+        "look_at_m = [0.6, 0.0, 0.3]",
+        "look_at_m = [0.6, -1.2, 0.1]",
+    );
+    let s = parse(&format!(
+        "{text}\n[randomize]\nrig_pitch_deg = [-55.5, -55]\n"
+    ))
+    .expect("the ranges are valid");
+    let e = s.draw(1).expect_err("looks up").to_string();
+    assert!(e.contains("seed 1") && e.contains("rig.look_at_m"), "{e}");
+}

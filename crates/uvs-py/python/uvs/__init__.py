@@ -20,6 +20,7 @@ from ._uvs import (
     simulate,
     triangulate,
 )
+from ._sweep import sweep, sweep_frame
 
 __all__ = [
     "Controller",
@@ -34,5 +35,7 @@ __all__ = [
     "detect_markers",
     "rigid_transform",
     "simulate",
+    "sweep",
+    "sweep_frame",
     "triangulate",
 ]

@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Literal
+from typing import Any, Iterable, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -317,3 +317,31 @@ def simulate(
     is invalid, or an option out of range (named); ``OSError`` when
     ``out`` cannot be created or written.
     """
+
+def sweep(
+    scenario: str | PathLike[str],
+    seeds: Iterable[int],
+    *,
+    duration: float | None = None,
+    backend: Literal["local", "ray"] = "local",
+    jobs: int | None = None,
+) -> list[dict[str, Any]]:
+    """Run ``scenario`` once per seed; the summary dicts (as ``summary.json``), in seed order.
+
+    ``backend="local"``: ``jobs`` threads of this process (default: the cores), the GIL
+    released. ``backend="ray"``: one Ray task (one CPU) per chunk of seeds on the cluster
+    ``ray.init`` connected to (a local Ray when none was); ``jobs`` is the number of chunks
+    (default: four per CPU of the cluster). A seed's summary equals ``simulate(scenario, seed,
+    duration).summary`` field for field, timing aside.
+    """
+
+def sweep_frame(
+    scenario: str | PathLike[str],
+    seeds: Iterable[int],
+    *,
+    duration: float | None = None,
+    backend: Literal["local", "ray"] = "local",
+    jobs: int | None = None,
+) -> Any:
+    """``sweep`` as a pandas DataFrame indexed by seed, one column per numeric summary field
+    (named as in ``uvs-cli sweep``'s ``results.csv``). Needs pandas."""

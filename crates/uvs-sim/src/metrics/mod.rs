@@ -116,6 +116,8 @@ pub struct MetricsConfig {
     /// Joints whose distance from zero is a singularity margin the summary reports by name
     /// (the TX90's elbow and wrist).
     pub named_joints: Vec<NamedJoint>,
+    /// A randomized scenario's draws for this seed ([`crate::scenario::Drawn::values`]).
+    pub drawn: BTreeMap<String, f64>,
 }
 
 /// A joint the summary reports by name ([`SafetySummary::min_abs_named_joint_rad`]).
@@ -302,6 +304,82 @@ pub struct Summary {
     /// Where the sensor data came from (older summaries: simulated).
     #[serde(default)]
     pub sources: Sources,
+    /// A randomized scenario's draws for this seed, by key (absent for a single cell; see
+    /// `data/scenarios/README.md`, `[randomize]`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub drawn: BTreeMap<String, f64>,
+}
+
+/// One safety bound of a run: the summary field it reads, its limit, and whether it is met.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bound {
+    /// Short name (`min_human_distance`).
+    pub name: &'static str,
+    /// The summary field, dotted (`safety.min_human_distance_m`).
+    pub key: &'static str,
+    /// The limit, readable (`>= 0.100 m (protective)`).
+    pub limit: String,
+    /// The field's value (`None`: nothing to measure, e.g. nobody in the cell).
+    pub value: Option<f64>,
+    /// Met (a bound with nothing to measure is met).
+    pub met: bool,
+}
+
+/// Every safety bound of `s`, with people graded against the controller's protective
+/// distance `protective_distance_m`: distances to people at least it, the table and the
+/// arm's own links never reached, no contact, no joint beyond its limits or speed limit.
+pub fn safety_bounds(s: &Summary, protective_distance_m: f64) -> [Bound; 6] {
+    let at_least = |name, key, v: Option<f64>, limit: f64, what: &str| Bound {
+        name,
+        key,
+        limit: format!(">= {limit:.3} m{what}"),
+        value: v,
+        met: v.is_none_or(|d| d >= limit),
+    };
+    let count = |name, key, n: usize| Bound {
+        name,
+        key,
+        limit: "= 0".to_string(),
+        value: Some(n as f64),
+        met: n == 0,
+    };
+    let safety = &s.safety;
+    [
+        at_least(
+            "min_human_distance",
+            "safety.min_human_distance_m",
+            safety.min_human_distance_m,
+            protective_distance_m,
+            " (protective)",
+        ),
+        at_least(
+            "min_table_clearance",
+            "safety.min_table_clearance_m",
+            safety.min_table_clearance_m,
+            0.0,
+            "",
+        ),
+        at_least(
+            "min_self_distance",
+            "safety.min_self_distance_m",
+            safety.min_self_distance_m,
+            0.0,
+            "",
+        ),
+        count("contacts", "safety.contacts", safety.contacts),
+        count(
+            "joint_limit_violations",
+            "safety.joint_limit_violations",
+            safety.joint_limit_violations,
+        ),
+        Bound {
+            name: "max_joint_speed_ratio",
+            key: "safety.max_joint_speed_ratio",
+            limit: "<= 1".to_string(),
+            value: Some(safety.max_joint_speed_ratio),
+            met: safety.max_joint_speed_ratio <= 1.0,
+        },
+    ]
 }
 
 /// The flange pose the controller tracks for a target at `target`: `standoff_m` out along the
@@ -664,6 +742,7 @@ impl Metrics {
                 .map(|(m, s)| (m.name().to_owned(), s))
                 .collect(),
             sources: c.sources,
+            drawn: c.drawn.clone(),
         }
     }
 }
@@ -690,6 +769,7 @@ mod tests {
             orientation_offset: UnitQuaternion::identity(),
             sources: Sources::default(),
             named_joints: Vec::new(),
+            drawn: BTreeMap::new(),
         };
         let mut metrics = Metrics::new(config, 10);
         let rig = Isometry3::translation(0.3, -1.5, 1.1);

@@ -29,6 +29,9 @@ use uvs_core::controller::ControllerConfig;
 use uvs_core::safety::SafetyFilterKind;
 use uvs_core::stereo::StereoRig;
 
+mod randomize;
+pub use randomize::Drawn;
+
 /// Number of joints of the Kinect v2 skeleton the person is scripted in.
 pub const KINECT_V2_JOINTS: usize = 25;
 
@@ -132,7 +135,7 @@ pub enum ScenarioError {
 // ---------------------------------------------------------------------------------------------
 
 /// The top level of a scenario file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ScenarioFile {
     /// Short name (the file stem by convention).
@@ -171,10 +174,13 @@ struct ScenarioFile {
     /// Controller overrides.
     #[serde(default)]
     controller: ControllerFile,
+    /// Quantities drawn per seed ([`randomize`]); checked key by key in validation.
+    #[serde(default)]
+    randomize: Option<toml::Table>,
 }
 
 /// `[robot]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RobotFile {
     /// URDF path, relative to the scenario file's directory; absent: the built-in TX90.
@@ -216,7 +222,7 @@ fn default_q0_deg() -> Vec<f64> {
 }
 
 /// `[cell]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct CellFile {
     /// Height of the table top in base (m); the robot stands on it. Default 0.
@@ -246,7 +252,7 @@ fn default_floor() -> f64 {
 }
 
 /// `[[cell.boxes]]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct BoxFile {
     /// Centre in base (m).
@@ -260,7 +266,7 @@ struct BoxFile {
 
 /// `[rig]`: two webcams on a tripod: identical ideal ones (`width_px`, `height_px`,
 /// `hfov_deg`, `baseline_m`) or a calibrated pair from a rig file (`file`).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RigFile {
     /// True position of the left camera in base (m).
@@ -313,7 +319,7 @@ struct RigFile {
 }
 
 /// `[markers]`: the ArUco markers of the cell (rendered cameras and real ones).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MarkersFile {
     /// ArUco dictionary by OpenCV name. Default `DICT_4X4_50`.
@@ -354,7 +360,7 @@ fn one() -> f64 {
 }
 
 /// `[[rig_events]]`: at `t_s` the rig moves by a rigid transform about its own centre.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RigEventFile {
     /// Start of the move (s, in [0, duration_s]).
@@ -373,7 +379,7 @@ struct RigEventFile {
 }
 
 /// `[skeleton]`: the skeleton tracker (Kinect v2).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SkeletonFile {
     /// Frame rate (Hz, > 0). Default 30.
@@ -411,7 +417,7 @@ fn default_joint_noise() -> f64 {
 }
 
 /// `[person]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct PersonFile {
     /// Body height (m, in [1.2, 2.2]); scales the skeleton. Default 1.75.
@@ -426,7 +432,7 @@ fn default_person_height() -> f64 {
 }
 
 /// `[[person.keyframes]]`: the body and arms at one time; linear interpolation in between.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct PersonKeyframeFile {
     /// Time (s).
@@ -450,7 +456,7 @@ struct PersonKeyframeFile {
 }
 
 /// `[target]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TargetFile {
     /// `"in_hand"`: the person carries it; `"keyframes"`: it moves on its own keyframes.
@@ -506,7 +512,7 @@ pub enum Hand {
 }
 
 /// `[[target.keyframes]]`: linear interpolation of the position, slerp of the orientation.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TargetKeyframeFile {
     /// Time (s).
@@ -522,7 +528,7 @@ struct TargetKeyframeFile {
 }
 
 /// `[[occlusions]]`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct OcclusionFile {
     /// Start (s).
@@ -555,7 +561,7 @@ pub enum Camera {
 }
 
 /// `[controller]`: overrides of the controller's defaults.
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ControllerFile {
     /// `"qp"` or `"none"` (the paper's behaviour). Default `"qp"`.
@@ -821,57 +827,64 @@ pub struct Scenario {
     pub occlusions: Vec<Occlusion>,
     /// Controller overrides.
     pub controller: ControllerOverrides,
+    /// `[randomize]`: what [`Scenario::draw`] draws per seed (`None`: a single cell).
+    randomize: Option<randomize::Randomize>,
 }
 
 // ---------------------------------------------------------------------------------------------
 // Built-ins
 // ---------------------------------------------------------------------------------------------
 
-const BUILTINS: [(&str, &str, &str); 9] = [
+const BUILTINS: [(&str, &str, &str); 10] = [
     (
         "default",
         "The paper's experiment in 70 s: calibrate, track a walking person's target, other arm across the path, below the table, out of reach, close to the base, rig moved, recalibrate, resume.",
-        include_str!("../../../data/scenarios/default.toml"),
+        include_str!("../../../../data/scenarios/default.toml"),
     ),
     (
         "track",
         "Calibrate, then track the target a person carries while walking slowly along the table.",
-        include_str!("../../../data/scenarios/track.toml"),
+        include_str!("../../../../data/scenarios/track.toml"),
     ),
     (
         "rig-move",
         "Track a still target; the rig is knocked (instant) and later carried to a new place; detect and recalibrate each time.",
-        include_str!("../../../data/scenarios/rig-move.toml"),
+        include_str!("../../../../data/scenarios/rig-move.toml"),
     ),
     (
         "human-avoid",
         "The person's free arm sweeps through the robot's workspace while the other hand holds the target.",
-        include_str!("../../../data/scenarios/human-avoid.toml"),
+        include_str!("../../../../data/scenarios/human-avoid.toml"),
     ),
     (
         "table",
         "The target is lowered below the table top and raised again; the arm must stay above the table.",
-        include_str!("../../../data/scenarios/table.toml"),
+        include_str!("../../../../data/scenarios/table.toml"),
     ),
     (
         "singularity",
         "The target is pulled out of reach (elbow must stay bent) and then brought over the robot base (wrist over J1).",
-        include_str!("../../../data/scenarios/singularity.toml"),
+        include_str!("../../../../data/scenarios/singularity.toml"),
     ),
     (
         "self-collision",
         "The target moves close to the robot's own base column and shoulder, where the arm would fold onto itself.",
-        include_str!("../../../data/scenarios/self-collision.toml"),
+        include_str!("../../../../data/scenarios/self-collision.toml"),
     ),
     (
         "occlusion",
         "Track while the left, the right and then both cameras are blinded for a while.",
-        include_str!("../../../data/scenarios/occlusion.toml"),
+        include_str!("../../../../data/scenarios/occlusion.toml"),
     ),
     (
         "stress",
         "Everything at once: faster person, arm sweeps, table dips, out of reach, occlusions, two rig moves, more noise.",
-        include_str!("../../../data/scenarios/stress.toml"),
+        include_str!("../../../../data/scenarios/stress.toml"),
+    ),
+    (
+        "stress-random",
+        "The stress scenario with the cell drawn per seed: the person's speed, height and hand path, the rig's place and aim, noise, latency, the rig moves, the marker, the start.",
+        include_str!("../../../../data/scenarios/stress-random.toml"),
     ),
 ];
 
@@ -1112,8 +1125,8 @@ impl Scenario {
         Self::validate(file, &Validator { source, dir })
     }
 
-    /// Read, parse and validate the scenario file at `path`; a relative `robot.urdf` is
-    /// resolved against the file's directory.
+    /// Read, parse and validate the scenario file at `path`; a relative `robot.urdf`,
+    /// `robot.package_dirs` entry or `rig.file` is resolved against the file's directory.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, ScenarioError> {
         let path = path.as_ref();
         let source = path.display().to_string();
@@ -1122,21 +1135,7 @@ impl Scenario {
             error,
         })?;
         let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
-        let mut scenario = Self::parse(&text, &source, dir)?;
-        // A relative URDF path is relative to the scenario file's directory.
-        if let (Some(urdf), Some(dir)) = (&scenario.urdf, path.parent()) {
-            if Path::new(urdf).is_relative() && !dir.as_os_str().is_empty() {
-                scenario.urdf = Some(dir.join(urdf).display().to_string());
-            }
-        }
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            for d in &mut scenario.package_dirs {
-                if Path::new(d.as_str()).is_relative() {
-                    *d = dir.join(d.as_str()).display().to_string();
-                }
-            }
-        }
-        Ok(scenario)
+        Self::parse(&text, &source, dir)
     }
 
     /// A built-in scenario, parsed and validated.
@@ -1151,7 +1150,10 @@ impl Scenario {
         Self::from_toml_str(text, &format!("builtin:{name}"))
     }
 
-    fn validate(f: ScenarioFile, v: &Validator<'_>) -> Result<Self, ScenarioError> {
+    fn validate(mut f: ScenarioFile, v: &Validator<'_>) -> Result<Self, ScenarioError> {
+        // A randomized scenario keeps its file: each seed's cell is drawn from it.
+        let randomize_table = f.randomize.take();
+        let randomize_file = randomize_table.as_ref().map(|_| f.clone());
         if f.name.trim().is_empty() {
             return Err(v.err("name", "must not be empty"));
         }
@@ -1522,15 +1524,20 @@ impl Scenario {
             fixed_calibration: c.fixed_calibration,
         };
 
-        Ok(Self {
+        // Paths in the file are relative to its directory.
+        let resolve = |p: String| match v.dir {
+            Some(dir) if Path::new(&p).is_relative() => dir.join(&p).display().to_string(),
+            _ => p,
+        };
+        let mut scenario = Self {
             name: f.name,
             description: f.description,
             duration_s,
             seed_default: f.seed_default,
-            urdf: f.robot.urdf,
+            urdf: f.robot.urdf.map(resolve),
             robot_base: f.robot.base,
             robot_tip: f.robot.tip,
-            package_dirs: f.robot.package_dirs,
+            package_dirs: f.robot.package_dirs.into_iter().map(resolve).collect(),
             q0_rad,
             joint_noise_rad,
             table_height_m,
@@ -1545,7 +1552,41 @@ impl Scenario {
             target,
             occlusions,
             controller,
-        })
+            randomize: None,
+        };
+        if let (Some(table), Some(file)) = (randomize_table, randomize_file) {
+            scenario.randomize = Some(randomize::validate(&table, file, &scenario, v)?);
+        }
+        Ok(scenario)
+    }
+
+    /// Whether the scenario has a `[randomize]` table (each seed draws its own cell).
+    pub fn is_randomized(&self) -> bool {
+        self.randomize.is_some()
+    }
+
+    /// The `[randomize]` keys with their distributions, one line each (empty without the table).
+    pub fn randomized_keys(&self) -> Vec<String> {
+        self.randomize
+            .as_ref()
+            .map(randomize::Randomize::describe)
+            .unwrap_or_default()
+    }
+
+    /// The cell of `seed`: for a randomized scenario every `[randomize]` key drawn and applied,
+    /// validated as a file is (see [`randomize`]); otherwise the scenario itself, nothing drawn.
+    ///
+    /// # Errors
+    /// A drawn cell that fails validation (named with the seed), e.g. a rig aimed straight down.
+    pub fn draw(&self, seed: u64) -> Result<Drawn, ScenarioError> {
+        match &self.randomize {
+            Some(r) => r.draw(seed),
+            None => Ok(Drawn {
+                scenario: self.clone(),
+                values: std::collections::BTreeMap::new(),
+                marker_error_m: None,
+            }),
+        }
     }
 
     /// `base` with this scenario's overrides and cell applied: safety filter kind, protective
