@@ -738,34 +738,41 @@ pub struct Marker {
     pub x: f64,
 }
 
-/// A histogram of `values` (the finite ones) into `path`, with `markers` drawn as dashed
-/// vertical lines; the note says how many values were not finite (e.g. a move never
-/// recalibrated).
-pub fn histogram(
-    path: &Path,
-    title: &str,
-    x_desc: &str,
-    values: &[f64],
-    markers: &[Marker],
-) -> Result<(), String> {
-    font()?;
-    draw_histogram(path, title, x_desc, values, markers)
-        .map_err(|e| format!("{}: {e}", path.display()))
+/// A histogram's content.
+pub struct Histogram<'a> {
+    /// The title (what is counted is added to it).
+    pub title: &'a str,
+    /// The x axis (the values' unit).
+    pub x_desc: &'a str,
+    /// What one value is (`runs`, `rig moves`): the y axis.
+    pub counted: &'a str,
+    /// What a value that is not finite means (`without a value`, `never recalibrated`).
+    pub missing: &'a str,
+    /// The values (those that are not finite are counted, not drawn).
+    pub values: Vec<f64>,
+    /// Bounds and aims, drawn as dashed vertical lines.
+    pub markers: Vec<Marker>,
 }
 
-fn draw_histogram(
-    path: &Path,
-    title: &str,
-    x_desc: &str,
-    values: &[f64],
-    markers: &[Marker],
-) -> Res {
-    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
-    let missing = values.len() - finite.len();
+/// Draw `h` into `path`.
+pub fn histogram(path: &Path, h: &Histogram<'_>) -> Result<(), String> {
+    font()?;
+    draw_histogram(path, h).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn draw_histogram(path: &Path, h: &Histogram<'_>) -> Res {
+    let finite: Vec<f64> = h.values.iter().copied().filter(|v| v.is_finite()).collect();
+    let missing = h.values.len() - finite.len();
     let root = BitMapBackend::new(path, (900, 560)).into_drawing_area();
     root.fill(&WHITE)?;
-    let (lo, hi) =
-        range(finite.iter().copied().chain(markers.iter().map(|m| m.x))).unwrap_or((0.0, 1.0));
+    let marks = h.markers.iter().map(|m| m.x);
+    let (lo, hi) = match range(finite.iter().copied().chain(marks.clone())) {
+        // Nothing but the markers: from zero to past the farthest one.
+        Some(_) if finite.is_empty() => range(marks.chain([0.0]))
+            .map_or((0.0, 1.0), |(a, b)| (a.min(0.0), b.max(a + 1e-9) * 1.5)),
+        Some(r) => r,
+        None => (0.0, 1.0),
+    };
     let pad = 0.04 * (hi - lo).max(1e-9);
     let (x0, x1) = (lo - pad, hi + pad);
     // Square-root rule, between 10 and 60 bins.
@@ -777,11 +784,11 @@ fn draw_histogram(
         counts[k] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(0).max(1) as f64 * 1.25;
-    let caption = if missing > 0 {
-        format!("{title} ({} runs; {missing} without a value)", values.len())
-    } else {
-        format!("{title} ({} runs)", values.len())
-    };
+    let mut caption = format!("{} ({} {}", h.title, h.values.len(), h.counted);
+    if missing > 0 {
+        caption.push_str(&format!("; {missing} {}", h.missing));
+    }
+    caption.push(')');
     let mut chart = ChartBuilder::on(&root)
         .caption(caption, ("sans-serif", 20))
         .margin(12)
@@ -790,8 +797,8 @@ fn draw_histogram(
         .build_cartesian_2d(x0..x1, 0.0..top)?;
     chart
         .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc("runs")
+        .x_desc(h.x_desc)
+        .y_desc(h.counted)
         .label_style(("sans-serif", 14))
         .draw()?;
     chart.draw_series(counts.iter().enumerate().map(|(k, &c)| {
@@ -801,7 +808,7 @@ fn draw_histogram(
             COLORS[0].mix(0.7).filled(),
         )
     }))?;
-    for (i, m) in markers.iter().enumerate() {
+    for (i, m) in h.markers.iter().enumerate() {
         let color = COLORS[(i + 3) % COLORS.len()];
         let dashes = (0..40).map(|k| {
             let y = top * f64::from(k) / 40.0;
@@ -814,7 +821,7 @@ fn draw_histogram(
                 PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
             });
     }
-    if !markers.is_empty() {
+    if !h.markers.is_empty() {
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperRight)

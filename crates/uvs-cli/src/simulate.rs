@@ -768,7 +768,8 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
                 format!("{label} {}", b.limit),
                 mark(b.met)
             ),
-            None => row(label, value),
+            None if b.name == "min_human_distance" => row(label, value),
+            None => row(&format!("{label} {}", b.limit), value),
         }
     }
     out!(

@@ -30,7 +30,7 @@ use uvs_sim::metrics::{Summary, safety_bounds};
 use uvs_sim::scenario::Scenario;
 use uvs_sim::sweep::{SeedOutcome, SeedRun, available_jobs, run_seeds};
 
-use crate::plots::{Marker, histogram};
+use crate::plots::{Histogram, Marker, histogram};
 use crate::simulate::{Outcome, Play, episode_for, interrupt_flag, play, resolve_scenario};
 
 /// Arguments of `sweep`.
@@ -429,54 +429,73 @@ fn draw_plots(dir: &Path, runs: &[&SeedRun]) -> Result<Vec<PathBuf>, String> {
             .map(|v| v.map_or(f64::NAN, |x| x * scale))
             .collect()
     };
-    // File, title, unit, values, bound or aim.
-    type Histogram<'a> = (&'a str, &'a str, &'a str, Vec<f64>, Vec<Marker>);
-    let plots: [Histogram<'_>; 4] = [
+    let runs_of = |title, x_desc, values, markers| Histogram {
+        title,
+        x_desc,
+        counted: "runs",
+        missing: "without a value",
+        values,
+        markers,
+    };
+    let plots = [
         (
             "min_human_distance.png",
-            "minimum arm-person distance",
-            "m",
-            series("safety.min_human_distance_m", 1.0),
-            vec![Marker {
-                label: format!("protective distance {protective:.2} m (bound)"),
-                x: protective,
-            }],
+            runs_of(
+                "minimum arm-person distance",
+                "m",
+                series("safety.min_human_distance_m", 1.0),
+                vec![Marker {
+                    label: format!("protective distance {protective:.2} m (bound)"),
+                    x: protective,
+                }],
+            ),
         ),
         (
             "table_clearance.png",
-            "minimum table clearance",
-            "m",
-            series("safety.min_table_clearance_m", 1.0),
-            vec![Marker {
-                label: "the table (bound)".into(),
-                x: 0.0,
-            }],
+            runs_of(
+                "minimum table clearance",
+                "m",
+                series("safety.min_table_clearance_m", 1.0),
+                vec![Marker {
+                    label: "the table (bound)".into(),
+                    x: 0.0,
+                }],
+            ),
         ),
         (
             "steady_tracking_error.png",
-            "steady tracking error, RMS",
-            "mm",
-            series("tracking.steady_rms_mm", 1.0),
-            vec![Marker {
-                label: "15 mm (aim)".into(),
-                x: 15.0,
-            }],
+            Histogram {
+                missing: "never settled",
+                ..runs_of(
+                    "steady tracking error, RMS",
+                    "mm",
+                    series("tracking.steady_rms_mm", 1.0),
+                    vec![Marker {
+                        label: "15 mm (aim)".into(),
+                        x: 15.0,
+                    }],
+                )
+            },
         ),
         (
             "recalibration_time.png",
-            "time from a rig move to the new calibration",
-            "s",
-            series("rig_moves[].recalibrated_after_s", 1.0),
-            vec![Marker {
-                label: "20 s (aim)".into(),
-                x: 20.0,
-            }],
+            Histogram {
+                title: "time from a rig move to the new calibration",
+                x_desc: "s",
+                counted: "rig moves",
+                missing: "never recalibrated",
+                values: series("rig_moves[].recalibrated_after_s", 1.0),
+                markers: vec![Marker {
+                    label: "20 s (aim)".into(),
+                    x: 20.0,
+                }],
+            },
         ),
     ];
     let mut written = Vec::new();
-    for (name, title, unit, values, markers) in plots {
+    for (name, h) in &plots {
         let path = dir.join(name);
-        histogram(&path, title, unit, &values, &markers)?;
+        histogram(&path, h)?;
         written.push(path);
     }
     Ok(written)

@@ -329,10 +329,10 @@ pub struct Bound {
 /// distance `protective_distance_m`: distances to people at least it, the table and the
 /// arm's own links never reached, no contact, no joint beyond its limits or speed limit.
 pub fn safety_bounds(s: &Summary, protective_distance_m: f64) -> [Bound; 6] {
-    let at_least = |name, key, v: Option<f64>, limit: f64, what: &str| Bound {
+    let at_least = |name, key, v: Option<f64>, limit: f64, text: String| Bound {
         name,
         key,
-        limit: format!(">= {limit:.3} m{what}"),
+        limit: text,
         value: v,
         met: v.is_none_or(|d| d >= limit),
     };
@@ -350,21 +350,21 @@ pub fn safety_bounds(s: &Summary, protective_distance_m: f64) -> [Bound; 6] {
             "safety.min_human_distance_m",
             safety.min_human_distance_m,
             protective_distance_m,
-            " (protective)",
+            format!(">= {protective_distance_m:.3} m (protective)"),
         ),
         at_least(
             "min_table_clearance",
             "safety.min_table_clearance_m",
             safety.min_table_clearance_m,
             0.0,
-            "",
+            ">= 0".to_string(),
         ),
         at_least(
             "min_self_distance",
             "safety.min_self_distance_m",
             safety.min_self_distance_m,
             0.0,
-            "",
+            ">= 0".to_string(),
         ),
         count("contacts", "safety.contacts", safety.contacts),
         count(
