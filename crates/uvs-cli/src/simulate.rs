@@ -161,8 +161,8 @@ fn print_profile(command: &str, p: &uvs_sim::episode::Profile, wall_s: f64) {
     }
 }
 
-/// Directories created by [`prepare_out`], removed again if the run cannot start.
-struct Created(Option<PathBuf>);
+/// Directories created by [`prepare_out_dir`], removed again if the run cannot start.
+pub(crate) struct Created(Option<PathBuf>);
 
 impl Created {
     fn undo(&self, out: &Path) {
@@ -181,26 +181,48 @@ impl Created {
 const RUN_FILES: [&str; 2] = ["run.mcap", "summary.json"];
 
 fn prepare_out(out: &Path, force: bool) -> Result<Created> {
+    prepare_out_dir(out, force, &RUN_FILES, &[], "a run")
+}
+
+/// Make `out` ready for a command's files: `files` and `dirs` (whole) that a previous run left
+/// there are refused without `force` and removed with it, and so are the PNGs of `plots/` (the
+/// directory too once empty: other files in it are kept). `what` names the previous run in the
+/// refusal. A directory created here is removed again by [`Created::undo`].
+pub(crate) fn prepare_out_dir(
+    out: &Path,
+    force: bool,
+    files: &[&str],
+    dirs: &[&str],
+    what: &str,
+) -> Result<Created> {
     if out.exists() {
         if !out.is_dir() {
             bail!("--out {}: exists and is not a directory", out.display());
         }
-        let existing: Vec<&str> = RUN_FILES
+        let existing: Vec<&str> = files
             .iter()
+            .chain(dirs)
             .copied()
             .filter(|f| out.join(f).exists())
             .collect();
         if !existing.is_empty() && !force {
             bail!(
-                "--out {}: a run is already there ({}); pass --force to overwrite it",
+                "--out {}: {what} is already there ({}); pass --force to replace it",
                 out.display(),
                 existing.join(", ")
             );
         }
-        for f in RUN_FILES {
+        for f in files {
             let p = out.join(f);
             if p.exists() {
                 std::fs::remove_file(&p)
+                    .with_context(|| format!("--out {}: cannot remove", p.display()))?;
+            }
+        }
+        for d in dirs {
+            let p = out.join(d);
+            if p.exists() {
+                std::fs::remove_dir_all(&p)
                     .with_context(|| format!("--out {}: cannot remove", p.display()))?;
             }
         }

@@ -31,7 +31,9 @@ use uvs_sim::scenario::Scenario;
 use uvs_sim::sweep::{SeedOutcome, SeedRun, available_jobs, run_seeds};
 
 use crate::plots::{Histogram, Marker, histogram};
-use crate::simulate::{Outcome, Play, episode_for, interrupt_flag, play, resolve_scenario};
+use crate::simulate::{
+    Outcome, Play, episode_for, interrupt_flag, play, prepare_out_dir, resolve_scenario,
+};
 
 /// Arguments of `sweep`.
 #[derive(clap::Args, Debug)]
@@ -102,46 +104,9 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>> {
     Ok(seeds)
 }
 
-/// The files a sweep writes (removed first by `--force`).
+/// The files and directories a sweep writes (removed first by `--force`; and its `plots/*.png`).
 const SWEEP_FILES: [&str; 2] = ["results.csv", "aggregate.json"];
-const SWEEP_DIRS: [&str; 2] = ["plots", "failures"];
-
-fn prepare_out(out: &Path, force: bool) -> Result<()> {
-    if out.exists() {
-        if !out.is_dir() {
-            bail!("--out {}: exists and is not a directory", out.display());
-        }
-        let existing: Vec<&str> = SWEEP_FILES
-            .iter()
-            .chain(&SWEEP_DIRS)
-            .copied()
-            .filter(|f| out.join(f).exists())
-            .collect();
-        if !existing.is_empty() && !force {
-            bail!(
-                "--out {}: a sweep is already there ({}); pass --force to replace it",
-                out.display(),
-                existing.join(", ")
-            );
-        }
-        for f in SWEEP_FILES {
-            let p = out.join(f);
-            if p.exists() {
-                std::fs::remove_file(&p)
-                    .with_context(|| format!("--out {}: cannot remove", p.display()))?;
-            }
-        }
-        for d in SWEEP_DIRS {
-            let p = out.join(d);
-            if p.exists() {
-                std::fs::remove_dir_all(&p)
-                    .with_context(|| format!("--out {}: cannot remove", p.display()))?;
-            }
-        }
-    }
-    std::fs::create_dir_all(out)
-        .map_err(|e| anyhow!("--out {}: cannot create the directory: {e}", out.display()))
-}
+const SWEEP_DIRS: [&str; 1] = ["failures"];
 
 /// A seed's result, flattened.
 struct Row {
@@ -600,7 +565,7 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
             args.seeds.replace(',', "_")
         ))
     });
-    prepare_out(&out, args.force)?;
+    prepare_out_dir(&out, args.force, &SWEEP_FILES, &SWEEP_DIRS, "a sweep")?;
 
     let stop = interrupt_flag();
     let progress = SweepProgress::new(args.quiet, seeds.len());
@@ -614,11 +579,14 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
 
     let mut runs = Vec::with_capacity(outcomes.len());
     let mut stopped = 0;
+    // An episode that could not be built (the first one was, so this is rare): the others'
+    // results are still written, then the error is reported.
+    let mut broken = Vec::new();
     for (seed, outcome) in seeds.iter().zip(&outcomes) {
         match outcome {
             SeedOutcome::Done(run) => runs.push(&**run),
             SeedOutcome::Stopped => stopped += 1,
-            SeedOutcome::Failed(e) => bail!("seed {seed}: {e}"),
+            SeedOutcome::Failed(e) => broken.push(format!("seed {seed}: {e}")),
         }
     }
     let rows: Vec<Row> = runs
@@ -685,6 +653,13 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
     }
     if let Err(why) = &plots {
         eprintln!("warning: plots not drawn: {why}");
+    }
+    if let Some(first) = broken.first() {
+        bail!(
+            "{} episode(s) could not be built ({first}); the other seeds' results are in {}",
+            broken.len(),
+            out.display()
+        );
     }
     if stop.load(Ordering::Relaxed) {
         eprintln!(
