@@ -799,6 +799,14 @@ fn draw_histogram(path: &Path, h: &Histogram<'_>) -> Res {
         .configure_mesh()
         .x_desc(h.x_desc)
         .y_desc(h.counted)
+        // Counts are whole: no "20.0" on the axis (and no ticks between whole counts).
+        .y_label_formatter(&|y| {
+            if (y - y.round()).abs() < 1e-9 {
+                format!("{y:.0}")
+            } else {
+                String::new()
+            }
+        })
         .label_style(("sans-serif", 14))
         .draw()?;
     chart.draw_series(counts.iter().enumerate().map(|(k, &c)| {
