@@ -449,6 +449,23 @@ def test_the_exit_code_is_the_verdict(tmp_path):
     assert (out / "run.mcap").exists() and (out / "plots").is_dir()
     r = cli("report", out / "run.mcap", "--out", tmp_path / "rep", "--quiet")
     assert r.returncode == 1, r.stderr
+    # Every tick inside the protective distance is the arm's doing or the person's, each entry
+    # is listed and logged as an event (read with the independent reader) naming the same part,
+    # and the report derives the same figures from the log.
+    safety = s["safety"]
+    inside = safety["robot_caused_protective_violations"] \
+        + safety["person_caused_protective_violations"]
+    entries = safety["protective_entries"]
+    assert entries and safety["protective_entry_count"] == len(entries)
+    assert inside == round(sum(e["duration_s"] for e in entries) * 1000)
+    assert inside > 0 and entries[0]["t_s"] < 0.05, entries
+    assert all(e["min_distance_m"] < 0.9 for e in entries)
+    assert safety["max_robot_speed_near_person_mps"] >= 0
+    _, messages = read_mcap(out / "run.mcap")
+    events = [json.loads(m.data) for _, c, m in messages if c.topic == "/uvs/events"]
+    logged = [(e["t_s"], e["part"]) for e in events if e["kind"] == "protective_entered"]
+    assert logged == [(e["t_s"], e["part"]) for e in entries]
+    assert json.loads((tmp_path / "rep" / "summary.json").read_text())["safety"] == safety
 
 
 def test_a_closed_stdout_does_not_stop_the_run(tmp_path):

@@ -123,6 +123,14 @@ def test_the_aggregate_matches_scipy_and_numpy_on_the_results(swept):
         assert math.isclose(b["wilson_upper_95"], ci.high, rel_tol=1e-9), name
         assert math.isclose(b["failure_rate"], k / n)
     assert agg["all_bounds"]["failures"] == sum(r["bounds_met"] == "0" for r in rows)
+    # Runs with ticks inside the protective distance, by who closed the gap, recounted.
+    for kind in ("robot", "person"):
+        v = agg["protective_violations"][f"{kind}_caused"]
+        seeds = [int(r["seed"]) for r in rows
+                 if float(r[f"safety.{kind}_caused_protective_violations"]) > 0]
+        assert v["seeds"] == seeds and v["runs"] == len(seeds), kind
+        ci = binomtest(len(seeds), n).proportion_ci(confidence_level=0.95, method="wilson")
+        assert math.isclose(v["wilson_upper_95"], ci.high, rel_tol=1e-9), kind
     for field, column in [("safety.min_human_distance_m", "safety.min_human_distance_m"),
                           ("safety.max_joint_speed_ratio", "safety.max_joint_speed_ratio")]:
         values = np.array([float(r[column]) for r in rows])

@@ -7,7 +7,7 @@
 //! | `/uvs/run` | `uvs.Run` | once, first: the facts `report` needs to rebuild the metrics |
 //! | `/uvs/tick` | `uvs.Tick` | every control tick |
 //! | `/uvs/camera` | `uvs.Camera` | every tick a frame is captured or delivered |
-//! | `/uvs/events` | `uvs.Event` | mode and calibration changes, rig moves, contacts |
+//! | `/uvs/events` | `uvs.Event` | mode and calibration changes, rig moves, contacts, protective-distance entries |
 //! | `/uvs/summary` | `uvs.Summary` | once, last |
 //! | `/tf` | `foxglove.FrameTransforms` | 30 Hz |
 //! | `/scene` | `foxglove.SceneUpdate` | 30 Hz |
@@ -271,6 +271,7 @@ impl RunInfo {
             sources: self.sources,
             named_joints: self.named_joints.clone(),
             drawn: self.drawn.clone(),
+            protective_distance_m: self.protective_distance_m,
         }
     }
 }
@@ -314,6 +315,15 @@ struct TickOut {
     goal_normal: Option<[f64; 3]>,
     /// Whether a repulsive field acted on the virtual mass.
     field_active: bool,
+    /// Speed and separation (m/s; absent: no link that close to the person): the arm's
+    /// largest speed towards the person inside the protective distance, and its largest
+    /// speed within twice it; and the body segment nearest the arm while inside.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    human_approach_mps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    near_person_speed_mps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    human_part: Option<&'static str>,
     person_head: [Option<f32>; 3],
     person_hand_left: [Option<f32>; 3],
     person_hand_right: [Option<f32>; 3],
@@ -592,6 +602,17 @@ pub struct TickIn {
     /// Whether a repulsive field acted on the virtual mass.
     #[serde(default)]
     pub field_active: bool,
+    /// The arm's largest speed towards the person inside the protective distance (m/s;
+    /// null: no link inside; older logs: never recorded, so every tick inside counts as
+    /// robot-caused).
+    #[serde(default)]
+    pub human_approach_mps: Option<f64>,
+    /// Its largest speed within twice the protective distance (m/s).
+    #[serde(default)]
+    pub near_person_speed_mps: Option<f64>,
+    /// The body segment nearest the arm while inside.
+    #[serde(default)]
+    pub human_part: Option<String>,
     /// Person's head (m).
     #[serde(default)]
     pub person_head: Option<[Option<f64>; 3]>,
@@ -1276,6 +1297,15 @@ impl McapRecorder {
                 Event::RigMoveEnded { index } => {
                     json!({"t_s": tick.t_s, "kind": "rig_move_ended", "index": index})
                 }
+                Event::ProtectiveEntered {
+                    part,
+                    distance_m,
+                    robot_approach_mps,
+                } => {
+                    json!({"t_s": tick.t_s, "kind": "protective_entered", "part": part,
+                           "distance_m": fin(*distance_m),
+                           "robot_approach_mps": fin(*robot_approach_mps)})
+                }
                 Event::Contact(c) => {
                     let other = match c.other {
                         ContactOther::Table => "table".to_string(),
@@ -1496,6 +1526,12 @@ impl Recorder for McapRecorder {
             goal: tick.diagnostics.tracking_goal().map(Into::into),
             goal_normal: tick.diagnostics.goal_normal.map(Into::into),
             field_active: tick.diagnostics.forces.field_active(),
+            human_approach_mps: fin(tick.truth.human_approach_mps),
+            near_person_speed_mps: fin(tick.truth.near_person_speed_mps),
+            human_part: tick
+                .truth
+                .human_part
+                .filter(|_| tick.truth.human_approach_mps.is_finite()),
             person_head: point(3),
             person_hand_left: point(7),
             person_hand_right: point(11),

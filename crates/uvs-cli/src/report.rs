@@ -162,6 +162,9 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         goal_estimate: t.goal.map(Vector3::from),
         normal_estimate: t.goal_normal.map(Vector3::from),
         field_active: t.field_active,
+        human_approach_mps: t.human_approach_mps.unwrap_or(f64::NAN),
+        near_person_speed_mps: t.near_person_speed_mps.unwrap_or(f64::NAN),
+        human_part: t.human_part.as_deref(),
     });
     Ok(())
 }

@@ -800,6 +800,28 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         "",
         mark(bounds_met(s, info))
     );
+    let safety = &s.safety;
+    row(
+        "inside protective: robot- / person-caused",
+        format!(
+            "{} / {} ticks, {} entr{}",
+            safety.robot_caused_protective_violations,
+            safety.person_caused_protective_violations,
+            safety.protective_entry_count,
+            if safety.protective_entry_count == 1 {
+                "y"
+            } else {
+                "ies"
+            }
+        ),
+    );
+    row(
+        &format!(
+            "max arm speed within {:.2} m of a person",
+            2.0 * info.protective_distance_m
+        ),
+        opt(safety.max_robot_speed_near_person_mps, 1.0, "m/s", 3),
+    );
     row(
         "min singular value of the tip Jacobian",
         opt(s.safety.min_singular_value, 1.0, "", 3),

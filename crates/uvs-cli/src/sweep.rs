@@ -261,7 +261,7 @@ fn distribution(values: &[Option<f64>]) -> Value {
 
 /// The figures whose distributions `aggregate.json` gives; `[]` pools a list's items (every
 /// rig move of every run).
-const DISTRIBUTIONS: [&str; 15] = [
+const DISTRIBUTIONS: [&str; 18] = [
     "tracking.rms_mm",
     "tracking.steady_rms_mm",
     "tracking.steady_p95_mm",
@@ -277,6 +277,9 @@ const DISTRIBUTIONS: [&str; 15] = [
     "safety.min_self_distance_m",
     "safety.max_joint_speed_ratio",
     "safety.min_singular_value",
+    "safety.robot_caused_protective_violations",
+    "safety.person_caused_protective_violations",
+    "safety.max_robot_speed_near_person_mps",
 ];
 
 /// The values of a [`DISTRIBUTIONS`] field over `runs`.
@@ -307,6 +310,15 @@ fn values_of(field: &str, runs: &[&SeedRun]) -> Vec<Option<f64>> {
             "safety.min_self_distance_m" => vec![safety.min_self_distance_m],
             "safety.max_joint_speed_ratio" => vec![Some(safety.max_joint_speed_ratio)],
             "safety.min_singular_value" => vec![safety.min_singular_value],
+            "safety.robot_caused_protective_violations" => {
+                vec![Some(safety.robot_caused_protective_violations as f64)]
+            }
+            "safety.person_caused_protective_violations" => {
+                vec![Some(safety.person_caused_protective_violations as f64)]
+            }
+            "safety.max_robot_speed_near_person_mps" => {
+                vec![safety.max_robot_speed_near_person_mps]
+            }
             _ => vec![],
         }
     };
@@ -355,6 +367,25 @@ fn aggregate(
         .filter(|(_, bs)| bs.iter().any(|b| !b.met))
         .map(|(r, _)| r.seed)
         .collect();
+    // Speed and separation: which runs had the arm move towards a person inside the
+    // protective distance, and which had a person walk into it.
+    let runs_where = |f: &dyn Fn(&Summary) -> bool| -> Value {
+        let seeds: Vec<u64> = runs
+            .iter()
+            .filter(|r| f(&r.summary))
+            .map(|r| r.seed)
+            .collect();
+        json!({
+            "runs": seeds.len(),
+            "rate": if n > 0 { seeds.len() as f64 / n as f64 } else { 0.0 },
+            "wilson_upper_95": wilson_upper(seeds.len(), n),
+            "seeds": seeds,
+        })
+    };
+    let separation = json!({
+        "robot_caused": runs_where(&|s| s.safety.robot_caused_protective_violations > 0),
+        "person_caused": runs_where(&|s| s.safety.person_caused_protective_violations > 0),
+    });
     let mut distributions = serde_json::Map::new();
     for field in DISTRIBUTIONS {
         distributions.insert(field.to_string(), distribution(&values_of(field, runs)));
@@ -375,6 +406,7 @@ fn aggregate(
             "failing_seeds": failing,
         },
         "bounds": bounds,
+        "protective_violations": separation,
         "distributions": distributions,
         "throughput": {
             "jobs": jobs,
@@ -728,12 +760,33 @@ fn print_overview(
         100.0 * all["failure_rate"].as_f64().unwrap_or(0.0),
         100.0 * all["wilson_upper_95"].as_f64().unwrap_or(1.0)
     );
-    out!("distributions                       p5         p50        p95        missing");
+    let pv = &agg["protective_violations"];
+    out!("inside the protective distance         runs   rate     Wilson 95 % upper");
+    for (kind, label) in [
+        ("robot_caused", "the arm moving towards a person"),
+        ("person_caused", "a person walking into the arm"),
+    ] {
+        out!(
+            "  {:<32} {:>8}   {:>6.2} %   {:>6.2} %",
+            label,
+            pv[kind]["runs"].as_u64().unwrap_or(0),
+            100.0 * pv[kind]["rate"].as_f64().unwrap_or(0.0),
+            100.0 * pv[kind]["wilson_upper_95"].as_f64().unwrap_or(1.0)
+        );
+    }
+    out!(
+        "{:<44} {:>10} {:>10} {:>10} {:>8}",
+        "distributions",
+        "p5",
+        "p50",
+        "p95",
+        "missing"
+    );
     if let Some(d) = agg["distributions"].as_object() {
         for (name, x) in d {
             let f = |k: &str| x[k].as_f64().map_or("-".to_string(), |v| format!("{v:.3}"));
             out!(
-                "  {:<32} {:>10} {:>10} {:>10} {:>8}",
+                "  {:<42} {:>10} {:>10} {:>10} {:>8}",
                 name,
                 f("p5"),
                 f("p50"),

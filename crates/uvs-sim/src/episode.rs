@@ -19,7 +19,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use nalgebra::{Isometry3, Matrix6xX, Point3, Unit, Vector3};
 use thiserror::Error;
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::{
@@ -213,6 +213,17 @@ pub enum Event {
         /// Index into the scenario's rig events.
         index: usize,
     },
+    /// The arm came closer to the person than the protective distance (reported on the first
+    /// tick inside).
+    ProtectiveEntered {
+        /// The body segment nearest the arm.
+        part: &'static str,
+        /// The separation (m).
+        distance_m: f64,
+        /// The arm's speed towards the person at its closest points inside (m/s, as
+        /// [`TrueDistances::human_approach_mps`]).
+        robot_approach_mps: f64,
+    },
     /// The arm touched something (see [`ContactEvent`]); reported when it starts.
     Contact(ContactEvent),
 }
@@ -228,6 +239,15 @@ pub struct TrueDistances {
     pub self_m: f64,
     /// Smallest singular value of the true tip Jacobian (NaN for fewer than 6 joints).
     pub sigma_min: f64,
+    /// Speed and separation ([`crate::metrics`]): the largest speed towards the person, along
+    /// the separation normal, of the closest point of any link closer to them than the
+    /// controller's protective distance (m/s; NaN: no link is).
+    pub human_approach_mps: f64,
+    /// The largest speed of the closest point of any link within twice the protective
+    /// distance of the person (m/s; NaN: no link is).
+    pub near_person_speed_mps: f64,
+    /// The body segment nearest the arm (`None` without a person).
+    pub human_part: Option<&'static str>,
 }
 
 /// Everything about one tick, for a [`Recorder`].
@@ -390,6 +410,10 @@ pub struct Episode {
     /// The next tracking tick with the target seen is a stint's first: its move floor is due.
     floor_pending: bool,
     kin: Kinematics,
+    /// Scratch for the true speed of the arm's points nearest the person.
+    point_jacobian: Matrix6xX<f64>,
+    /// Whether the previous tick was inside the protective distance.
+    inside_protective: bool,
     /// The true end-effector marker: its points (flange frame) and each face's normal.
     marker_points: Vec<Vector3<f64>>,
     marker_normals: Vec<Vector3<f64>>,
@@ -700,6 +724,7 @@ impl Episode {
                 },
                 named_joints: named_joints(&config, &model),
                 drawn: drawn.values.clone(),
+                protective_distance_m: config.protective_distance_m,
             },
             ticks_total,
         );
@@ -765,6 +790,8 @@ impl Episode {
             reach,
             floor_pending: true,
             kin,
+            point_jacobian: Matrix6xX::zeros(dof),
+            inside_protective: false,
             view_corners: Vec::with_capacity(marker_points.len()),
             view_normals: Vec::with_capacity(marker_normals.len()),
             marker_points,
@@ -998,6 +1025,15 @@ impl Episode {
         // The true distances of this tick; the query also places the robot's capsules, which
         // the cameras' ray casts and the recorder use.
         let truth = self.true_distances(n);
+        let inside = truth.human_m < self.controller.config().protective_distance_m;
+        if inside && !self.inside_protective && self.events.len() < self.events.capacity() {
+            self.events.push(Event::ProtectiveEntered {
+                part: truth.human_part.unwrap_or("unknown"),
+                distance_m: truth.human_m,
+                robot_approach_mps: truth.human_approach_mps,
+            });
+        }
+        self.inside_protective = inside;
         for (dst, (link, c)) in self
             .robot_capsules
             .iter_mut()
@@ -1229,6 +1265,9 @@ impl Episode {
             goal_estimate: diagnostics.tracking_goal(),
             normal_estimate: diagnostics.goal_normal,
             field_active: diagnostics.forces.field_active(),
+            human_approach_mps: truth.human_approach_mps,
+            near_person_speed_mps: truth.near_person_speed_mps,
+            human_part: truth.human_part,
         });
         self.profile.truth_s += seconds(clock);
 
@@ -1397,7 +1436,8 @@ impl Episode {
     }
 
     fn true_distances(&mut self, n_person: usize) -> TrueDistances {
-        self.truth_obstacles.truncate(1 + self.scenario.boxes.len());
+        let first_person = 1 + self.scenario.boxes.len();
+        self.truth_obstacles.truncate(first_person);
         for c in &self.person_capsules[..n_person] {
             self.truth_obstacles.push(Obstacle {
                 shape: ObstacleShape::Capsule(*c),
@@ -1410,18 +1450,46 @@ impl Episode {
             self_m: f64::INFINITY,
             sigma_min: smallest_singular_value(self.kin.tip_jacobian(&self.model))
                 .map_or(f64::NAN, |(sigma, _)| sigma),
+            human_approach_mps: f64::NAN,
+            near_person_speed_mps: f64::NAN,
+            human_part: None,
         };
+        let protective = self.controller.config().protective_distance_m;
         let Ok(pairs) = self
             .truth_query
             .compute(self.kin.link_poses(), &self.truth_obstacles)
         else {
             return d;
         };
+        let segments = SkeletonLayout::KinectV2.segments();
         for p in pairs {
             match p.other {
                 PairOther::Link(_) => d.self_m = d.self_m.min(p.distance_m),
                 PairOther::Obstacle(i) => match self.truth_obstacles[i].kind {
-                    ObstacleKind::Human => d.human_m = d.human_m.min(p.distance_m),
+                    ObstacleKind::Human => {
+                        if p.distance_m < d.human_m {
+                            d.human_m = p.distance_m;
+                            d.human_part = i
+                                .checked_sub(first_person)
+                                .and_then(|k| segments.get(k))
+                                .map(|s| s.name);
+                        }
+                        if p.distance_m < 2.0 * protective {
+                            let v = point_velocity(
+                                &self.kin,
+                                &self.model,
+                                p.link,
+                                &p.p_robot,
+                                &self.qd,
+                                &mut self.point_jacobian,
+                            );
+                            d.near_person_speed_mps = d.near_person_speed_mps.max(v.norm());
+                            if p.distance_m < protective {
+                                // The normal points from the person to the arm.
+                                d.human_approach_mps = d.human_approach_mps.max(-v.dot(&p.normal));
+                            }
+                        }
+                    }
                     ObstacleKind::Table if p.link >= self.table_ignored_links => {
                         d.table_m = d.table_m.min(p.distance_m);
                     }
@@ -1431,4 +1499,29 @@ impl Episode {
         }
         d
     }
+}
+
+/// The true velocity (m/s, base) of the point `p_base` of link `link` at joint speeds `qd`
+/// (`kin` holds the true configuration). Allocation-free; zero for a link the model does not
+/// have.
+fn point_velocity(
+    kin: &Kinematics,
+    model: &RobotModel,
+    link: usize,
+    p_base: &Vector3<f64>,
+    qd: &[f64],
+    jacobian: &mut Matrix6xX<f64>,
+) -> Vector3<f64> {
+    let Some(pose) = kin.link_poses().get(link) else {
+        return Vector3::zeros();
+    };
+    let p_link = pose.inverse_transform_point(&Point3::from(*p_base)).coords;
+    if kin.point_jacobian(model, link, &p_link, jacobian).is_err() {
+        return Vector3::zeros();
+    }
+    let mut v = Vector3::zeros();
+    for (k, qd) in qd.iter().enumerate().take(jacobian.ncols()) {
+        v += jacobian.fixed_view::<3, 1>(0, k) * *qd;
+    }
+    v
 }

@@ -433,7 +433,12 @@ fn summary_has_exactly_the_documented_fields() {
             "min_abs_named_joint_rad",
             "joint_limit_violations",
             "max_joint_speed_ratio",
-            "contacts"
+            "contacts",
+            "robot_caused_protective_violations",
+            "person_caused_protective_violations",
+            "max_robot_speed_near_person_mps",
+            "protective_entries",
+            "protective_entry_count"
         ])
     );
     assert_eq!(
@@ -735,4 +740,183 @@ fn a_parallel_sweep_equals_its_episodes_run_one_by_one() {
     let stop = AtomicBool::new(true);
     let stopped = run_seeds(&scenario, &seeds, Some(1.5), 2, &stop, |_| {}).expect("pool");
     assert!(stopped.iter().all(|o| matches!(o, SeedOutcome::Stopped)));
+}
+
+/// The speed and separation figures against finite differences: on every tick the arm is
+/// inside the protective distance, its speed towards the person is the rate at which its own
+/// motion (the true joint speeds over 1 µs, the person held still) closes the gap of the pairs
+/// inside, and its speed near the person that of the closest points moved with their links.
+/// Seed 608 of `stress-random` is a cell where the person's right hand reaches into the arm at
+/// 28 s while the arm still moves towards it (found by the 1,000-seed sweep).
+#[test]
+fn the_arm_speed_towards_a_person_is_the_rate_its_own_motion_closes_the_gap() {
+    use uvs_core::distance::{
+        DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape, PairOther,
+    };
+    use uvs_core::kinematics::Kinematics;
+    use uvs_core::robot::RobotModel;
+
+    struct Check {
+        model: RobotModel,
+        kin: Kinematics,
+        query: DistanceQuery,
+        protective_m: f64,
+        /// (t, logged approach, finite-difference approach, logged near speed, FD near speed)
+        rows: Vec<(f64, f64, f64, f64, f64)>,
+        entered: Vec<(f64, &'static str)>,
+    }
+    impl Check {
+        /// (link, obstacle, distance, closest point in the link's frame) of every human pair.
+        fn pairs(
+            &mut self,
+            q: &[f64],
+            person: &[Obstacle],
+        ) -> Vec<(usize, usize, f64, nalgebra::Point3<f64>)> {
+            self.kin.forward(&self.model, q).expect("fk");
+            let poses = self.kin.link_poses().to_vec();
+            self.query
+                .compute(&poses, person)
+                .expect("distances")
+                .iter()
+                .filter_map(|p| match p.other {
+                    PairOther::Obstacle(i) => Some((
+                        p.link,
+                        i,
+                        p.distance_m,
+                        poses[p.link].inverse_transform_point(&p.p_robot.into()),
+                    )),
+                    PairOther::Link(_) => None,
+                })
+                .collect()
+        }
+    }
+    impl Recorder for Check {
+        type Error = std::convert::Infallible;
+        fn record(&mut self, tick: &TickRecord<'_>) -> Result<(), Self::Error> {
+            for e in tick.events {
+                if let Event::ProtectiveEntered { part, .. } = e {
+                    self.entered.push((tick.t_s, part));
+                }
+            }
+            if !tick.truth.near_person_speed_mps.is_finite() {
+                return Ok(());
+            }
+            let person: Vec<Obstacle> = tick
+                .person_capsules
+                .iter()
+                .map(|c| Obstacle {
+                    shape: ObstacleShape::Capsule(*c),
+                    kind: ObstacleKind::Human,
+                })
+                .collect();
+            let h = 1e-6;
+            let now = self.pairs(tick.q, &person);
+            let poses_now = self.kin.link_poses().to_vec();
+            let q_next: Vec<f64> = tick.q.iter().zip(tick.qd).map(|(q, v)| q + h * v).collect();
+            let next = self.pairs(&q_next, &person);
+            let poses_next = self.kin.link_poses().to_vec();
+            let (mut approach, mut near) = (f64::NAN, f64::NAN);
+            for (&(link, i, d, p), &(link_n, i_n, d_n, _)) in now.iter().zip(&next) {
+                assert_eq!((link, i), (link_n, i_n), "pairs in the same order");
+                if d < 2.0 * self.protective_m {
+                    let moved = (poses_next[link] * p - poses_now[link] * p) / h;
+                    near = near.max(moved.norm());
+                }
+                if d < self.protective_m {
+                    approach = approach.max(-(d_n - d) / h);
+                }
+            }
+            self.rows.push((
+                tick.t_s,
+                tick.truth.human_approach_mps,
+                approach,
+                tick.truth.near_person_speed_mps,
+                near,
+            ));
+            Ok(())
+        }
+    }
+
+    let scenario = Scenario::builtin("stress-random").expect("built-in");
+    let mut episode = Episode::new(
+        &scenario,
+        EpisodeOptions {
+            seed: Some(608),
+            duration_s: Some(28.4),
+            ..EpisodeOptions::default()
+        },
+    )
+    .expect("episode");
+    let model = episode.model().clone();
+    let protective_m = episode.controller().config().protective_distance_m;
+    let mut check = Check {
+        kin: Kinematics::new(&model),
+        query: DistanceQuery::new(
+            &model,
+            32,
+            DistanceSettings {
+                influence_m: 1e3,
+                self_collision: false,
+                ..DistanceSettings::default()
+            },
+        )
+        .expect("query"),
+        model,
+        protective_m,
+        rows: Vec::new(),
+        entered: Vec::new(),
+    };
+    let summary = match episode.run(&mut check) {
+        Ok(s) => s,
+        Err(never) => match never {},
+    };
+    let s = &summary.safety;
+    eprintln!(
+        "robot-caused {} person-caused {} max speed near {:?} entries {:?}",
+        s.robot_caused_protective_violations,
+        s.person_caused_protective_violations,
+        s.max_robot_speed_near_person_mps,
+        s.protective_entries
+    );
+    let mut inside = 0;
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    for &(t, approach, fd, near, fd_near) in &check.rows {
+        // Both NaN (no pair inside) or equal to a few mm/s: the finite difference is of the
+        // distance between the shapes, the logged value of the closest points' velocity.
+        assert_eq!(approach.is_nan(), fd.is_nan(), "t {t}: {approach} vs {fd}");
+        if !approach.is_nan() {
+            inside += 1;
+            worst.0 = worst.0.max((approach - fd).abs());
+            assert!(
+                (approach - fd).abs() < 2e-3,
+                "t {t}: approach {approach} vs {fd}"
+            );
+        }
+        worst.1 = worst.1.max((near - fd_near).abs());
+        assert!(
+            (near - fd_near).abs() < 1e-4,
+            "t {t}: near speed {near} vs {fd_near}"
+        );
+    }
+    eprintln!("{inside} ticks inside; largest differences {worst:?} m/s");
+    assert!(
+        inside >= 20,
+        "{inside} ticks inside the protective distance"
+    );
+    // The summary counts the same ticks, and sees the arm approach on some of them.
+    assert_eq!(
+        s.robot_caused_protective_violations + s.person_caused_protective_violations,
+        inside
+    );
+    assert!(s.robot_caused_protective_violations > 0, "{s:?}");
+    let logged_max = check.rows.iter().map(|r| r.3).fold(f64::NAN, f64::max);
+    assert_eq!(s.max_robot_speed_near_person_mps, Some(logged_max));
+    // One event per entry, naming the part the summary lists.
+    let listed: Vec<(f64, &str)> = s
+        .protective_entries
+        .iter()
+        .map(|e| (e.t_s, e.part.as_str()))
+        .collect();
+    assert_eq!(check.entered, listed);
+    assert_eq!(s.protective_entry_count, listed.len());
 }

@@ -23,6 +23,15 @@
 //!   times are from the start of the move, errors at the recalibration.
 //! * **safety**: true signed distances of the true arm (the table ignores the links the base
 //!   stands on, as the controller does), true joint angles and speeds, contacts that started.
+//!   Speed and separation against a person, in the terms of ISO/TS 15066: a tick whose true
+//!   separation is below the controller's protective distance is *robot-caused* when the arm
+//!   moved towards the person there — the closest point of some link inside the protective
+//!   distance had a speed along the separation normal, towards the person, above
+//!   [`APPROACH_TOLERANCE_MPS`] (braking from the speed the arm had counts: stopping in time is
+//!   the robot's duty) — and *person-caused* otherwise (the person walked into a still or
+//!   retreating arm). Each entry into the protective distance is a [`ProtectiveEntry`].
+//!   `max_robot_speed_near_person_mps` is the largest speed of the closest point of any link
+//!   within twice the protective distance of the person.
 //! * **timing**: wall time of `Controller::step` per tick, and simulated over wall time.
 
 pub mod tracking;
@@ -88,6 +97,37 @@ pub struct Sample<'a> {
     pub normal_estimate: Option<Vector3<f64>>,
     /// Whether a repulsive field acted on the virtual mass this tick.
     pub field_active: bool,
+    /// The largest speed towards the person, along the separation normal, of the closest
+    /// point of any link closer to them than the protective distance (m/s; NaN: no link is).
+    pub human_approach_mps: f64,
+    /// The largest speed of the closest point of any link within twice the protective
+    /// distance of the person (m/s; NaN: no link is).
+    pub near_person_speed_mps: f64,
+    /// The body segment nearest the arm (`None` without a person).
+    pub human_part: Option<&'a str>,
+}
+
+/// Speed towards a person (m/s) above which a tick inside the protective distance is the
+/// robot's doing ([`SafetySummary::robot_caused_protective_violations`]): 2 cm/s, well above
+/// the joint encoders' and the simulation's noise, well below any deliberate motion.
+pub const APPROACH_TOLERANCE_MPS: f64 = 0.02;
+
+/// Entries into the protective distance a summary lists (the count goes on past them).
+pub const MAX_PROTECTIVE_ENTRIES: usize = 32;
+
+/// One entry of the arm into the protective distance of a person.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ProtectiveEntry {
+    /// Time of the first tick inside (s).
+    pub t_s: f64,
+    /// The body segment nearest the arm then (`forearm_left`, …).
+    pub part: String,
+    /// How long the separation stayed below the protective distance (s).
+    pub duration_s: f64,
+    /// The smallest separation meanwhile (m).
+    pub min_distance_m: f64,
+    /// Ticks of it on which the arm moved towards the person (robot-caused).
+    pub robot_caused_ticks: usize,
 }
 
 /// Fixed facts the metrics need about the run.
@@ -118,6 +158,9 @@ pub struct MetricsConfig {
     pub named_joints: Vec<NamedJoint>,
     /// A randomized scenario's draws for this seed ([`crate::scenario::Drawn::values`]).
     pub drawn: BTreeMap<String, f64>,
+    /// The controller's protective distance to people (m), which separates the speed and
+    /// separation figures.
+    pub protective_distance_m: f64,
 }
 
 /// A joint the summary reports by name ([`SafetySummary::min_abs_named_joint_rad`]).
@@ -265,6 +308,24 @@ pub struct SafetySummary {
     pub max_joint_speed_ratio: f64,
     /// Contacts of the arm with a person, the table or itself.
     pub contacts: usize,
+    /// Ticks inside the protective distance of a person with the arm moving towards them (see
+    /// the module docs). The figures from here on default when an older summary is read.
+    #[serde(default)]
+    pub robot_caused_protective_violations: usize,
+    /// Ticks inside the protective distance with the arm still or moving away: the person
+    /// came to the arm.
+    #[serde(default)]
+    pub person_caused_protective_violations: usize,
+    /// Largest speed of the arm's closest points within twice the protective distance of a
+    /// person (m/s); `None`: the arm was never that close.
+    #[serde(default)]
+    pub max_robot_speed_near_person_mps: Option<f64>,
+    /// Entries into the protective distance: the first [`MAX_PROTECTIVE_ENTRIES`].
+    #[serde(default)]
+    pub protective_entries: Vec<ProtectiveEntry>,
+    /// How many entries there were in all.
+    #[serde(default)]
+    pub protective_entry_count: usize,
 }
 
 /// Where the wall time went.
@@ -457,6 +518,13 @@ pub struct Metrics {
     limit_violations: usize,
     max_speed_ratio: f64,
     contacts: usize,
+    robot_caused: usize,
+    person_caused: usize,
+    max_near_speed: f64,
+    entries: Vec<ProtectiveEntry>,
+    entry_count: usize,
+    /// Whether the previous tick was inside the protective distance.
+    inside: bool,
     tick_us: Vec<f64>,
     mode_s: [f64; 7],
 }
@@ -514,6 +582,12 @@ impl Metrics {
             limit_violations: 0,
             max_speed_ratio: 0.0,
             contacts: 0,
+            robot_caused: 0,
+            person_caused: 0,
+            max_near_speed: f64::NAN,
+            entries: Vec::new(),
+            entry_count: 0,
+            inside: false,
             tick_us: Vec::with_capacity(reserve),
             mode_s: [0.0; 7],
         }
@@ -637,7 +711,47 @@ impl Metrics {
             }
         }
         self.contacts += s.contacts_started;
+        self.separation(s);
         self.tick_us.push(s.controller_tick_us);
+    }
+
+    /// Speed and separation against the person (module docs).
+    fn separation(&mut self, s: &Sample<'_>) {
+        // f64::max ignores NaN: no link near leaves the maximum as it was.
+        self.max_near_speed = self.max_near_speed.max(s.near_person_speed_mps);
+        let inside = s.min_human_m < self.config.protective_distance_m;
+        if !inside {
+            self.inside = false;
+            return;
+        }
+        // A speed that is not a number is no proof the arm kept still.
+        let robot = s.human_approach_mps.is_nan() || s.human_approach_mps > APPROACH_TOLERANCE_MPS;
+        if robot {
+            self.robot_caused += 1;
+        } else {
+            self.person_caused += 1;
+        }
+        if !self.inside {
+            self.entry_count += 1;
+            if self.entries.len() < MAX_PROTECTIVE_ENTRIES {
+                self.entries.push(ProtectiveEntry {
+                    t_s: s.t_s,
+                    part: s.human_part.unwrap_or("unknown").to_string(),
+                    duration_s: 0.0,
+                    min_distance_m: s.min_human_m,
+                    robot_caused_ticks: 0,
+                });
+            }
+        }
+        // The entry being counted is the last one listed, unless the list was full.
+        if self.entry_count <= MAX_PROTECTIVE_ENTRIES
+            && let Some(e) = self.entries.last_mut()
+        {
+            e.duration_s += self.config.dt_s;
+            e.min_distance_m = e.min_distance_m.min(s.min_human_m);
+            e.robot_caused_ticks += usize::from(robot);
+        }
+        self.inside = true;
     }
 
     /// The phases of the tracking so far (acquisitions, recoveries, steady and constrained
@@ -726,6 +840,11 @@ impl Metrics {
                 joint_limit_violations: self.limit_violations,
                 max_joint_speed_ratio: self.max_speed_ratio,
                 contacts: self.contacts,
+                robot_caused_protective_violations: self.robot_caused,
+                person_caused_protective_violations: self.person_caused,
+                max_robot_speed_near_person_mps: finite_min(self.max_near_speed),
+                protective_entries: self.entries.clone(),
+                protective_entry_count: self.entry_count,
             },
             timing: TimingSummary {
                 controller_tick_p50_us: percentile(&ticks, 0.5).unwrap_or(0.0),
@@ -770,6 +889,7 @@ mod tests {
             sources: Sources::default(),
             named_joints: Vec::new(),
             drawn: BTreeMap::new(),
+            protective_distance_m: 0.1,
         };
         let mut metrics = Metrics::new(config, 10);
         let rig = Isometry3::translation(0.3, -1.5, 1.1);
@@ -805,6 +925,9 @@ mod tests {
                 goal_estimate: None,
                 normal_estimate: None,
                 field_active: false,
+                human_approach_mps: f64::NAN,
+                near_person_speed_mps: f64::NAN,
+                human_part: None,
             });
         }
         let summary = metrics.summary();
@@ -817,6 +940,86 @@ mod tests {
             (m.recalibrated_after_s.expect("recalibrated") - 8.0).abs() < 1e-9,
             "{m:?}"
         );
+    }
+
+    /// A tick inside the protective distance is the robot's when its closest point moved
+    /// towards the person faster than the tolerance, the person's otherwise; each entry is
+    /// listed with its part, length, depth and robot-caused ticks.
+    #[test]
+    fn protective_ticks_are_split_by_who_closed_the_gap() {
+        let config = MetricsConfig {
+            scenario: "unit".into(),
+            seed: 0,
+            dt_s: 0.001,
+            lower: vec![-3.0; 6],
+            upper: vec![3.0; 6],
+            velocity_limits: vec![5.0; 6],
+            rig_move_times_s: vec![],
+            tracking_standoff_m: 0.0,
+            orientation_offset: UnitQuaternion::identity(),
+            sources: Sources::default(),
+            named_joints: Vec::new(),
+            drawn: BTreeMap::new(),
+            protective_distance_m: 0.1,
+        };
+        let mut metrics = Metrics::new(config, 10);
+        let q = [0.5; 6];
+        // (separation m, approach m/s, speed within 2 d_p m/s, part)
+        let nan = f64::NAN;
+        let script = [
+            (0.30, nan, nan, Some("head")),
+            (0.15, nan, 0.40, Some("forearm_left")),
+            (0.09, 0.30, 0.35, Some("forearm_left")), // entry 1: the arm approaches
+            (0.08, 0.02, 0.10, Some("hand_left")),    // at the tolerance: the person's
+            (0.07, -0.05, 0.05, Some("hand_left")),   // retreating
+            (0.12, nan, 0.05, Some("hand_left")),
+            (0.05, 0.0, 0.0, Some("spine_mid")), // entry 2: a still arm
+            (f64::INFINITY, nan, nan, None),
+            (0.06, nan, 0.5, None), // entry 3: no speed known counts as the robot's
+        ];
+        for (i, (d, approach, near, part)) in script.into_iter().enumerate() {
+            metrics.observe(&Sample {
+                t_s: i as f64 * 0.001,
+                wall_s: 0.0,
+                mode: Mode::Tracking,
+                calibration: CalibrationState::Calibrated,
+                q: &q,
+                qd: &[0.0; 6],
+                flange: Isometry3::identity(),
+                target_seen: None,
+                rig_true: None,
+                rig_estimate: None,
+                min_human_m: d,
+                min_table_m: 1.0,
+                min_self_m: 1.0,
+                sigma_min: 0.3,
+                controller_tick_us: 1.0,
+                contacts_started: 0,
+                goal_reachable: true,
+                acquisition_floor_s: None,
+                goal_estimate: None,
+                normal_estimate: None,
+                field_active: false,
+                human_approach_mps: approach,
+                near_person_speed_mps: near,
+                human_part: part,
+            });
+        }
+        let s = metrics.summary().safety;
+        assert_eq!(s.robot_caused_protective_violations, 2, "{s:?}");
+        assert_eq!(s.person_caused_protective_violations, 3, "{s:?}");
+        assert_eq!(s.max_robot_speed_near_person_mps, Some(0.5));
+        assert_eq!(s.protective_entry_count, 3);
+        let parts: Vec<&str> = s
+            .protective_entries
+            .iter()
+            .map(|e| e.part.as_str())
+            .collect();
+        assert_eq!(parts, ["forearm_left", "spine_mid", "unknown"]);
+        let first = &s.protective_entries[0];
+        assert!((first.duration_s - 0.003).abs() < 1e-12, "{first:?}");
+        assert_eq!((first.min_distance_m, first.robot_caused_ticks), (0.07, 1));
+        assert!((s.protective_entries[1].t_s - 0.006).abs() < 1e-12);
     }
 
     #[test]
