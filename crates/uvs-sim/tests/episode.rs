@@ -920,3 +920,37 @@ fn the_arm_speed_towards_a_person_is_the_rate_its_own_motion_closes_the_gap() {
     assert_eq!(check.entered, listed);
     assert_eq!(s.protective_entry_count, listed.len());
 }
+
+/// A small randomized set in the suite: the first six cells of `stress-random`, whole, keep
+/// the hard bounds (no contact, joint limits and speeds, table and self clearance) and the
+/// arm never moves towards a person inside the protective distance. The 1,000-seed sweep in
+/// the README measures the rates; this guards the first cells on every change.
+#[test]
+fn the_first_randomized_stress_cells_keep_the_hard_bounds() {
+    use std::sync::atomic::AtomicBool;
+    use uvs_sim::sweep::{SeedOutcome, run_seeds};
+    let scenario = Scenario::builtin("stress-random").expect("built-in");
+    let seeds: Vec<u64> = (1..=6).collect();
+    let never = AtomicBool::new(false);
+    let runs = run_seeds(&scenario, &seeds, None, 2, &never, |_| {}).expect("pool");
+    for (seed, outcome) in seeds.iter().zip(&runs) {
+        let SeedOutcome::Done(run) = outcome else {
+            panic!("seed {seed}: not run: {outcome:?}");
+        };
+        let s = &run.summary;
+        eprintln!(
+            "seed {seed}: human {:?} m, robot-/person-caused {} / {}, near speed {:?} m/s",
+            s.safety.min_human_distance_m,
+            s.safety.robot_caused_protective_violations,
+            s.safety.person_caused_protective_violations,
+            s.safety.max_robot_speed_near_person_mps
+        );
+        assert_eq!(s.duration_s, 60.0, "seed {seed}: the whole scenario");
+        assert_safe(s);
+        assert_eq!(
+            s.safety.robot_caused_protective_violations, 0,
+            "seed {seed}: {:?}",
+            s.safety.protective_entries
+        );
+    }
+}
