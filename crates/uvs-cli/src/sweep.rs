@@ -282,53 +282,27 @@ const DISTRIBUTIONS: [&str; 18] = [
     "safety.max_robot_speed_near_person_mps",
 ];
 
-/// The values of a [`DISTRIBUTIONS`] field over `runs`.
-fn values_of(field: &str, runs: &[&SeedRun]) -> Vec<Option<f64>> {
-    let pick = |s: &Summary| -> Vec<Option<f64>> {
-        let t = &s.tracking;
-        let c = &s.calibration;
-        let safety = &s.safety;
-        match field {
-            "tracking.rms_mm" => vec![t.rms_mm],
-            "tracking.steady_rms_mm" => vec![t.steady_rms_mm],
-            "tracking.steady_p95_mm" => vec![t.steady_p95_mm],
-            "tracking.estimation_mm" => vec![t.estimation_mm],
-            "tracking.following_mm" => vec![t.following_mm],
-            "calibration.time_to_first_s" => vec![c.time_to_first_s],
-            "calibration.workspace_error_mm" => vec![c.workspace_error_mm],
-            "rig_moves[].detected_after_s" => {
-                s.rig_moves.iter().map(|m| m.detected_after_s).collect()
-            }
-            "rig_moves[].recalibrated_after_s" => {
-                s.rig_moves.iter().map(|m| m.recalibrated_after_s).collect()
-            }
-            "rig_moves[].workspace_error_mm" => {
-                s.rig_moves.iter().map(|m| m.workspace_error_mm).collect()
-            }
-            "safety.min_human_distance_m" => vec![safety.min_human_distance_m],
-            "safety.min_table_clearance_m" => vec![safety.min_table_clearance_m],
-            "safety.min_self_distance_m" => vec![safety.min_self_distance_m],
-            "safety.max_joint_speed_ratio" => vec![Some(safety.max_joint_speed_ratio)],
-            "safety.min_singular_value" => vec![safety.min_singular_value],
-            "safety.robot_caused_protective_violations" => {
-                vec![Some(safety.robot_caused_protective_violations as f64)]
-            }
-            "safety.person_caused_protective_violations" => {
-                vec![Some(safety.person_caused_protective_violations as f64)]
-            }
-            "safety.max_robot_speed_near_person_mps" => {
-                vec![safety.max_robot_speed_near_person_mps]
-            }
-            _ => vec![],
-        }
+/// The values of a [`DISTRIBUTIONS`] field over the rows' flattened summaries, `[]`
+/// standing for every index of a list.
+fn values_of(field: &str, rows: &[Row]) -> Vec<Option<f64>> {
+    let matches = |key: &str| match field.split_once("[]") {
+        Some((list, rest)) => key
+            .strip_prefix(list)
+            .and_then(|k| k.strip_prefix('['))
+            .and_then(|k| k.split_once(']'))
+            .is_some_and(|(i, tail)| i.bytes().all(|b| b.is_ascii_digit()) && tail == rest),
+        None => key == field,
     };
-    runs.iter().flat_map(|r| pick(&r.summary)).collect()
+    rows.iter()
+        .flat_map(|r| r.fields.iter().filter(|(k, _)| matches(k)).map(|(_, v)| *v))
+        .collect()
 }
 
 fn aggregate(
     scenario: &Scenario,
     seeds_arg: &str,
     runs: &[&SeedRun],
+    rows: &[Row],
     jobs: usize,
     wall_s: f64,
     stopped: usize,
@@ -388,7 +362,7 @@ fn aggregate(
     });
     let mut distributions = serde_json::Map::new();
     for field in DISTRIBUTIONS {
-        distributions.insert(field.to_string(), distribution(&values_of(field, runs)));
+        distributions.insert(field.to_string(), distribution(&values_of(field, rows)));
     }
     let episode_wall: Vec<Option<f64>> = runs.iter().map(|r| Some(r.wall_s)).collect();
     json!({
@@ -417,11 +391,11 @@ fn aggregate(
     })
 }
 
-fn draw_plots(dir: &Path, runs: &[&SeedRun]) -> Result<Vec<PathBuf>, String> {
+fn draw_plots(dir: &Path, runs: &[&SeedRun], rows: &[Row]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
     let protective = runs.first().map_or(0.1, |r| r.protective_distance_m);
     let series = |field: &str, scale: f64| -> Vec<f64> {
-        values_of(field, runs)
+        values_of(field, rows)
             .into_iter()
             .map(|v| v.map_or(f64::NAN, |x| x * scale))
             .collect()
@@ -577,11 +551,7 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
     };
     // Every seed's cell is drawn, and the first episode built, before anything is written:
     // a drawn cell that does not validate, or a robot that cannot be built, stops here.
-    for &seed in &seeds {
-        scenario
-            .draw(seed)
-            .map_err(|e| anyhow!("--seeds: seed {seed}: {e}"))?;
-    }
+    uvs_sim::sweep::draw_all(&scenario, &seeds).map_err(|e| anyhow!("--seeds: {e}"))?;
     let first = episode_for(
         &args.scenario,
         &scenario,
@@ -636,11 +606,11 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
         })
         .collect::<Result<_, serde_json::Error>>()?;
     write_csv(&out.join("results.csv"), &rows)?;
-    let agg = aggregate(&scenario, &args.seeds, &runs, jobs, wall_s, stopped);
+    let agg = aggregate(&scenario, &args.seeds, &runs, &rows, jobs, wall_s, stopped);
     let agg_path = out.join("aggregate.json");
     std::fs::write(&agg_path, serde_json::to_string_pretty(&agg)? + "\n")
         .with_context(|| format!("{}: cannot write", agg_path.display()))?;
-    let plots = draw_plots(&out.join("plots"), &runs);
+    let plots = draw_plots(&out.join("plots"), &runs, &rows);
 
     // Each failing seed again, with its log.
     let failing: Vec<u64> = rows

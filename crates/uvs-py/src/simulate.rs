@@ -282,11 +282,7 @@ fn checked(scenario: &str, seeds: &[u64], duration: Option<f64>) -> Result<Scena
         ));
     }
     let scenario = resolve(scenario)?;
-    for &seed in seeds {
-        scenario
-            .draw(seed)
-            .map_err(|e| format!("seed {seed}: {e}"))?;
-    }
+    uvs_sim::sweep::draw_all(&scenario, seeds).map_err(|e| e.to_string())?;
     if let Some(&first) = seeds.first() {
         uvs_sim::sweep::episode(&scenario, first, duration).map_err(|e| e.to_string())?;
     }

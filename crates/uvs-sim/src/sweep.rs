@@ -17,7 +17,7 @@ use rayon::prelude::*;
 
 use crate::episode::{Episode, EpisodeError, EpisodeOptions, Recorder, TickRecord};
 use crate::metrics::Summary;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ScenarioError};
 
 /// One seed's episode, run to its end.
 #[derive(Debug, Clone, PartialEq)]
@@ -80,6 +80,30 @@ pub fn episode(
             ..EpisodeOptions::default()
         },
     )
+}
+
+/// A seed whose cell does not validate.
+#[derive(Debug, thiserror::Error)]
+#[error("seed {seed}: {source}")]
+pub struct DrawError {
+    /// The seed.
+    pub seed: u64,
+    /// Why its cell was refused.
+    pub source: ScenarioError,
+}
+
+/// Draw every seed's cell, as a sweep does before it runs anything, so that a cell that does
+/// not validate stops it before the first episode.
+///
+/// # Errors
+/// The first seed whose cell does not validate.
+pub fn draw_all(scenario: &Scenario, seeds: &[u64]) -> Result<(), DrawError> {
+    for &seed in seeds {
+        scenario
+            .draw(seed)
+            .map_err(|source| DrawError { seed, source })?;
+    }
+    Ok(())
 }
 
 /// Run one seed to its end, or until `stop` is set.
