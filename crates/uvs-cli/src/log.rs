@@ -7,7 +7,7 @@
 //! | `/uvs/run` | `uvs.Run` | once, first: the facts `report` needs to rebuild the metrics |
 //! | `/uvs/tick` | `uvs.Tick` | every control tick |
 //! | `/uvs/camera` | `uvs.Camera` | every tick a frame is captured or delivered |
-//! | `/uvs/events` | `uvs.Event` | mode and calibration changes, rig moves, contacts, protective-distance entries |
+//! | `/uvs/events` | `uvs.Event` | mode and calibration changes, calibration stalls, rig moves, contacts, protective-distance entries |
 //! | `/uvs/summary` | `uvs.Summary` | once, last |
 //! | `/tf` | `foxglove.FrameTransforms` | 30 Hz |
 //! | `/scene` | `foxglove.SceneUpdate` | 30 Hz |
@@ -28,7 +28,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use uvs_core::calibration::{CalibrationState, MAX_MARKER_POINTS};
-use uvs_core::controller::Diagnostics;
+use uvs_core::controller::{CalibrationStall, Diagnostics};
 use uvs_core::robot::Capsule;
 use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
 use uvs_sim::metrics::{MetricsConfig, NamedJoint, Sources, Summary};
@@ -218,11 +218,6 @@ impl RunInfo {
         let config = episode.controller().config();
         let metrics = episode.metrics_config();
         let duration_s = episode.duration_s();
-        let moves: Vec<_> = s
-            .rig_events
-            .iter()
-            .filter(|e| metrics.rig_move_times_s.contains(&e.t_s))
-            .collect();
         Self {
             scenario: s.name.clone(),
             description: s.description.clone(),
@@ -236,7 +231,7 @@ impl RunInfo {
             upper: model.upper_limits().to_vec(),
             velocity_limits: model.velocity_limits().iter().map(|v| fin(*v)).collect(),
             rig_move_times_s: metrics.rig_move_times_s.clone(),
-            rig_move_durations_s: moves.iter().map(|e| e.duration_s).collect(),
+            rig_move_durations_s: metrics.rig_move_durations_s.clone(),
             tracking_standoff_m: metrics.tracking_standoff_m,
             orientation_offset: Quat::from(&metrics.orientation_offset),
             sources: metrics.sources,
@@ -266,6 +261,7 @@ impl RunInfo {
                 .map(|v| v.unwrap_or(f64::INFINITY))
                 .collect(),
             rig_move_times_s: self.rig_move_times_s.clone(),
+            rig_move_durations_s: self.rig_move_durations_s.clone(),
             tracking_standoff_m: self.tracking_standoff_m,
             orientation_offset: self.orientation_offset.unit(),
             sources: self.sources,
@@ -295,6 +291,10 @@ struct TickOut {
     /// The true target and rig (null with live cameras: nobody knows them).
     target: Option<Pose>,
     target_seen: bool,
+    /// On a tick a camera frame arrived: whether it showed the end-effector marker in both
+    /// images.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    marker_seen: Option<bool>,
     rig_true: Option<Pose>,
     rig_estimate: Option<Pose>,
     /// True distances (m; null: nobody/nothing).
@@ -419,6 +419,9 @@ struct ControllerOut {
     wrist_margin_rad: Option<f32>,
     base_column_distance_m: Option<f32>,
     min_human_distance_m: Option<f32>,
+    /// How far the closest person is inside the protective separation (m; negative:
+    /// outside; null: nobody near).
+    separation_shortfall_m: Option<f32>,
     min_table_distance_m: Option<f32>,
     min_self_distance_m: Option<f32>,
     tracking_error_rad: Option<f32>,
@@ -429,6 +432,9 @@ struct ControllerOut {
     /// Why the robot could not be moved (`uvs-cli run`: e_stopped, link_down, ...).
     #[serde(skip_serializing_if = "Option::is_none")]
     halt: Option<&'static str>,
+    /// Why the calibration in progress has not finished after 20 s (marker_rarely_seen, ...).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    calibration_stall: Option<&'static str>,
     target_cam: Option<TargetCamOut>,
     target_base: Option<TargetBaseOut>,
     target_update: Option<String>,
@@ -466,6 +472,7 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
         wrist_margin_rad: f(fo.wrist_margin_rad),
         base_column_distance_m: f(fo.base_column_distance_m),
         min_human_distance_m: f(d.min_human_distance_m),
+        separation_shortfall_m: f(d.separation_shortfall_m),
         min_table_distance_m: f(d.min_table_distance_m),
         min_self_distance_m: f(d.min_self_distance_m),
         tracking_error_rad: f(d.tracking_error_rad),
@@ -474,6 +481,7 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
         unplaced_people: d.unplaced_people,
         fault: d.fault.map(|x| format!("{x:?}")),
         halt: d.halt.map(uvs_core::controller::Halt::name),
+        calibration_stall: d.calibration_stall.as_ref().map(CalibrationStall::name),
         target_cam: d.target_cam.map(|t| TargetCamOut {
             t_s: fin(t.t_s),
             p_cam: v3f(&t.p_cam),
@@ -571,6 +579,10 @@ pub struct TickIn {
     pub target: Option<Pose>,
     /// Target seen in both images.
     pub target_seen: bool,
+    /// On a tick a camera frame arrived: whether it showed the end-effector marker in both
+    /// images (null: no frame this tick, or a log from before it was recorded).
+    #[serde(default)]
+    pub marker_seen: Option<bool>,
     /// True rig (null with live cameras).
     pub rig_true: Option<Pose>,
     /// Estimated rig.
@@ -1306,6 +1318,24 @@ impl McapRecorder {
                            "distance_m": fin(*distance_m),
                            "robot_approach_mps": fin(*robot_approach_mps)})
                 }
+                Event::CalibrationStalled(stall) => {
+                    let mut v = json!({"t_s": tick.t_s, "kind": "calibration_stalled",
+                                       "reason": stall.name()});
+                    match stall {
+                        CalibrationStall::MarkerRarelySeen { seen_fraction } => {
+                            v["marker_seen_fraction"] = json!(fin(*seen_fraction));
+                        }
+                        CalibrationStall::PairsNotSpread {
+                            spread_m,
+                            rotation_spread_rad,
+                        } => {
+                            v["spread_m"] = json!(fin(*spread_m));
+                            v["rotation_spread_rad"] = json!(fin(*rotation_spread_rad));
+                        }
+                        CalibrationStall::EstimateNotAccepted => {}
+                    }
+                    v
+                }
                 Event::Contact(c) => {
                     let other = match c.other {
                         ContactOther::Table => "table".to_string(),
@@ -1514,6 +1544,7 @@ impl Recorder for McapRecorder {
             flange: Pose::from(&tick.flange),
             target: tick.target.as_ref().map(Pose::from),
             target_seen: tick.target_seen,
+            marker_seen: tick.marker_seen,
             rig_true: tick.rig.as_ref().map(Pose::from),
             rig_estimate: tick.rig_estimate.as_ref().map(Pose::from),
             min_human_m: fin(tick.truth.human_m),

@@ -149,6 +149,7 @@ fn observe(metrics: &mut Metrics, t: &TickIn) -> Result<()> {
         qd: &t.qd,
         flange: t.flange.iso(),
         target_seen: t.target.filter(|_| t.target_seen).map(|p| p.iso()),
+        marker_seen: t.marker_seen,
         rig_true: t.rig_true.map(|p| p.iso()),
         rig_estimate: t.rig_estimate.map(|p| p.iso()),
         min_human_m: inf(t.min_human_m),

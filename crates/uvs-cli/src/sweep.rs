@@ -26,7 +26,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{Value, json};
-use uvs_sim::metrics::{Summary, safety_bounds};
+use uvs_sim::metrics::{
+    MIN_MARKER_SEEN_FRACTION, RECALIBRATION_TOLERANCE_MM, RECALIBRATION_WINDOW_S, RigMoveSummary,
+    Summary, safety_bounds,
+};
 use uvs_sim::scenario::Scenario;
 use uvs_sim::sweep::{SeedOutcome, SeedRun, available_jobs, run_seeds};
 
@@ -261,7 +264,7 @@ fn distribution(values: &[Option<f64>]) -> Value {
 
 /// The figures whose distributions `aggregate.json` gives; `[]` pools a list's items (every
 /// rig move of every run).
-const DISTRIBUTIONS: [&str; 18] = [
+const DISTRIBUTIONS: [&str; 20] = [
     "tracking.rms_mm",
     "tracking.steady_rms_mm",
     "tracking.steady_p95_mm",
@@ -272,6 +275,8 @@ const DISTRIBUTIONS: [&str; 18] = [
     "rig_moves[].detected_after_s",
     "rig_moves[].recalibrated_after_s",
     "rig_moves[].workspace_error_mm",
+    "rig_moves[].accurate_after_s",
+    "rig_moves[].marker_seen_fraction",
     "safety.min_human_distance_m",
     "safety.min_table_clearance_m",
     "safety.min_self_distance_m",
@@ -360,6 +365,7 @@ fn aggregate(
         "robot_caused": runs_where(&|s| s.safety.robot_caused_protective_violations > 0),
         "person_caused": runs_where(&|s| s.safety.person_caused_protective_violations > 0),
     });
+    let recalibration = recalibration(runs);
     let mut distributions = serde_json::Map::new();
     for field in DISTRIBUTIONS {
         distributions.insert(field.to_string(), distribution(&values_of(field, rows)));
@@ -381,6 +387,7 @@ fn aggregate(
         },
         "bounds": bounds,
         "protective_violations": separation,
+        "recalibration": recalibration,
         "distributions": distributions,
         "throughput": {
             "jobs": jobs,
@@ -691,6 +698,64 @@ pub fn same_but_timing(a: &Summary, b: &Summary) -> bool {
     *a == b
 }
 
+/// The recalibration promise over every rig move of the runs: of the moves it covers (a window
+/// of at least [`RECALIBRATION_WINDOW_S`], the marker seen in at least
+/// [`MIN_MARKER_SEEN_FRACTION`] of the frames), how many had the controller calibrated within
+/// [`RECALIBRATION_TOLERANCE_MM`] in time, with the Wilson bound on the share that did not.
+fn recalibration(runs: &[&SeedRun]) -> Value {
+    let moves: Vec<(u64, usize, &RigMoveSummary)> = runs
+        .iter()
+        .flat_map(|r| {
+            r.summary
+                .rig_moves
+                .iter()
+                .enumerate()
+                .map(move |(i, m)| (r.seed, i, m))
+        })
+        .collect();
+    let covered: Vec<&(u64, usize, &RigMoveSummary)> = moves
+        .iter()
+        .filter(|(_, _, m)| m.recalibration_expected())
+        .collect();
+    let failing: Vec<Value> = covered
+        .iter()
+        .filter(|(_, _, m)| !m.recalibrated_in_time())
+        .map(|(seed, i, m)| {
+            json!({
+                "seed": seed,
+                "move": i,
+                "t_s": m.t_s,
+                "marker_seen_fraction": m.marker_seen_fraction,
+                "recalibrated_after_s": m.recalibrated_after_s,
+                "accurate_after_s": m.accurate_after_s,
+                "workspace_error_mm": m.workspace_error_mm,
+            })
+        })
+        .collect();
+    let (n, k) = (covered.len(), failing.len());
+    let times: Vec<Option<f64>> = covered.iter().map(|(_, _, m)| m.accurate_after_s).collect();
+    json!({
+        "window_s": RECALIBRATION_WINDOW_S,
+        "tolerance_mm": RECALIBRATION_TOLERANCE_MM,
+        "min_marker_seen_fraction": MIN_MARKER_SEEN_FRACTION,
+        "moves": moves.len(),
+        "short_window": moves.iter().filter(|(_, _, m)| m.window_s < RECALIBRATION_WINDOW_S).count(),
+        "marker_rarely_seen": moves
+            .iter()
+            .filter(|(_, _, m)| {
+                m.window_s >= RECALIBRATION_WINDOW_S && !m.recalibration_expected()
+            })
+            .count(),
+        "covered": n,
+        "in_time": n - k,
+        "success_rate": if n > 0 { (n - k) as f64 / n as f64 } else { 0.0 },
+        "failures": k,
+        "failure_wilson_upper_95": wilson_upper(k, n),
+        "accurate_after_s": distribution(&times),
+        "failing": failing,
+    })
+}
+
 fn print_overview(
     agg: &Value,
     runs: &[&SeedRun],
@@ -744,6 +809,26 @@ fn print_overview(
             100.0 * pv[kind]["wilson_upper_95"].as_f64().unwrap_or(1.0)
         );
     }
+    let rc = &agg["recalibration"];
+    out!(
+        "recalibrated to {} mm within {} s       moves   rate     Wilson 95 % upper (missed)",
+        rc["tolerance_mm"].as_f64().unwrap_or(0.0),
+        rc["window_s"].as_f64().unwrap_or(0.0)
+    );
+    out!(
+        "  {:<32} {:>8}   {:>6.2} %   {:>6.2} %",
+        format!("{} of {} covered moves", rc["in_time"], rc["covered"]),
+        rc["in_time"].as_u64().unwrap_or(0),
+        100.0 * rc["success_rate"].as_f64().unwrap_or(0.0),
+        100.0 * rc["failure_wilson_upper_95"].as_f64().unwrap_or(1.0)
+    );
+    out!(
+        "  not covered: {} with a window under {} s, {} with the marker in under {:.0} % of frames",
+        rc["short_window"],
+        rc["window_s"].as_f64().unwrap_or(0.0),
+        rc["marker_rarely_seen"],
+        100.0 * rc["min_marker_seen_fraction"].as_f64().unwrap_or(0.0)
+    );
     out!(
         "{:<44} {:>10} {:>10} {:>10} {:>8}",
         "distributions",

@@ -66,7 +66,7 @@ use crate::safety::{
 };
 use crate::so3;
 use crate::stereo::{StereoPixels, StereoRig};
-use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector2, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix6xX, Point3, Unit, UnitQuaternion, Vector2, Vector3, Vector6};
 use thiserror::Error;
 
 /// Bad configuration of the controller (a tick never fails: see [`Fault`]).
@@ -165,9 +165,22 @@ pub struct ControllerConfig {
     pub max_people: usize,
     /// A person closer than this to any robot link stops the arm (m). Default 0.10.
     pub protective_distance_m: f64,
-    /// The arm resumes once every person is beyond `protective_distance_m` plus this (m).
+    /// The arm resumes once every person is beyond their protective separation plus this (m).
     /// Default 0.10.
     pub resume_hysteresis_m: f64,
+    /// Speed and separation: the protective separation of each close pair of a robot link and
+    /// a person is `protective_distance_m + (v_h + v_r)·reaction_time_s + v_r²/(2·a)`, with
+    /// `v_h` the person's speed towards the link, `v_r` the link point's speed towards the
+    /// person (both along the pair's normal, never below 0) and `a` the
+    /// `stopping_deceleration_mps2` (ISO/TS 15066's `S_h + S_r + S_s + C`, the intrusion
+    /// distance `C` being the protective distance). Closer than that, the arm stops tracking
+    /// (mode `Stopped`) before the person is inside the protective distance. Default 0.1 s: a
+    /// skeleton frame at 30 Hz and the tracker's filter lag.
+    pub reaction_time_s: f64,
+    /// Deceleration (m/s²) with which a robot point is assumed to stop in the protective
+    /// separation. Default 2.0 m/s², below what the filter's 10 rad/s² joint bound gives at
+    /// the TX90's reach.
+    pub stopping_deceleration_mps2: f64,
     /// Distance (m, ≥ 0) the flange keeps in front of the target, along the marker's face
     /// normal (its z axis, which faces the robot when a person shows it). The target is usually
     /// in a person's hand: a goal *at* the marker would put the arm inside the hand's
@@ -271,6 +284,8 @@ impl Default for ControllerConfig {
             max_people: 2,
             protective_distance_m: 0.10,
             resume_hysteresis_m: 0.10,
+            reaction_time_s: 0.1,
+            stopping_deceleration_mps2: 2.0,
             tracking_standoff_m: 0.45,
             ekf: TargetEkfConfig::default(),
             target_corners: square_corners(0.08),
@@ -339,6 +354,10 @@ impl ControllerConfig {
             ("max_flange_rate_rad_s", self.max_flange_rate_rad_s),
             ("waypoint_timeout_s", self.waypoint_timeout_s),
             ("pixel_sigma_px", self.pixel_sigma_px),
+            (
+                "stopping_deceleration_mps2",
+                self.stopping_deceleration_mps2,
+            ),
         ];
         for (key, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -360,6 +379,7 @@ impl ControllerConfig {
             ("protective_distance_m", self.protective_distance_m),
             ("resume_hysteresis_m", self.resume_hysteresis_m),
             ("tracking_standoff_m", self.tracking_standoff_m),
+            ("reaction_time_s", self.reaction_time_s),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(ControllerError::BadConfig {
@@ -411,6 +431,56 @@ const HOME_TOLERANCE_RAD: f64 = 0.02;
 /// Gain (1/s) and speed (fraction of each joint's limit) of that return.
 const HOME_GAIN_PER_S: f64 = 2.0;
 const HOME_SPEED_FRACTION: f64 = 0.3;
+
+/// An exploration holding for the frames that accept its estimate, with the marker unseen for
+/// this long (s), sends the arm back to the joint configuration at which the cameras last saw
+/// it. Longer than a frame's dropout, shorter than a waypoint's timeout. Without it an arm
+/// that a person had pushed out of view held where no frame could come, and never
+/// recalibrated (13 of 1,000 randomized `stress-random` cells).
+const SEARCH_AFTER_S: f64 = 1.0;
+/// A pattern that ended without a calibration is followed by one this much wider per round…
+const PATTERN_GROWTH: f64 = 0.25;
+/// …up to this many times the configured size…
+const MAX_PATTERN_SCALE: f64 = 1.75;
+/// …centred where the cameras saw the marker, once they saw it in this many frames.
+const MIN_SIGHTINGS_FOR_CENTRE: usize = 10;
+/// A (re)calibration still exploring after this long (s) reports why
+/// ([`Diagnostics::calibration_stall`]): the 20 s the recalibration promises.
+pub const STALL_AFTER_S: f64 = 20.0;
+
+/// Why a calibration has not finished [`STALL_AFTER_S`] after it began; reported in
+/// [`Diagnostics::calibration_stall`] until it finishes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CalibrationStall {
+    /// The cameras saw the end-effector marker in under a fifth of the frames (the share
+    /// given): where the arm explores, the rig cannot see the marker. Aim the rig at the arm.
+    MarkerRarelySeen {
+        /// Share of the frames since the calibration began that showed the marker.
+        seen_fraction: f64,
+    },
+    /// The marker was seen, but the pairs do not yet span enough space or orientations.
+    PairsNotSpread {
+        /// The pairs' spread along their thinnest axis (m).
+        spread_m: f64,
+        /// Their orientation spread (rad).
+        rotation_spread_rad: f64,
+    },
+    /// The pairs are well spread, but no estimate has passed its checks (consistent fit,
+    /// stable halves, confirming frames): the rig may still be moving, or the marker model
+    /// does not match the marker.
+    EstimateNotAccepted,
+}
+
+impl CalibrationStall {
+    /// A short name (`marker_rarely_seen`, `pairs_not_spread`, `estimate_not_accepted`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::MarkerRarelySeen { .. } => "marker_rarely_seen",
+            Self::PairsNotSpread { .. } => "pairs_not_spread",
+            Self::EstimateNotAccepted => "estimate_not_accepted",
+        }
+    }
+}
 
 /// The supervisor's mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -633,6 +703,13 @@ pub struct Diagnostics {
     pub fault: Option<Fault>,
     /// Why the robot could not be moved this tick ([`Controller::step_halted`]).
     pub halt: Option<Halt>,
+    /// Why the calibration in progress has not finished [`STALL_AFTER_S`] after it began
+    /// (`None`: calibrated, or not yet that long).
+    pub calibration_stall: Option<CalibrationStall>,
+    /// How far the closest person is inside the protective separation that their and the
+    /// arm's speeds call for (m; negative: outside it; −∞: nobody near). Positive stops the
+    /// arm ([`ControllerConfig::reaction_time_s`]).
+    pub separation_shortfall_m: f64,
 }
 
 impl Diagnostics {
@@ -662,8 +739,26 @@ pub struct Controller {
     exploration: Option<Exploration>,
     /// Where the first exploration started; every later one starts there too.
     exploration_home: Option<Isometry3<f64>>,
-    /// A recalibration or a verification is taking the arm back to `q_home` (joint space).
+    /// A recalibration or a verification is taking the arm back to `q_home` (joint space), or
+    /// a search to `q_seen`.
     homing: bool,
+    /// The return is a search: to `q_seen`, where the cameras last saw the marker.
+    searching: bool,
+    /// The commanded joints when a frame last showed the marker, and that frame's time (s).
+    q_seen: Vec<f64>,
+    seen_s: f64,
+    /// A search was made since the marker was last seen (one per loss).
+    searched: bool,
+    /// The calibration in progress (calibrator not `Calibrated` or `Suspect`): when it began,
+    /// its frames and those that showed the marker, the sum of the flange positions at them,
+    /// and the patterns explored since.
+    calibrating: bool,
+    session_s: f64,
+    session_frames: usize,
+    session_seen: usize,
+    seen_sum: Vector3<f64>,
+    pattern_round: u32,
+    stall: Option<CalibrationStall>,
     /// What the last [`Self::adopt_calibration_job`] did, for the next tick's diagnostics.
     adopted: Option<Adoption>,
     /// Capture time of the last marker frame that confirmed the calibration (s).
@@ -675,6 +770,8 @@ pub struct Controller {
     /// The exploration waypoint last checked for reachability, and the IK scratch for it.
     probed_waypoint: Option<usize>,
     q_probe: Vec<f64>,
+    /// Point Jacobian scratch of the protective separation.
+    separation_jacobian: Matrix6xX<f64>,
     waypoint_index: usize,
     waypoint_since_s: f64,
     mass: Option<VirtualMass>,
@@ -826,6 +923,8 @@ impl Controller {
             untracked_joints: 0,
             unplaced_people: 0,
             halt: None,
+            calibration_stall: None,
+            separation_shortfall_m: f64::NEG_INFINITY,
             fault: None,
         };
         let mut obstacles = Vec::with_capacity(max_obstacles);
@@ -846,12 +945,24 @@ impl Controller {
             exploration: None,
             exploration_home: None,
             homing: false,
+            searching: false,
+            q_seen: vec![0.0; n],
+            seen_s: f64::NEG_INFINITY,
+            searched: false,
+            calibrating: false,
+            session_s: 0.0,
+            session_frames: 0,
+            session_seen: 0,
+            seen_sum: Vector3::zeros(),
+            pattern_round: 0,
+            stall: None,
             adopted: None,
             verified_s: f64::NEG_INFINITY,
             verifying: false,
             q_home: vec![0.0; n],
             probed_waypoint: None,
             q_probe: vec![0.0; n],
+            separation_jacobian: Matrix6xX::zeros(n),
             waypoint_index: 0,
             waypoint_since_s: 0.0,
             mass: None,
@@ -1131,10 +1242,16 @@ impl Controller {
 
         // Supervisor.
         // A person who cannot be placed may be anywhere, inside the protective distance too.
-        let limit = self.config.protective_distance_m;
-        if human_d < limit || self.diagnostics.unplaced_people > 0 {
+        let shortfall = self.separation_shortfall();
+        self.diagnostics.separation_shortfall_m = shortfall;
+        if human_d < self.config.protective_distance_m
+            || shortfall > 0.0
+            || self.diagnostics.unplaced_people > 0
+        {
             self.stopped = true;
-        } else if human_d > limit + self.config.resume_hysteresis_m {
+        } else if human_d > self.config.protective_distance_m + self.config.resume_hysteresis_m
+            && shortfall < -self.config.resume_hysteresis_m
+        {
             self.stopped = false;
         }
         let base_T_cam = self.base_T_cam();
@@ -1189,6 +1306,7 @@ impl Controller {
             }
         };
         self.diagnostics.mode = self.mode;
+        self.watch_calibration(calibration, input.t_s);
         if halt.is_some() {
             return self.hold_reported(input.q);
         }
@@ -1255,10 +1373,15 @@ impl Controller {
             // the mass rides along with the flange. Not while a person is inside the
             // protective distance: then the arm only gives way (below), and homes after.
             let vmax = self.model.velocity_limits();
+            let target = if self.searching {
+                &self.q_seen
+            } else {
+                &self.q_home
+            };
             for (((out, home), q), vmax) in self
                 .qdot_ik
                 .iter_mut()
-                .zip(&self.q_home)
+                .zip(target)
                 .zip(&self.q_cmd)
                 .zip(vmax)
             {
@@ -1363,11 +1486,40 @@ impl Controller {
                         self.q_home.copy_from_slice(&self.q_cmd);
                     }
                     let home = self.exploration_home.unwrap_or(*flange);
-                    self.exploration = Exploration::new(&self.config.exploration, &home).ok();
+                    // A pattern that ended short is followed by a wider one, centred where the
+                    // cameras saw the marker (the moved rig may see only part of the first).
+                    let ended_short = self.exploration.is_some();
+                    if ended_short {
+                        self.pattern_round += 1;
+                    }
+                    let centre = if ended_short && self.session_seen >= MIN_SIGHTINGS_FOR_CENTRE {
+                        let c = self.seen_sum / self.session_seen as f64;
+                        Isometry3::from_parts(c.into(), home.rotation)
+                    } else {
+                        home
+                    };
+                    let scale = (1.0 + PATTERN_GROWTH * f64::from(self.pattern_round))
+                        .min(MAX_PATTERN_SCALE);
+                    self.exploration =
+                        Exploration::scaled(&self.config.exploration, &centre, scale).ok();
                     self.waypoint_index = 0;
                     self.waypoint_since_s = t_s;
                     self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD;
                     self.probed_waypoint = None;
+                }
+                // Holding (the pairs are well conditioned, the estimate awaits the frames that
+                // accept it) with the marker out of sight: back to where the cameras last saw
+                // it, once per loss of sight. (While the pattern runs, the waypoint timeout and
+                // the next pattern see to a marker out of view.)
+                let holding = self
+                    .exploration
+                    .as_ref()
+                    .is_some_and(|e| e.status() == ExplorationStatus::WellConditioned);
+                if holding && !self.homing && !self.searched && t_s - self.seen_s > SEARCH_AFTER_S {
+                    self.searched = true;
+                    self.searching = true;
+                    self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD;
+                    self.waypoint_since_s = t_s;
                 }
                 if self.homing {
                     if self.still_homing(t_s) {
@@ -1376,6 +1528,7 @@ impl Controller {
                     self.homing = false;
                     self.waypoint_since_s = t_s;
                 }
+                self.searching = false;
                 let conditioning = *self.calibrator.conditioning();
                 let Some(exploration) = self.exploration.as_mut() else {
                     return hold;
@@ -1428,16 +1581,127 @@ impl Controller {
         }
     }
 
-    /// Whether the arm still has to go home: farther than the tolerance from `q_home`, and
-    /// within twice the waypoint timeout since the trip started (`waypoint_since_s`).
+    /// Whether the arm still has to go home: farther than the tolerance from the home (or,
+    /// searching, the last-seen) configuration, and within twice the waypoint timeout since the
+    /// trip started (`waypoint_since_s`).
     fn still_homing(&self, t_s: f64) -> bool {
         let late = t_s - self.waypoint_since_s > 2.0 * self.config.waypoint_timeout_s;
         self.home_distance_rad() > HOME_TOLERANCE_RAD && !late
     }
 
-    /// Largest joint distance (rad) from the home configuration.
+    /// How far the closest person pair is inside its protective separation (m; negative:
+    /// outside it by that much; −∞ with nobody near): see
+    /// [`ControllerConfig::reaction_time_s`]. The link point's speed is that of the previous
+    /// command; the person's, the capsule's filtered velocity. Allocation-free.
+    fn separation_shortfall(&mut self) -> f64 {
+        let c = &self.config;
+        let poses = self.kin.link_poses();
+        let mut worst = f64::NEG_INFINITY;
+        for pair in self.distances.pairs() {
+            let PairOther::Obstacle(i) = pair.other else {
+                continue;
+            };
+            if self.kinds.get(i) != Some(&ObstacleKind::Human) || i < self.static_obstacles {
+                continue;
+            }
+            let v_h = self
+                .people_velocity
+                .get(i - self.static_obstacles)
+                .map_or(0.0, |v| pair.normal.dot(v).max(0.0));
+            let Some(pose) = poses.get(pair.link) else {
+                continue;
+            };
+            let p_link = pose
+                .inverse_transform_point(&Point3::from(pair.p_robot))
+                .coords;
+            let v_r = if self
+                .kin
+                .point_jacobian(
+                    &self.model,
+                    pair.link,
+                    &p_link,
+                    &mut self.separation_jacobian,
+                )
+                .is_ok()
+            {
+                let mut v = Vector3::zeros();
+                for (col, qd) in self.separation_jacobian.column_iter().zip(&self.qdot_prev) {
+                    v += col.fixed_rows::<3>(0) * *qd;
+                }
+                (-pair.normal.dot(&v)).max(0.0)
+            } else {
+                0.0
+            };
+            let separation = c.protective_distance_m
+                + (v_h + v_r) * c.reaction_time_s
+                + v_r * v_r / (2.0 * c.stopping_deceleration_mps2);
+            let shortfall = separation - pair.distance_m;
+            if shortfall.is_finite() {
+                worst = worst.max(shortfall);
+            }
+        }
+        worst
+    }
+
+    /// Where a return goes: `q_seen` for a search, `q_home` otherwise.
+    fn return_target(&self) -> &[f64] {
+        if self.searching {
+            &self.q_seen
+        } else {
+            &self.q_home
+        }
+    }
+
+    /// Bookkeeping of the calibration in progress (the calibrator neither `Calibrated` nor
+    /// `Suspect`): a new one starts its counts and patterns afresh; one still exploring
+    /// [`STALL_AFTER_S`] after it began says why.
+    fn watch_calibration(&mut self, calibration: CalibrationState, t_s: f64) {
+        let calibrating = self.config.fixed_base_T_cam.is_none()
+            && matches!(
+                calibration,
+                CalibrationState::Uncalibrated
+                    | CalibrationState::Collecting
+                    | CalibrationState::Recalibrating
+            );
+        if calibrating && !self.calibrating {
+            self.session_s = t_s;
+            self.session_frames = 0;
+            self.session_seen = 0;
+            self.seen_sum = Vector3::zeros();
+            self.pattern_round = 0;
+            self.stall = None;
+        }
+        if !calibrating {
+            self.stall = None;
+            if self.searching {
+                self.searching = false;
+                self.homing = false;
+            }
+        } else if self.stall.is_none() && t_s - self.session_s >= STALL_AFTER_S {
+            let c = self.calibrator.conditioning();
+            let seen_fraction = if self.session_frames > 0 {
+                self.session_seen as f64 / self.session_frames as f64
+            } else {
+                0.0
+            };
+            self.stall = Some(if seen_fraction < 0.2 {
+                CalibrationStall::MarkerRarelySeen { seen_fraction }
+            } else if !c.well_conditioned {
+                CalibrationStall::PairsNotSpread {
+                    spread_m: c.spread_m.z,
+                    rotation_spread_rad: c.rotation_spread_rad,
+                }
+            } else {
+                CalibrationStall::EstimateNotAccepted
+            });
+        }
+        self.calibrating = calibrating;
+        self.diagnostics.calibration_stall = self.stall;
+    }
+
+    /// Largest joint distance (rad) from where a return goes ([`Self::return_target`]).
     fn home_distance_rad(&self) -> f64 {
-        self.q_home
+        self.return_target()
             .iter()
             .zip(&self.q_cmd)
             .map(|(h, q)| (h - q).abs())
@@ -1456,6 +1720,24 @@ impl Controller {
                 }
             }
             let count = pixels.iter().filter(|p| p.is_some()).count();
+            if self.calibrating {
+                self.session_frames += 1;
+            }
+            if count > 0 {
+                // Where the cameras see the marker: a search returns here, and a wider pattern
+                // is centred on these flange positions.
+                self.seen_s = frame.t_capture_s;
+                self.q_seen.copy_from_slice(&self.q_cmd);
+                self.searched = false;
+                if self.searching {
+                    self.searching = false;
+                    self.homing = false;
+                }
+                if self.calibrating {
+                    self.session_seen += 1;
+                    self.seen_sum += self.kin.tip_pose().translation.vector;
+                }
+            }
             if count > 0
                 && let Ok(observation) = MarkerObservation::from_pixels(
                     &self.rig,

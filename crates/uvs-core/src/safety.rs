@@ -14,7 +14,9 @@
 //!            σ̇ ≥ −ξ_σ·(σ − σ_s)/(σ_i − σ_s)                  (optional: off every singularity)
 //! ```
 //!
-//! with `ḋ_k = n_kᵀ(J_p(p_robot)·q̇ − v_obstacle)` for an obstacle pair and
+//! with `ḋ_k = n_kᵀJ_p(p_robot)·q̇ − max(0, n_kᵀv_obstacle)` for an obstacle pair (an
+//! obstacle coming closer asks the arm to give way; one moving away lets the arm approach no
+//! faster than a still one would) and
 //! `ḋ_k = n_kᵀ(J_p(p_robot) − J_p,other(p_other))·q̇` for a self pair, `n_k` the pair's unit normal
 //! from the other shape towards the robot (see [`crate::distance`]), all in the base frame. The
 //! damper lets a pair approach at most at `ξ` (m/s) at the influence distance `d_i`, and ever more
@@ -1329,7 +1331,10 @@ impl SafetyFilter {
                         field: "obstacle_velocity",
                     });
                 }
-                bound += pair.normal.dot(&v);
+                // An obstacle coming closer asks the arm to give way; one moving away never
+                // lets the arm approach faster than the damper allows of a still one (the
+                // arm's own motion must not close the gap: speed and separation monitoring).
+                bound += pair.normal.dot(&v).max(0.0);
             }
             let norm = self.row.iter().map(|v| v * v).sum::<f64>().sqrt();
             let slot = offset + k;

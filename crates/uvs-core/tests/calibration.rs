@@ -13,10 +13,10 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rand_distr::{Distribution, Normal};
 use uvs_core::calibration::{
-    Adoption, CalibrationError, CalibrationPair, CalibrationState, CalibratorConfig, Exploration,
-    ExplorationConfig, ExplorationStatus, FitStatus, JointHistory, KeepOutBox, MarkerModel,
-    MarkerObservation, Method, OffsetStatus, OnlineCalibrator, PairOutcome, PairSet, PairSetConfig,
-    ReestimationJob, ReestimationOutcome, SolverConfig, calibrate_extrinsics,
+    Adoption, CalibrationError, CalibrationPair, CalibrationState, CalibratorConfig, Conditioning,
+    Exploration, ExplorationConfig, ExplorationStatus, FitStatus, JointHistory, KeepOutBox,
+    MarkerModel, MarkerObservation, Method, OffsetStatus, OnlineCalibrator, PairOutcome, PairSet,
+    PairSetConfig, ReestimationJob, ReestimationOutcome, SolverConfig, calibrate_extrinsics,
     calibrate_extrinsics_from_pairs,
 };
 use uvs_core::camera::{Distortion, PinholeCamera};
@@ -360,7 +360,9 @@ fn pair_set_rejects_near_duplicates_bounds_its_size_and_keeps_its_spread() {
         set.offer(at(scene.centre + Vector3::new(0.01, 0.0, 0.0))),
         PairOutcome::NearDuplicate { .. }
     ));
-    // When full, a pair replaces the one whose loss costs least: the spread never shrinks.
+    // When full, a pair replaces the one whose loss costs least: the set stays well
+    // conditioned and its volume never shrinks.
+    let volume = |c: &Conditioning| c.spread_m.iter().map(|s| s * s).product::<f64>();
     for k in 0..20 {
         let p = scene.centre + Vector3::new(-0.05 - 0.031 * f64::from(k), -0.05, -0.05);
         let outcome = set.offer(at(p));
@@ -371,8 +373,10 @@ fn pair_set_rejects_near_duplicates_bounds_its_size_and_keeps_its_spread() {
     }
     assert_eq!(set.len(), 27);
     assert!(set.conditioning().well_conditioned);
-    assert!(set.conditioning().spread_m.z >= before.spread_m.z - 1e-12);
-    // Whatever is offered, the thinnest spread of a full set never shrinks.
+    assert!(volume(set.conditioning()) >= volume(&before) * (1.0 - 1e-9));
+    // Whatever is offered, a full set stays well conditioned, and a replacement never loses
+    // information (the volume of the scatter, the product of the squared spreads) unless it
+    // widens the thinnest axis.
     for _ in 0..200 {
         let p = scene.centre
             + Vector3::new(
@@ -380,11 +384,14 @@ fn pair_set_rejects_near_duplicates_bounds_its_size_and_keeps_its_spread() {
                 rng.random_range(-0.1..0.3),
                 rng.random_range(-0.1..0.3),
             );
-        let before = set.conditioning().spread_m.z;
+        let before = *set.conditioning();
         let outcome = set.offer(at(p));
+        let after = *set.conditioning();
+        assert!(after.well_conditioned, "{outcome:?}: {after:?}");
         assert!(
-            set.conditioning().spread_m.z >= before - 1e-12,
-            "{outcome:?}"
+            volume(&after) >= volume(&before) * (1.0 - 1e-9)
+                || after.spread_m.z > before.spread_m.z,
+            "{outcome:?}: {before:?} -> {after:?}"
         );
         assert_eq!(set.len(), 27);
     }
@@ -413,6 +420,56 @@ fn pair_set_rejects_near_duplicates_bounds_its_size_and_keeps_its_spread() {
         "{c:?} vs {sv:?}"
     );
     let _ = rig;
+}
+
+/// A full set that filled up in a thin slab keeps taking pairs that widen it along another
+/// axis (D-optimal replacement): the conditioning score alone (the thinnest spread) refused
+/// them all, and a recalibration whose set filled early never finished.
+#[test]
+fn a_full_set_keeps_gaining_information_along_any_axis() {
+    let marker = marker_nominal();
+    let mut rng = StdRng::seed_from_u64(5);
+    let scene = scene(&mut rng, 1, 0.01, 0.0, &marker);
+    let obs = *scene.pairs[0].observation();
+    let rotation = scene.pairs[0].base_T_flange().rotation;
+    let config = PairSetConfig {
+        capacity: 20,
+        min_pairs: 10,
+        min_spread_m: 0.005,
+        min_rotation_spread_rad: 0.0,
+        ..PairSetConfig::default()
+    };
+    let mut set = PairSet::new(config, &marker).expect("valid config");
+    let at = |p: Vector3<f64>| {
+        CalibrationPair::new(Isometry3::from_parts(Translation3::from(p), rotation), obs)
+            .expect("finite")
+    };
+    // 20 pairs on a 5 × 4 grid, 4 cm apart, ±1 cm in z: 0.057 × 0.045 × 0.010 m.
+    for i in 0..20 {
+        let z = if i % 2 == 0 { 0.01 } else { -0.01 };
+        let p = scene.centre + Vector3::new(0.04 * f64::from(i % 5), 0.04 * f64::from(i / 5), z);
+        assert_eq!(set.offer(at(p)), PairOutcome::Added);
+    }
+    let before = *set.conditioning();
+    assert!(before.well_conditioned, "{before:?}");
+    // The motion now runs along x, beyond the slab, in its mid-plane.
+    let mut entered = 0;
+    for k in 0..10 {
+        let p = scene.centre + Vector3::new(0.2 + 0.04 * f64::from(k), 0.06, 0.0);
+        entered += usize::from(set.offer(at(p)).entered());
+    }
+    let after = *set.conditioning();
+    assert!(entered >= 8, "{entered} of 10 entered: {after:?}");
+    assert!(after.well_conditioned, "{after:?}");
+    assert!(
+        after.spread_m.x > 2.0 * before.spread_m.x,
+        "{before:?} -> {after:?}"
+    );
+    let volume = |c: &Conditioning| c.spread_m.iter().map(|s| s * s).product::<f64>();
+    assert!(
+        volume(&after) > 2.0 * volume(&before),
+        "{before:?} -> {after:?}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------

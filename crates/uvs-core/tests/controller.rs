@@ -13,7 +13,8 @@ use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector2, Vector3};
 use rand::{SeedableRng, rngs::StdRng};
 use rand_distr::{Distribution, Normal};
 use uvs_core::controller::{
-    CameraFrame, Controller, ControllerConfig, Mode, SkeletonFrame, TickInput,
+    CalibrationStall, CameraFrame, Controller, ControllerConfig, Mode, STALL_AFTER_S,
+    SkeletonFrame, TickInput,
 };
 use uvs_core::human::SkeletonLayout;
 use uvs_core::robot::RobotModel;
@@ -45,6 +46,8 @@ struct Record {
     faults: usize,
     /// Largest |q_cmd − q| over the joints and ticks (rad).
     max_following_error_rad: f64,
+    /// The first tick reporting a calibration stall, and the stall.
+    first_stall: Option<(f64, CalibrationStall)>,
 }
 
 struct Sim {
@@ -210,6 +213,11 @@ impl Sim {
             );
             rec.faults += d.fault.is_some() as usize;
             rec.modes.push(d.mode);
+            if rec.first_stall.is_none()
+                && let Some(stall) = d.calibration_stall
+            {
+                rec.first_stall = Some((t, stall));
+            }
             rec.min_table_m = rec.min_table_m.min(truth.table_m);
             rec.min_human_m = rec.min_human_m.min(truth.human_m);
             rec.min_self_m = rec.min_self_m.min(truth.self_m);
@@ -768,6 +776,24 @@ fn uncalibrated_start_calibrates_then_tracks() {
     // Before calibration, the arm never chased the target.
     let before = first_tracking.unwrap_or(0);
     assert!(rec.modes[..before].iter().all(|m| *m != Mode::Tracking));
+}
+
+/// A calibration that cannot finish says why once it has run for `STALL_AFTER_S`: here the
+/// cameras never see the marker (it is hidden from the start).
+#[test]
+fn a_calibration_without_the_marker_in_view_reports_why_it_stalls() {
+    let mut sim = Sim::new(ControllerConfig::default(), 7);
+    sim.hide_marker = Some((f64::NEG_INFINITY, f64::INFINITY));
+    let rec = sim.run(STALL_AFTER_S + 1.0, 0.0, hold_target, no_people);
+    assert!(rec.modes.iter().all(|m| *m != Mode::Tracking));
+    let (t, stall) = rec.first_stall.expect("a stall reported");
+    assert!((t - STALL_AFTER_S).abs() < 2.0 * DT, "reported at {t} s");
+    assert_eq!(
+        stall,
+        CalibrationStall::MarkerRarelySeen { seen_fraction: 0.0 },
+        "{stall:?}"
+    );
+    assert_eq!(stall.name(), "marker_rarely_seen");
 }
 
 /// A calibration the marker has not confirmed for `verify_timeout_s` is in doubt: the arm stops

@@ -343,6 +343,78 @@ fn a_single_damper_projects_onto_its_half_space() {
     }
 }
 
+/// Speed and separation: a person coming closer raises a damper's bound by their approach
+/// speed (the arm gives way), one walking away does not lower it (the arm may approach no
+/// faster than it may approach a person standing still). The output is the closed-form
+/// projection onto the half-space of that bound.
+#[test]
+fn a_person_walking_away_does_not_let_the_arm_approach_faster() {
+    let (model, mut kin) = tx90();
+    let cfg = wide_box();
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid config");
+    let obstacles = [human_obstacle()];
+    let (d_s, d_i) = (cfg.human.security_m, cfg.human.influence_m);
+    let mut rng = StdRng::seed_from_u64(13);
+    let mut out = [0.0; 6];
+    let mut checked = [0usize; 2];
+    while checked.iter().any(|c| *c < 20) {
+        let q = random_q(&model, &mut rng, 0.5);
+        kin.forward(&model, &q).expect("valid");
+        let link = rng.random_range(2..=6);
+        let p_link = Vector3::new(
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.2),
+        );
+        let d = rng.random_range(d_s - 0.03..d_i);
+        let normal = random_unit(&mut rng);
+        let pair = synthetic_pair(&kin, link, p_link, normal, d, 0);
+        let a = gradient(&model, &kin, &pair);
+        if a.norm() < 0.05 {
+            continue;
+        }
+        // Walking away at 1 m/s (case 0) or coming closer at 0.2 m/s (case 1).
+        let case = usize::from(checked[0] >= 20);
+        let (v, b) = if case == 0 {
+            (-normal, damper_bound(&cfg, d_s, d_i, d))
+        } else {
+            (normal * 0.2, damper_bound(&cfg, d_s, d_i, d) + 0.2)
+        };
+        let des = DVector::from_fn(6, |_, _| rng.random_range(-0.5..0.5)) - &a * 1.5 / a.norm();
+        if a.dot(&des) >= b {
+            continue;
+        }
+        let expected = &des + &a * ((b - a.dot(&des)) / a.norm_squared());
+        let vmax = model.velocity_limits();
+        if (0..6).any(|j| expected[j].abs() > 0.9 * vmax[j] || des[j].abs() > 0.9 * vmax[j]) {
+            continue;
+        }
+        let prev = [0.0; 6];
+        let input = FilterInput {
+            q: &q,
+            measured: None,
+            qdot_prev: &prev,
+            qdot_desired: des.as_slice(),
+            pairs: std::slice::from_ref(&pair),
+            obstacles: &obstacles,
+            dt: DT,
+        };
+        let report = filter
+            .filter(&model, &kin, &input, |_| v, &mut out)
+            .expect("valid input");
+        assert_eq!(report.status, FilterStatus::Filtered, "{report:?}");
+        for j in 0..6 {
+            assert!(
+                (out[j] - expected[j]).abs() < 1e-9,
+                "case {case}, joint {j}: {} vs {}",
+                out[j],
+                expected[j]
+            );
+        }
+        checked[case] += 1;
+    }
+}
+
 /// Least squares on the active set: multipliers λ with `x − x_des = G λ`; returns
 /// (λ, residual norm).
 fn multipliers(g: &[DVector<f64>], rhs: &DVector<f64>) -> (DVector<f64>, f64) {
@@ -453,14 +525,16 @@ fn random_qps_satisfy_kkt_and_beat_random_feasible_points() {
         }
         let x = DVector::from_row_slice(&out);
         let x_des = DVector::from_row_slice(&des);
-        // The constraints, rebuilt here: aᵀx ≥ b for dampers, lo ≤ x ≤ hi for the box.
+        // The constraints, rebuilt here: aᵀx ≥ b for dampers (an obstacle coming closer
+        // raises the bound by its approach speed; one moving away does not lower it), lo ≤ x ≤
+        // hi for the box.
         let dampers: Vec<(DVector<f64>, f64)> = pairs
             .iter()
             .zip(&velocities)
             .map(|(p, v)| {
                 (
                     gradient(&model, &kin, p),
-                    damper_bound(&cfg, d_s, d_i, p.distance_m) + p.normal.dot(v),
+                    damper_bound(&cfg, d_s, d_i, p.distance_m) + p.normal.dot(v).max(0.0),
                 )
             })
             .collect();

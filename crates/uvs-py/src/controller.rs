@@ -7,8 +7,8 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods};
 use uvs_core::controller::{
-    CameraFrame, Controller as CoreController, ControllerConfig, Diagnostics, SkeletonFrame,
-    TickInput,
+    CalibrationStall, CameraFrame, Controller as CoreController, ControllerConfig, Diagnostics,
+    SkeletonFrame, TickInput,
 };
 use uvs_core::safety::{FilterStatus, SafetyFilterKind};
 
@@ -39,6 +39,8 @@ fn config_from_dict(d: Option<&Bound<'_, PyDict>>) -> PyResult<ControllerConfig>
             "dt" => c.dt_s = float(&v)?,
             "protective_distance" => c.protective_distance_m = float(&v)?,
             "resume_hysteresis" => c.resume_hysteresis_m = float(&v)?,
+            "reaction_time" => c.reaction_time_s = float(&v)?,
+            "stopping_deceleration" => c.stopping_deceleration_mps2 = float(&v)?,
             "tracking_standoff" => c.tracking_standoff_m = float(&v)?,
             "verify_timeout" => c.verify_timeout_s = float(&v)?,
             "max_flange_speed" => c.max_flange_speed_m_s = float(&v)?,
@@ -212,6 +214,11 @@ fn tick_dict<'py>(
     out.set_item("min_self_distance", d.min_self_distance_m)?;
     out.set_item("untracked_joints", d.untracked_joints)?;
     out.set_item("unplaced_people", d.unplaced_people)?;
+    out.set_item("separation_shortfall", d.separation_shortfall_m)?;
+    out.set_item(
+        "calibration_stall",
+        d.calibration_stall.as_ref().map(CalibrationStall::name),
+    )?;
     out.set_item("tracking_error", d.tracking_error_rad)?;
     out.set_item("pairs", d.pairs)?;
     out.set_item("filter_status", filter_status_name(d.filter.status))?;
@@ -282,7 +289,12 @@ impl Controller {
     /// controller's to handle (a safe stop with `fault` set), as on the robot. Returns a dict:
     /// `q_cmd`, `qdot_cmd` (dof,; None before the first valid joint reading, when there is
     /// nothing to command from and `fault` says why), `mode`, `calibration`, `fault` (None or
-    /// a name), `untracked_joints`, `unplaced_people` (of the latest skeleton frame), `flange`
+    /// a name), `untracked_joints`, `unplaced_people` (of the latest skeleton frame),
+    /// `calibration_stall` (None, or why a calibration is unfinished 20 s after it began:
+    /// `marker_rarely_seen`, `pairs_not_spread`, `estimate_not_accepted`),
+    /// `separation_shortfall` (m: how far the closest person is inside the protective
+    /// separation their and the arm's speeds call for; negative: outside; -inf: nobody near),
+    /// `flange`
     /// (4, 4) at the command, `base_T_cam` (4, 4 or None), `target_base`,
     /// `target_velocity_base`, `target_cam` ((3,) or None), `target_status`, `mass_goal`,
     /// `goal_normal` ((3,): the target normal the goal stands off along, in tracking; else

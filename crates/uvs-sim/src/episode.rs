@@ -23,8 +23,8 @@ use nalgebra::{Isometry3, Matrix6xX, Point3, Unit, Vector3};
 use thiserror::Error;
 use uvs_core::calibration::CalibrationState;
 use uvs_core::controller::{
-    CameraFrame, Controller, ControllerConfig, ControllerError, Diagnostics, Halt, Mode,
-    SkeletonFrame, TickInput,
+    CalibrationStall, CameraFrame, Controller, ControllerConfig, ControllerError, Diagnostics,
+    Halt, Mode, SkeletonFrame, TickInput,
 };
 use uvs_core::distance::{
     DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
@@ -224,6 +224,9 @@ pub enum Event {
         /// [`TrueDistances::human_approach_mps`]).
         robot_approach_mps: f64,
     },
+    /// A calibration still unfinished [`uvs_core::controller::STALL_AFTER_S`] after it began,
+    /// and why (reported once per calibration).
+    CalibrationStalled(CalibrationStall),
     /// The arm touched something (see [`ContactEvent`]); reported when it starts.
     Contact(ContactEvent),
 }
@@ -280,6 +283,9 @@ pub struct TickRecord<'a> {
     pub target: Option<Isometry3<f64>>,
     /// Whether the controller's latest camera frame shows the target in both images.
     pub target_seen: bool,
+    /// On a tick a camera frame reached the controller: whether it shows a corner of the
+    /// end-effector marker in both images (what calibration needs); `None` on other ticks.
+    pub marker_seen: Option<bool>,
     /// True pose of the left camera in base (`None` with live cameras).
     pub rig: Option<Isometry3<f64>>,
     /// The controller's estimate of it.
@@ -437,6 +443,10 @@ pub struct Episode {
     // State.
     tick: usize,
     target_seen: bool,
+    /// This tick's camera frame, if one arrived: whether it shows the end-effector marker.
+    marker_seen: Option<bool>,
+    /// The controller's calibration stall is reported (it was already last tick).
+    stall_reported: bool,
     last_skeleton: Option<SkeletonReading>,
     previous_mode: Mode,
     previous_calibration: CalibrationState,
@@ -696,8 +706,12 @@ impl Episode {
         )?;
         let n_robot = robot_capsules.len();
 
-        let mut rig_move_times_s: Vec<f64> = scenario.rig_events.iter().map(|e| e.t_s).collect();
-        rig_move_times_s.retain(|t| *t < duration_s);
+        let (rig_move_times_s, rig_move_durations_s): (Vec<f64>, Vec<f64>) = scenario
+            .rig_events
+            .iter()
+            .filter(|e| e.t_s < duration_s)
+            .map(|e| (e.t_s, e.duration_s))
+            .unzip();
         let ticks_total = (duration_s / dt).round() as usize;
         let metrics = Metrics::new(
             MetricsConfig {
@@ -708,6 +722,7 @@ impl Episode {
                 upper: model.upper_limits().to_vec(),
                 velocity_limits: model.velocity_limits().to_vec(),
                 rig_move_times_s,
+                rig_move_durations_s,
                 tracking_standoff_m: config.tracking_standoff_m,
                 orientation_offset: config.impedance.orientation_offset,
                 sources: Sources {
@@ -816,6 +831,8 @@ impl Episode {
             events: Vec::with_capacity(16),
             tick: 0,
             target_seen: false,
+            marker_seen: None,
+            stall_reported: false,
             last_skeleton: None,
             previous_mode: Mode::Uncalibrated,
             previous_calibration: CalibrationState::Uncalibrated,
@@ -873,6 +890,7 @@ impl Episode {
         if config.sources.cameras == Source::Live {
             // The script's rig moves are the simulated rig's, not the real one's.
             config.rig_move_times_s.clear();
+            config.rig_move_durations_s.clear();
         }
         self.metrics = Metrics::new(config, self.ticks_total);
     }
@@ -1113,6 +1131,12 @@ impl Episode {
             self.target_seen = f.target_left.iter().any(Option::is_some)
                 && f.target_right.iter().any(Option::is_some);
         }
+        self.marker_seen = frame.as_ref().map(|f| {
+            f.marker_left
+                .iter()
+                .zip(&f.marker_right)
+                .any(|(l, r)| l.is_some() && r.is_some())
+        });
         let skeleton = if self.skeleton_feed.is_some() {
             live_skeleton
         } else {
@@ -1195,6 +1219,12 @@ impl Episode {
             });
             self.previous_calibration = calibration;
         }
+        if let Some(stall) = diagnostics.calibration_stall
+            && !self.stall_reported
+        {
+            self.events.push(Event::CalibrationStalled(stall));
+        }
+        self.stall_reported = diagnostics.calibration_stall.is_some();
         let rig_estimate = self.controller.base_T_cam();
         let tracking = diagnostics.mode == Mode::Tracking;
         let mut acquisition_floor_s = None;
@@ -1252,6 +1282,7 @@ impl Episode {
             qd: &self.qd,
             flange,
             target_seen: (self.target_seen && truth_of_target).then_some(target),
+            marker_seen: self.marker_seen,
             rig_true: truth_of_target.then_some(rig),
             rig_estimate,
             min_human_m: truth.human_m,
@@ -1286,6 +1317,7 @@ impl Episode {
             flange,
             target: truth_of_target.then_some(target),
             target_seen: self.target_seen,
+            marker_seen: self.marker_seen,
             rig: truth_of_target.then_some(rig),
             rig_estimate,
             person: &person,

@@ -208,7 +208,22 @@ impl Exploration {
         config: &ExplorationConfig,
         base_T_flange_start: &Isometry3<f64>,
     ) -> Result<Self, CalibrationError> {
+        Self::scaled(config, base_T_flange_start, 1.0)
+    }
+
+    /// As [`Self::new`] with the cube `scale` times as large (a wider pattern after one that
+    /// ended short).
+    ///
+    /// # Errors
+    /// As [`Self::new`]; [`CalibrationError::InvalidSetting`] for a scale that is not finite
+    /// and positive.
+    pub fn scaled(
+        config: &ExplorationConfig,
+        base_T_flange_start: &Isometry3<f64>,
+        scale: f64,
+    ) -> Result<Self, CalibrationError> {
         config.validate()?;
+        super::check_positive("exploration scale", scale)?;
         super::check_pose("base_T_flange_start", base_T_flange_start)?;
         // Gray-code order of the cube's vertices, then the centre.
         const SIGNS: [[f64; 3]; PATTERN_WAYPOINTS] = [
@@ -230,7 +245,7 @@ impl Exploration {
         let mut skipped = 0;
         let mut previous = centre;
         for (i, s) in SIGNS.iter().enumerate() {
-            let p = centre + Vector3::new(s[0], s[1], s[2]) * config.half_size_m;
+            let p = centre + Vector3::new(s[0], s[1], s[2]) * (config.half_size_m * scale);
             let blocked = config.keep_out.iter().any(|b| {
                 b.contains(&p, config.clearance_m)
                     || b.intersects_segment(&previous, &p, config.clearance_m)

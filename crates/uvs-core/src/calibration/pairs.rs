@@ -204,15 +204,22 @@ impl PairOutcome {
 /// A bounded set of calibration pairs that keeps its spatial spread.
 ///
 /// Near-duplicates (closer than `min_pair_distance_m` *and* `min_pair_angle_rad` to a kept
-/// pair) are rejected. When full, a new pair replaces the kept pair whose replacement costs the
-/// least conditioning — the score is the thinnest position spread and the orientation spread,
-/// each relative to its threshold, whichever is worse — and is rejected
-/// ([`PairOutcome::WouldLoseSpread`]) if every replacement would lower the score. So the score
-/// of a full set never decreases, and a set that filled up before the motion covered the
-/// volume keeps growing. (Replacing the *nearest* pair, the simpler policy, cannot do that: a
-/// new pair at the edge replaces the old edge pair next to it, and in the latency test the set
-/// stayed at a 0.06 m spread where the motion offered 0.11 m.) Storage is allocated once for
-/// `capacity` pairs.
+/// pair) are rejected. When full, a new pair replaces the kept pair whose loss costs the least
+/// information, D-optimally: the replacement that leaves the largest
+/// `log det(S_p) + log det(S_R)`, where `S_p` is the scatter of the marker positions and
+/// `S_R = mean((R − R̄)ᵀ(R − R̄))` that of the flange orientations (the parts of the
+/// registration's information matrix that the pairs' placement controls: the translation and
+/// rotation of `base_T_cam` are pinned by the positions' spread in every direction, the marker's
+/// offset on the flange by the orientations'). It is taken if that value does not decrease, or
+/// if it raises the conditioning score — the thinnest position spread and the orientation
+/// spread, each relative to its threshold, whichever is worse — and never if it would lower the
+/// score below the thresholds (or below the current score, under them): a well-conditioned set
+/// stays so. Otherwise the pair is rejected ([`PairOutcome::WouldLoseSpread`]). So a full set
+/// keeps gaining information along every axis the motion offers, not only along its thinnest:
+/// with the score alone, a set of 100 pairs that filled up 0.16 × 0.06 × 0.05 m wide refused
+/// every pair that did not widen its thinnest axis, and a recalibration never finished.
+/// (Replacing the *nearest* pair, the simplest policy, cannot grow at all: a new pair at the
+/// edge replaces the old edge pair next to it.) Storage is allocated once for `capacity` pairs.
 #[derive(Debug, Clone)]
 pub struct PairSet {
     config: PairSetConfig,
@@ -347,10 +354,10 @@ impl PairSet {
         PairOutcome::Replaced { index }
     }
 
-    /// The kept pair whose replacement by the new one leaves the best conditioning score
-    /// (see [`Self::score`]), if that score is no worse than the current one. O(len): the
-    /// scatter and rotation sums are downdated and updated per candidate, and only the smallest
-    /// eigenvalue of each 3×3 matrix is needed (closed form).
+    /// The kept pair whose replacement by the new one leaves the most information (see the
+    /// type's docs), if the replacement is acceptable. O(len): the scatter and rotation sums are
+    /// downdated and updated per candidate, and only determinants and the smallest eigenvalue of
+    /// 3×3 matrices are needed (closed form).
     fn least_costly_replacement(
         &self,
         position: &Vector3<f64>,
@@ -372,47 +379,56 @@ impl PairSet {
             sum_dd += d * d.transpose();
             sum_r += r;
         }
-        let current = self.score(&sum_d, &sum_dd, &sum_r, nf);
+        let (score, information) = self.score(&sum_d, &sum_dd, &sum_r, nf);
+        // Never below the thresholds (score 1), nor below the current score under them.
+        let floor = score.min(1.0);
         let d_new = position - c;
         let dd_new = d_new * d_new.transpose();
-        let mut best: Option<(usize, f64)> = None;
+        let mut best: Option<(usize, f64, f64)> = None;
         for (j, (r, p)) in self.rotations.iter().zip(&self.positions).enumerate() {
             let d = p - c;
-            let score = self.score(
+            let (s, i) = self.score(
                 &(sum_d - d + d_new),
                 &(sum_dd - d * d.transpose() + dd_new),
                 &(sum_r - r + r_new),
                 nf,
             );
-            if best.is_none_or(|(_, s)| score > s) {
-                best = Some((j, score));
+            if s >= floor && best.is_none_or(|(_, _, bi)| i > bi) {
+                best = Some((j, s, i));
             }
         }
-        best.filter(|(_, score)| *score >= current).map(|(j, _)| j)
+        best.filter(|(_, s, i)| *i >= information || *s > score)
+            .map(|(j, _, _)| j)
     }
 
-    /// Conditioning score of `n` pairs from their sums: the smaller of the thinnest position
-    /// spread and the orientation spread, each relative to its threshold (the orientation term
-    /// only when `min_rotation_spread_rad > 0`). Uses `mean((R − R̄)ᵀ(R − R̄)) = I − R̄ᵀR̄`.
+    /// Conditioning score and information of `n` pairs from their sums. The score is the
+    /// smaller of the thinnest position spread and the orientation spread, each relative to its
+    /// threshold (the orientation term only when `min_rotation_spread_rad > 0`); the
+    /// information is `log det(S_p) + log det(S_R)` (the latter under the same condition; −∞
+    /// for a degenerate set). Uses `S_R = mean((R − R̄)ᵀ(R − R̄)) = I − R̄ᵀR̄`.
     fn score(
         &self,
         sum_d: &Vector3<f64>,
         sum_dd: &Matrix3<f64>,
         sum_r: &Matrix3<f64>,
         n: f64,
-    ) -> f64 {
+    ) -> (f64, f64) {
+        let log_det = |m: &Matrix3<f64>| {
+            let d = m.determinant();
+            if d > 0.0 { d.ln() } else { f64::NEG_INFINITY }
+        };
         let mean = sum_d / n;
         let scatter = sum_dd / n - mean * mean.transpose();
         let position = smallest_eigenvalue(&scatter).max(0.0).sqrt() / self.config.min_spread_m;
+        let information = log_det(&scatter);
         if self.config.min_rotation_spread_rad <= 0.0 {
-            return position;
+            return (position, information);
         }
         let r_bar = sum_r / n;
-        let rotation = smallest_eigenvalue(&(Matrix3::identity() - r_bar.transpose() * r_bar))
-            .max(0.0)
-            .sqrt()
-            / self.config.min_rotation_spread_rad;
-        position.min(rotation)
+        let s_r = Matrix3::identity() - r_bar.transpose() * r_bar;
+        let rotation =
+            smallest_eigenvalue(&s_r).max(0.0).sqrt() / self.config.min_rotation_spread_rad;
+        (position.min(rotation), information + log_det(&s_r))
     }
 
     fn update_conditioning(&mut self) {

@@ -70,6 +70,9 @@ pub struct Sample<'a> {
     pub flange: Isometry3<f64>,
     /// True target pose in base when the latest camera frame shows it in both images.
     pub target_seen: Option<Isometry3<f64>>,
+    /// On a tick a camera frame reached the controller: whether it shows a corner of the
+    /// end-effector marker in both images; `None` on other ticks.
+    pub marker_seen: Option<bool>,
     /// True pose of the left camera in base; `None` when nobody knows it (live cameras).
     pub rig_true: Option<Isometry3<f64>>,
     /// The controller's estimate of it.
@@ -147,6 +150,8 @@ pub struct MetricsConfig {
     pub velocity_limits: Vec<f64>,
     /// Start times of the scripted rig moves (s).
     pub rig_move_times_s: Vec<f64>,
+    /// Their lengths (s), in the same order (missing: instantaneous).
+    pub rig_move_durations_s: Vec<f64>,
     /// The controller's tracking standoff (m).
     pub tracking_standoff_m: f64,
     /// The controller's orientation offset (desired flange = target · offset).
@@ -282,7 +287,47 @@ pub struct RigMoveSummary {
     pub rotation_error_deg: Option<f64>,
     /// Workspace error at the recalibration (mm).
     pub workspace_error_mm: Option<f64>,
+    /// Time from the start of the move to the next move or the end of the run (s).
+    #[serde(default)]
+    pub window_s: f64,
+    /// Share of the camera frames in the first [`RECALIBRATION_WINDOW_S`] of the window that
+    /// showed the end-effector marker in both images; `None`: no frame (or a log from before
+    /// it was recorded).
+    #[serde(default)]
+    pub marker_seen_fraction: Option<f64>,
+    /// First time from the start of the move, once the rig was still again, at which the
+    /// controller was calibrated with an estimate within [`RECALIBRATION_TOLERANCE_MM`] of the
+    /// truth over the workspace (s); `None`: never within the window.
+    #[serde(default)]
+    pub accurate_after_s: Option<f64>,
 }
+
+impl RigMoveSummary {
+    /// Whether the move is one the recalibration promise covers: the window is at least
+    /// [`RECALIBRATION_WINDOW_S`] long and the cameras saw the marker in at least
+    /// [`MIN_MARKER_SEEN_FRACTION`] of its frames.
+    pub fn recalibration_expected(&self) -> bool {
+        self.window_s >= RECALIBRATION_WINDOW_S
+            && self
+                .marker_seen_fraction
+                .is_some_and(|f| f >= MIN_MARKER_SEEN_FRACTION)
+    }
+
+    /// Whether the controller was back within [`RECALIBRATION_TOLERANCE_MM`] within
+    /// [`RECALIBRATION_WINDOW_S`] of the move.
+    pub fn recalibrated_in_time(&self) -> bool {
+        self.accurate_after_s
+            .is_some_and(|t| t <= RECALIBRATION_WINDOW_S)
+    }
+}
+
+/// The recalibration promise: after the rig moved, the controller is calibrated again to
+/// within [`RECALIBRATION_TOLERANCE_MM`] over the workspace within this time (s)…
+pub const RECALIBRATION_WINDOW_S: f64 = 20.0;
+/// …to this workspace error (mm)…
+pub const RECALIBRATION_TOLERANCE_MM: f64 = 2.0;
+/// …whenever the cameras see the marker in at least this share of the frames meanwhile.
+pub const MIN_MARKER_SEEN_FRACTION: f64 = 0.2;
 
 /// Safety margins, from the truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -491,8 +536,16 @@ pub fn workspace_error_mm(estimate: &Isometry3<f64>, truth: &Isometry3<f64>) -> 
 #[derive(Debug, Clone)]
 struct RigMove {
     t_s: f64,
+    /// When the rig is still again, and the start of the next move (∞: none).
+    still_s: f64,
+    end_s: f64,
     detected_s: Option<f64>,
     recalibrated: Option<(f64, f64, f64)>,
+    /// Camera frames in the first [`RECALIBRATION_WINDOW_S`] of the window, and those that
+    /// showed the marker.
+    frames: usize,
+    seen: usize,
+    accurate_s: Option<f64>,
 }
 
 /// The running metrics of an episode.
@@ -506,6 +559,8 @@ pub struct Metrics {
     first_calibration_s: Option<f64>,
     calibrations: usize,
     last_rig: Option<(Isometry3<f64>, Isometry3<f64>)>,
+    /// The estimate and truth whose workspace error was last computed, and that error (mm).
+    last_workspace: Option<(Isometry3<f64>, Isometry3<f64>, f64)>,
     moves: Vec<RigMove>,
     previous_mode: Option<Mode>,
     tracking: Vec<TrackTick>,
@@ -548,13 +603,23 @@ impl Metrics {
     /// Metrics for a run with `config`; `expected_ticks` sizes the buffers (up to two minutes'
     /// worth; they grow past that with the ticks observed).
     pub fn new(config: MetricsConfig, expected_ticks: usize) -> Self {
-        let moves = config
-            .rig_move_times_s
+        let times = &config.rig_move_times_s;
+        let moves = times
             .iter()
-            .map(|&t_s| RigMove {
+            .enumerate()
+            .map(|(i, &t_s)| RigMove {
                 t_s,
+                still_s: t_s + config.rig_move_durations_s.get(i).copied().unwrap_or(0.0),
+                end_s: times
+                    .iter()
+                    .copied()
+                    .filter(|&t| t > t_s)
+                    .fold(f64::INFINITY, f64::min),
                 detected_s: None,
                 recalibrated: None,
+                frames: 0,
+                seen: 0,
+                accurate_s: None,
             })
             .collect();
         // Reserve for the run asked for, up to a few minutes: past that the buffers grow with
@@ -570,6 +635,7 @@ impl Metrics {
             first_calibration_s: None,
             calibrations: 0,
             last_rig: None,
+            last_workspace: None,
             moves,
             previous_mode: None,
             tracking: Vec::with_capacity(reserve),
@@ -626,9 +692,33 @@ impl Metrics {
                 self.calibrations += 1;
             }
         }
+        // The workspace error of the estimate in use, computed again only when it changed.
+        let accurate = match (s.calibration, s.rig_estimate, s.rig_true) {
+            (CalibrationState::Calibrated, Some(e), Some(truth)) => {
+                let error = match self.last_workspace {
+                    Some((le, lt, w)) if le == e && lt == truth => w,
+                    _ => {
+                        let w = workspace_error_mm(&e, &truth);
+                        self.last_workspace = Some((e, truth, w));
+                        w
+                    }
+                };
+                error <= RECALIBRATION_TOLERANCE_MM
+            }
+            _ => false,
+        };
         for m in &mut self.moves {
-            if s.t_s < m.t_s {
+            if s.t_s < m.t_s || s.t_s >= m.end_s {
                 continue;
+            }
+            if s.t_s < m.t_s + RECALIBRATION_WINDOW_S
+                && let Some(seen) = s.marker_seen
+            {
+                m.frames += 1;
+                m.seen += usize::from(seen);
+            }
+            if accurate && m.accurate_s.is_none() && s.t_s >= m.still_s {
+                m.accurate_s = Some(s.t_s);
             }
             match (m.detected_s, m.recalibrated) {
                 (None, _)
@@ -811,6 +901,9 @@ impl Metrics {
                 recalibrated_after_s: m.recalibrated.map(|r| r.0 - m.t_s),
                 rotation_error_deg: m.recalibrated.and_then(|r| finite_min(r.1)),
                 workspace_error_mm: m.recalibrated.and_then(|r| finite_min(r.2)),
+                window_s: m.end_s.min(self.last_t_s + c.dt_s) - m.t_s,
+                marker_seen_fraction: (m.frames > 0).then(|| m.seen as f64 / m.frames as f64),
+                accurate_after_s: m.accurate_s.map(|t| t - m.t_s),
             })
             .collect();
         let mut ticks = self.tick_us.clone();
@@ -884,6 +977,7 @@ mod tests {
             upper: vec![3.0; 6],
             velocity_limits: vec![5.0; 6],
             rig_move_times_s: vec![1.0],
+            rig_move_durations_s: vec![0.0],
             tracking_standoff_m: 0.0,
             orientation_offset: UnitQuaternion::identity(),
             sources: Sources::default(),
@@ -912,6 +1006,7 @@ mod tests {
                 qd: &[0.0; 6],
                 flange: Isometry3::identity(),
                 target_seen: None,
+                marker_seen: None,
                 rig_true: Some(rig),
                 rig_estimate: Some(rig),
                 min_human_m: f64::INFINITY,
@@ -942,6 +1037,93 @@ mod tests {
         );
     }
 
+    /// Each move's window runs to the next move; the marker's share counts the frames of its
+    /// first 20 s; the recalibration is in time when an estimate within 2 mm is in use by then.
+    #[test]
+    fn a_move_is_recalibrated_in_time_when_an_accurate_estimate_is_in_use_within_its_window() {
+        use CalibrationState::*;
+        let config = MetricsConfig {
+            scenario: "unit".into(),
+            seed: 0,
+            dt_s: 0.1,
+            lower: vec![-3.0; 6],
+            upper: vec![3.0; 6],
+            velocity_limits: vec![5.0; 6],
+            rig_move_times_s: vec![1.0, 25.0],
+            rig_move_durations_s: vec![0.0, 0.5],
+            tracking_standoff_m: 0.0,
+            orientation_offset: UnitQuaternion::identity(),
+            sources: Sources::default(),
+            named_joints: Vec::new(),
+            drawn: BTreeMap::new(),
+            protective_distance_m: 0.1,
+        };
+        let mut metrics = Metrics::new(config, 400);
+        let before = Isometry3::translation(0.3, -1.5, 1.1);
+        let after = Isometry3::translation(0.4, -1.5, 1.1);
+        let q = [0.5; 6];
+        for i in 0..400 {
+            let t_s = i as f64 * 0.1;
+            let truth = if t_s < 1.0 { before } else { after };
+            // The old estimate until 6 s, then one 5 mm off, from 10 s one 1 mm off.
+            let (calibration, estimate) = match t_s {
+                t if t < 1.15 => (Calibrated, Some(before)),
+                t if t < 6.0 => (Recalibrating, None),
+                t if t < 10.0 => (
+                    Calibrated,
+                    Some(after * Isometry3::translation(0.005, 0.0, 0.0)),
+                ),
+                _ => (
+                    Calibrated,
+                    Some(after * Isometry3::translation(0.0, 0.001, 0.0)),
+                ),
+            };
+            metrics.observe(&Sample {
+                t_s,
+                wall_s: t_s,
+                mode: Mode::Holding,
+                calibration,
+                q: &q,
+                qd: &[0.0; 6],
+                flange: Isometry3::identity(),
+                target_seen: None,
+                // A frame every other tick, the marker in one of every four frames.
+                marker_seen: (i % 2 == 0).then_some(i % 8 == 0),
+                rig_true: Some(truth),
+                rig_estimate: estimate,
+                min_human_m: f64::INFINITY,
+                min_table_m: 1.0,
+                min_self_m: 1.0,
+                sigma_min: 0.3,
+                controller_tick_us: 1.0,
+                contacts_started: 0,
+                goal_reachable: true,
+                acquisition_floor_s: None,
+                goal_estimate: None,
+                normal_estimate: None,
+                field_active: false,
+                human_approach_mps: f64::NAN,
+                near_person_speed_mps: f64::NAN,
+                human_part: None,
+            });
+        }
+        let summary = metrics.summary();
+        let (first, second) = (&summary.rig_moves[0], &summary.rig_moves[1]);
+        assert!((first.window_s - 24.0).abs() < 1e-9, "{first:?}");
+        assert!((second.window_s - 15.0).abs() < 1e-9, "{second:?}");
+        let fraction = first.marker_seen_fraction.expect("frames");
+        assert!((fraction - 0.25).abs() < 1e-9, "{first:?}");
+        assert!(
+            (first.accurate_after_s.expect("accurate") - 9.0).abs() < 1e-9,
+            "{first:?}"
+        );
+        assert!(first.recalibration_expected() && first.recalibrated_in_time());
+        // The second move changes nothing: the estimate in use stays accurate (counted from
+        // the end of the move, 0.5 s), but its window is too short for the promise to apply.
+        assert!((second.accurate_after_s.expect("accurate") - 0.5).abs() < 1e-9);
+        assert!(!second.recalibration_expected());
+    }
+
     /// A tick inside the protective distance is the robot's when its closest point moved
     /// towards the person faster than the tolerance, the person's otherwise; each entry is
     /// listed with its part, length, depth and robot-caused ticks.
@@ -955,6 +1137,7 @@ mod tests {
             upper: vec![3.0; 6],
             velocity_limits: vec![5.0; 6],
             rig_move_times_s: vec![],
+            rig_move_durations_s: vec![],
             tracking_standoff_m: 0.0,
             orientation_offset: UnitQuaternion::identity(),
             sources: Sources::default(),
@@ -987,6 +1170,7 @@ mod tests {
                 qd: &[0.0; 6],
                 flange: Isometry3::identity(),
                 target_seen: None,
+                marker_seen: None,
                 rig_true: None,
                 rig_estimate: None,
                 min_human_m: d,
