@@ -549,3 +549,27 @@ def test_a_urdf_with_stl_collision_meshes_runs_with_real_distances(tmp_path):
     assert s["safety"]["min_self_distance_m"] is not None
     assert s["safety"]["min_table_clearance_m"] is not None
 
+
+
+def test_a_calibration_that_cannot_finish_says_why(tmp_path):
+    """The rig looks away from the arm (at the floor behind the tripod): the cameras never see
+    the marker, the first calibration cannot finish, and 20 s after it began the run says why,
+    on stderr and as a `calibration_stalled` event in the log."""
+    blind = TRACK.replace("look_at_m = [0.7, 0.0, 0.4]", "look_at_m = [0.3, -3.0, 0.0]")
+    assert blind != TRACK
+    out = tmp_path / "blind"
+    p = cli("simulate", "--scenario", write(tmp_path, "blind.toml", blind), "--duration", 21,
+            "--out", out)
+    assert p.returncode == 0, p.stderr
+    lines = [line for line in p.stderr.splitlines() if "calibration unfinished" in line]
+    assert len(lines) == 1, p.stderr
+    assert "(marker_rarely_seen)" in lines[0] and "0 % of the frames" in lines[0], lines[0]
+    with open(out / "run.mcap", "rb") as f:
+        events = [json.loads(m.data) for _, _, m in
+                  make_reader(f).iter_messages(topics=["/uvs/events"])]
+    stalls = [e for e in events if e["kind"] == "calibration_stalled"]
+    assert len(stalls) == 1 and stalls[0]["reason"] == "marker_rarely_seen", stalls
+    assert stalls[0]["marker_seen_fraction"] == 0.0
+    assert 19.9 < stalls[0]["t_s"] < 20.2, stalls
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["calibration"]["time_to_first_s"] is None

@@ -148,6 +148,41 @@ def test_the_aggregate_matches_scipy_and_numpy_on_the_results(swept):
         assert (swept["out"] / "plots" / p).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_the_recalibration_promise_is_recounted_from_the_results(tmp_path):
+    """`recalibration` in aggregate.json: the moves with a window of at least 20 s and the
+    marker in at least a fifth of its frames are covered; those with an accurate estimate
+    (2 mm) within 20 s kept the promise. Recounted from results.csv, the bound from scipy."""
+    out = tmp_path / "rig-move"
+    p = cli("sweep", "--scenario", "rig-move", "--seeds", "1-2", "--jobs", 2, "--out", out,
+            timeout=300)
+    assert p.returncode == 0, p.stderr
+    rows = read_csv(out / "results.csv")
+    rc = json.loads((out / "aggregate.json").read_text())["recalibration"]
+    assert (rc["window_s"], rc["tolerance_mm"], rc["min_marker_seen_fraction"]) == (20.0, 2.0, 0.2)
+    moves = [(int(r["seed"]), i) for r in rows for i in range(4)
+             if number(r.get(f"rig_moves[{i}].t_s", "")) is not None]
+    assert rc["moves"] == len(moves) == 4
+
+    def field(seed, i, name):
+        row = next(r for r in rows if int(r["seed"]) == seed)
+        return number(row[f"rig_moves[{i}].{name}"])
+
+    covered = [(s, i) for s, i in moves
+               if field(s, i, "window_s") >= 20.0 and field(s, i, "marker_seen_fraction") >= 0.2]
+    kept = [(s, i) for s, i in covered
+            if (a := field(s, i, "accurate_after_s")) is not None and a <= 20.0]
+    assert rc["covered"] == len(covered) and rc["in_time"] == len(kept)
+    assert rc["covered"] > 0, "rig-move's moves have 20 s windows"
+    k, n = len(covered) - len(kept), len(covered)
+    assert rc["failures"] == k
+    assert [(f["seed"], f["move"]) for f in rc["failing"]] == [m for m in covered if m not in kept]
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    assert math.isclose(rc["failure_wilson_upper_95"], ci.high, rel_tol=1e-9)
+    times = np.array([a for s, i in covered if (a := field(s, i, "accurate_after_s")) is not None])
+    assert math.isclose(rc["accurate_after_s"]["p50"], np.percentile(times, 50), rel_tol=1e-12)
+    assert "recalibrated to 2 mm within 20 s" in p.stdout
+
+
 def test_failing_seeds_are_run_again_with_their_log(tmp_path):
     scenario = tmp_path / "dive.toml"
     scenario.write_text(DIVE)

@@ -118,6 +118,40 @@ def test_a_person_inside_the_protective_distance_stops_the_arm():
     assert near["mode"] == "stopped"
 
 
+def approach_stop_distance(config):
+    """Walk a person at 1.5 m/s towards the still arm (skeleton frames at 30 Hz); return the
+    true distance at which the controller stopped the arm, and the shortfalls it reported."""
+    robot = uvs.RobotModel.tx90()
+    ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM, **config})
+    flange = robot.fk(Q0)[:3, 3]
+    shortfalls = []
+    for k in range(1000):
+        t = k * DT
+        # The skeleton's axis 0.9 m beyond the flange at first, then closing at 1.5 m/s.
+        x = flange[0] + 0.9 - 1.5 * t
+        skeleton = (t, [person(x, flange[1])]) if k % 33 == 0 else None
+        out = ctrl.step(t, Q0, skeleton=skeleton)
+        shortfalls.append(out["separation_shortfall"])
+        if out["mode"] == "stopped":
+            return out["min_human_distance"], shortfalls
+    raise AssertionError("never stopped")
+
+
+def test_a_person_walking_in_stops_the_arm_before_the_protective_distance():
+    # Speed and separation: the protective separation grows with the person's closing speed
+    # (0.10 m + 1.5 m/s × 0.1 s at the default reaction time), so the arm stops well before
+    # the person is inside the protective distance; with no reaction time, only at it.
+    early, shortfalls = approach_stop_distance({})
+    late, _ = approach_stop_distance({"reaction_time": 0.0})
+    assert early > 0.18, early
+    assert 0.05 < late <= 0.10, late
+    assert shortfalls[0] < 0 < shortfalls[-1], (shortfalls[0], shortfalls[-1])
+    with pytest.raises(ValueError, match="reaction_time_s"):
+        uvs.Controller(uvs.RobotModel.tx90(), rig(), {"reaction_time": -0.1})
+    with pytest.raises(ValueError, match="stopping_deceleration_mps2"):
+        uvs.Controller(uvs.RobotModel.tx90(), rig(), {"stopping_deceleration": 0.0})
+
+
 def test_bad_joint_values_are_a_safe_stop_not_an_exception():
     robot = uvs.RobotModel.tx90()
     ctrl = uvs.Controller(robot, rig(), {"fixed_base_T_cam": BASE_T_CAM})

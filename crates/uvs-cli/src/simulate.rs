@@ -257,6 +257,8 @@ struct Progress {
     plain: bool,
     next_plain: usize,
     started: Instant,
+    /// The controller's calibration stall was reported (until it clears).
+    stall_reported: bool,
 }
 
 impl Progress {
@@ -280,6 +282,7 @@ impl Progress {
             plain: !quiet && !tty,
             next_plain: 0,
             started: Instant::now(),
+            stall_reported: false,
         }
     }
 
@@ -291,6 +294,20 @@ impl Progress {
         let rtf = if wall > 0.0 { t / wall } else { 0.0 };
         let mode = episode.controller().mode().name();
         let duration = episode.duration_s();
+        let stall = episode.controller().calibration_stall();
+        if let Some(stall) = stall.filter(|_| !self.stall_reported) {
+            let line = format!(
+                "{}: calibration unfinished at {t:.1} s ({}): {stall}",
+                self.command,
+                stall.name()
+            );
+            match &self.bar {
+                Some(bar) => bar.println(line),
+                None if self.plain => eprintln!("{line}"),
+                None => {}
+            }
+        }
+        self.stall_reported = stall.is_some();
         if let Some(bar) = &self.bar {
             if done % 50 == 0 || done == total {
                 bar.set_position(done as u64);

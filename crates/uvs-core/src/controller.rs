@@ -482,6 +482,33 @@ impl CalibrationStall {
     }
 }
 
+impl std::fmt::Display for CalibrationStall {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::MarkerRarelySeen { seen_fraction } => write!(
+                f,
+                "the cameras saw the end-effector marker in {:.0} % of the frames: aim the rig at the arm",
+                100.0 * seen_fraction
+            ),
+            Self::PairsNotSpread {
+                spread_m,
+                rotation_spread_rad,
+            } => write!(
+                f,
+                "the pairs span {:.0} mm along their thinnest axis and {:.2} rad of orientation, \
+                 not yet enough",
+                1e3 * spread_m,
+                rotation_spread_rad
+            ),
+            Self::EstimateNotAccepted => write!(
+                f,
+                "the pairs are well spread but no estimate passed its checks (is the rig still \
+                 moving, or the marker not the one configured?)"
+            ),
+        }
+    }
+}
+
 /// The supervisor's mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
@@ -1056,6 +1083,12 @@ impl Controller {
     /// The current mode.
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+
+    /// Why the calibration in progress has not finished [`STALL_AFTER_S`] after it began
+    /// (as [`Diagnostics::calibration_stall`] of the last tick).
+    pub fn calibration_stall(&self) -> Option<CalibrationStall> {
+        self.stall
     }
 
     /// `base_T_cam` in use: the fixed one, or the calibrator's estimate.
