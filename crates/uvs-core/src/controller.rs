@@ -436,7 +436,8 @@ const HOME_SPEED_FRACTION: f64 = 0.3;
 /// this long (s), sends the arm back to the joint configuration at which the cameras last saw
 /// it. Longer than a frame's dropout, shorter than a waypoint's timeout. Without it an arm
 /// that a person had pushed out of view held where no frame could come, and never
-/// recalibrated (13 of 1,000 randomized `stress-random` cells).
+/// recalibrated (seeds 76 and 162 of `stress-random`; in 16 of its first 1,000 cells the first
+/// rig move was never recalibrated).
 const SEARCH_AFTER_S: f64 = 1.0;
 /// A pattern that ended without a calibration is followed by one this much wider per round…
 const PATTERN_GROWTH: f64 = 0.25;
@@ -774,8 +775,10 @@ pub struct Controller {
     /// The commanded joints when a frame last showed the marker, and that frame's time (s).
     q_seen: Vec<f64>,
     seen_s: f64,
-    /// A search was made since the marker was last seen (one per loss).
+    /// A search was made since the marker was last seen (one per loss; a second loss starts
+    /// the exploration over from home), and when it arrived (s).
     searched: bool,
+    search_ended_s: f64,
     /// The calibration in progress (calibrator not `Calibrated` or `Suspect`): when it began,
     /// its frames and those that showed the marker, the sum of the flange positions at them,
     /// and the patterns explored since.
@@ -976,6 +979,7 @@ impl Controller {
             q_seen: vec![0.0; n],
             seen_s: f64::NEG_INFINITY,
             searched: false,
+            search_ended_s: f64::NEG_INFINITY,
             calibrating: false,
             session_s: 0.0,
             session_frames: 0,
@@ -1548,7 +1552,15 @@ impl Controller {
                     .exploration
                     .as_ref()
                     .is_some_and(|e| e.status() == ExplorationStatus::WellConditioned);
-                if holding && !self.homing && !self.searched && t_s - self.seen_s > SEARCH_AFTER_S {
+                let unseen = t_s - self.seen_s.max(self.search_ended_s) > SEARCH_AFTER_S;
+                if holding && !self.homing && unseen {
+                    if self.searched {
+                        // Not there either (the marker was last seen as the arm was pushed
+                        // away): start over from home, where the first calibration saw it.
+                        self.searched = false;
+                        self.exploration = None;
+                        return hold;
+                    }
                     self.searched = true;
                     self.searching = true;
                     self.homing = self.home_distance_rad() > HOME_TOLERANCE_RAD;
@@ -1560,6 +1572,9 @@ impl Controller {
                     }
                     self.homing = false;
                     self.waypoint_since_s = t_s;
+                    if self.searching {
+                        self.search_ended_s = t_s;
+                    }
                 }
                 self.searching = false;
                 let conditioning = *self.calibrator.conditioning();
