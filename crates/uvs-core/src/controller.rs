@@ -434,7 +434,8 @@ const HOME_SPEED_FRACTION: f64 = 0.3;
 
 /// An exploration holding for the frames that accept its estimate, with the marker unseen for
 /// this long (s), sends the arm back to the joint configuration at which the cameras last saw
-/// it. Longer than a frame's dropout, shorter than a waypoint's timeout. Without it an arm
+/// it (and, not seeing it there either, starts the exploration over from home). Longer than a
+/// frame's dropout, shorter than a waypoint's timeout. Without it an arm
 /// that a person had pushed out of view held where no frame could come, and never
 /// recalibrated (seeds 76 and 162 of `stress-random`; in 16 of its first 1,000 cells the first
 /// rig move was never recalibrated).

@@ -20,7 +20,12 @@
 //!   `Collecting` or `Recalibrating`).
 //! * **rig moves**: for each scripted move, detection is the first tick at or after its start in
 //!   `Suspect` or `Recalibrating`, recalibration the first entry into `Calibrated` after that;
-//!   times are from the start of the move, errors at the recalibration.
+//!   times are from the start of the move, errors at the recalibration. The recalibration
+//!   promise ([`RigMoveSummary::recalibration_expected`], [`RigMoveSummary::recalibrated_in_time`]):
+//!   a move whose window (to the next move or the end) is at least [`RECALIBRATION_WINDOW_S`] and
+//!   whose first 20 s of camera frames showed the marker in at least
+//!   [`MIN_MARKER_SEEN_FRACTION`] of them has, within 20 s of the move, an estimate in use within
+//!   [`RECALIBRATION_TOLERANCE_MM`] of the truth over the workspace (counted once the rig is still).
 //! * **safety**: true signed distances of the true arm (the table ignores the links the base
 //!   stands on, as the controller does), true joint angles and speeds, contacts that started.
 //!   Speed and separation against a person, in the terms of ISO/TS 15066: a tick whose true
