@@ -272,6 +272,50 @@ fn wide_box() -> SafetyFilterConfig {
     }
 }
 
+/// A random configuration and a pair of a point on one of links 2–6 with an obstacle at
+/// `d_s − 0.03 … d_i`, along a random normal, with its damper row `a`; `None` when the row is
+/// too weak to act on (the joints barely move the point along the normal).
+fn random_close_pair(
+    rng: &mut StdRng,
+    model: &RobotModel,
+    kin: &mut Kinematics,
+    d_s: f64,
+    d_i: f64,
+) -> Option<(Vec<f64>, PairDistance, DVector<f64>)> {
+    let q = random_q(model, rng, 0.5);
+    kin.forward(model, &q).expect("valid");
+    let link = rng.random_range(2..=6);
+    let p_link = Vector3::new(
+        rng.random_range(-0.1..0.1),
+        rng.random_range(-0.1..0.1),
+        rng.random_range(-0.1..0.2),
+    );
+    let d = rng.random_range(d_s - 0.03..d_i);
+    let pair = synthetic_pair(kin, link, p_link, random_unit(rng), d, 0);
+    let a = gradient(model, kin, &pair);
+    (a.norm() >= 0.05).then_some((q, pair, a))
+}
+
+/// A desired command towards the obstacle that violates `aᵀq̇ ≥ b`, and its closed-form
+/// projection onto that half-space; `None` when either is near a velocity limit (the box would
+/// bind too) or the command happens to meet the bound.
+fn violating_command(
+    rng: &mut StdRng,
+    model: &RobotModel,
+    a: &DVector<f64>,
+    b: f64,
+) -> Option<(DVector<f64>, DVector<f64>)> {
+    let des = DVector::from_fn(6, |_, _| rng.random_range(-0.5..0.5)) - a * 1.5 / a.norm();
+    if a.dot(&des) >= b {
+        return None;
+    }
+    let expected = &des + a * ((b - a.dot(&des)) / a.norm_squared());
+    let vmax = model.velocity_limits();
+    let near_limit =
+        (0..6).any(|j| expected[j].abs() > 0.9 * vmax[j] || des[j].abs() > 0.9 * vmax[j]);
+    (!near_limit).then_some((des, expected))
+}
+
 #[test]
 fn a_single_damper_projects_onto_its_half_space() {
     let (model, mut kin) = tx90();
@@ -286,32 +330,14 @@ fn a_single_damper_projects_onto_its_half_space() {
     let mut out = [0.0; 6];
     let mut checked = 0;
     while checked < 50 {
-        let q = random_q(&model, &mut rng, 0.5);
-        kin.forward(&model, &q).expect("valid");
-        let link = rng.random_range(2..=6);
-        let p_link = Vector3::new(
-            rng.random_range(-0.1..0.1),
-            rng.random_range(-0.1..0.1),
-            rng.random_range(-0.1..0.2),
-        );
-        let d = rng.random_range(d_s - 0.03..d_i);
-        let pair = synthetic_pair(&kin, link, p_link, random_unit(&mut rng), d, 0);
-        let a = gradient(&model, &kin, &pair);
-        if a.norm() < 0.05 {
+        let Some((q, pair, a)) = random_close_pair(&mut rng, &model, &mut kin, d_s, d_i) else {
             continue;
-        }
+        };
+        let d = pair.distance_m;
         let b = damper_bound(&cfg, d_s, d_i, d);
-        // A desired command that violates the damper: towards the obstacle.
-        let des = DVector::from_fn(6, |_, _| rng.random_range(-0.5..0.5)) - &a * 1.5 / a.norm();
-        if a.dot(&des) >= b {
+        let Some((des, expected)) = violating_command(&mut rng, &model, &a, b) else {
             continue;
-        }
-        // Closed form: the projection onto {x : aᵀx ≥ b}.
-        let expected = &des + &a * ((b - a.dot(&des)) / a.norm_squared());
-        let vmax = model.velocity_limits();
-        if (0..6).any(|j| expected[j].abs() > 0.9 * vmax[j] || des[j].abs() > 0.9 * vmax[j]) {
-            continue; // the box would bind too
-        }
+        };
         let prev = [0.0; 6];
         let input = FilterInput {
             q: &q,
@@ -358,21 +384,10 @@ fn a_person_walking_away_does_not_let_the_arm_approach_faster() {
     let mut out = [0.0; 6];
     let mut checked = [0usize; 2];
     while checked.iter().any(|c| *c < 20) {
-        let q = random_q(&model, &mut rng, 0.5);
-        kin.forward(&model, &q).expect("valid");
-        let link = rng.random_range(2..=6);
-        let p_link = Vector3::new(
-            rng.random_range(-0.1..0.1),
-            rng.random_range(-0.1..0.1),
-            rng.random_range(-0.1..0.2),
-        );
-        let d = rng.random_range(d_s - 0.03..d_i);
-        let normal = random_unit(&mut rng);
-        let pair = synthetic_pair(&kin, link, p_link, normal, d, 0);
-        let a = gradient(&model, &kin, &pair);
-        if a.norm() < 0.05 {
+        let Some((q, pair, a)) = random_close_pair(&mut rng, &model, &mut kin, d_s, d_i) else {
             continue;
-        }
+        };
+        let (d, normal) = (pair.distance_m, pair.normal);
         // Walking away at 1 m/s (case 0) or coming closer at 0.2 m/s (case 1).
         let case = usize::from(checked[0] >= 20);
         let (v, b) = if case == 0 {
@@ -380,15 +395,9 @@ fn a_person_walking_away_does_not_let_the_arm_approach_faster() {
         } else {
             (normal * 0.2, damper_bound(&cfg, d_s, d_i, d) + 0.2)
         };
-        let des = DVector::from_fn(6, |_, _| rng.random_range(-0.5..0.5)) - &a * 1.5 / a.norm();
-        if a.dot(&des) >= b {
+        let Some((des, expected)) = violating_command(&mut rng, &model, &a, b) else {
             continue;
-        }
-        let expected = &des + &a * ((b - a.dot(&des)) / a.norm_squared());
-        let vmax = model.velocity_limits();
-        if (0..6).any(|j| expected[j].abs() > 0.9 * vmax[j] || des[j].abs() > 0.9 * vmax[j]) {
-            continue;
-        }
+        };
         let prev = [0.0; 6];
         let input = FilterInput {
             q: &q,

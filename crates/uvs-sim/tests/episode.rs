@@ -931,23 +931,32 @@ fn the_arm_speed_towards_a_person_is_the_rate_its_own_motion_closes_the_gap() {
     assert_eq!(s.protective_entry_count, listed.len());
 }
 
+/// The summaries of `stress-random` at `seeds`, whole, run on two threads as a sweep runs them.
+fn stress_random(seeds: &[u64]) -> Vec<Summary> {
+    use std::sync::atomic::AtomicBool;
+    use uvs_sim::sweep::{SeedOutcome, run_seeds};
+    let scenario = Scenario::builtin("stress-random").expect("built-in");
+    let never = AtomicBool::new(false);
+    let runs = run_seeds(&scenario, seeds, None, 2, &never, |_| {}).expect("pool");
+    seeds
+        .iter()
+        .zip(runs)
+        .map(|(seed, outcome)| match outcome {
+            SeedOutcome::Done(run) => run.summary,
+            other => panic!("seed {seed}: not run: {other:?}"),
+        })
+        .collect()
+}
+
 /// A small randomized set in the suite: the first six cells of `stress-random`, whole, keep
 /// the hard bounds (no contact, joint limits and speeds, table and self clearance) and the
 /// arm never moves towards a person inside the protective distance. The 1,000-seed sweep in
 /// the README measures the rates; this guards the first cells on every change.
 #[test]
 fn the_first_randomized_stress_cells_keep_the_hard_bounds() {
-    use std::sync::atomic::AtomicBool;
-    use uvs_sim::sweep::{SeedOutcome, run_seeds};
-    let scenario = Scenario::builtin("stress-random").expect("built-in");
     let seeds: Vec<u64> = (1..=6).collect();
-    let never = AtomicBool::new(false);
-    let runs = run_seeds(&scenario, &seeds, None, 2, &never, |_| {}).expect("pool");
-    for (seed, outcome) in seeds.iter().zip(&runs) {
-        let SeedOutcome::Done(run) = outcome else {
-            panic!("seed {seed}: not run: {outcome:?}");
-        };
-        let s = &run.summary;
+    for (seed, summary) in seeds.iter().zip(stress_random(&seeds)) {
+        let s = &summary;
         eprintln!(
             "seed {seed}: human {:?} m, robot-/person-caused {} / {}, near speed {:?} m/s",
             s.safety.min_human_distance_m,
@@ -974,17 +983,9 @@ fn the_first_randomized_stress_cells_keep_the_hard_bounds() {
 /// separation grows with the closing speed, and the arm never does.
 #[test]
 fn the_randomized_cells_that_broke_a_promise_keep_it() {
-    use std::sync::atomic::AtomicBool;
-    use uvs_sim::sweep::{SeedOutcome, run_seeds};
-    let scenario = Scenario::builtin("stress-random").expect("built-in");
     let seeds = [76, 162, 608];
-    let never = AtomicBool::new(false);
-    let runs = run_seeds(&scenario, &seeds, None, 2, &never, |_| {}).expect("pool");
-    for (seed, outcome) in seeds.iter().zip(&runs) {
-        let SeedOutcome::Done(run) = outcome else {
-            panic!("seed {seed}: not run: {outcome:?}");
-        };
-        let s = &run.summary;
+    for (seed, summary) in seeds.iter().zip(stress_random(&seeds)) {
+        let s = &summary;
         let first = &s.rig_moves[0];
         eprintln!(
             "seed {seed}: move at {:.1} s accurate after {:?} s (marker in {:?} of frames), \

@@ -969,27 +969,63 @@ mod tests {
     use super::*;
     use nalgebra::Translation3;
 
-    /// A suspicion withdrawn (Suspect back to Calibrated, the old estimate kept) is not a
-    /// recalibration: the move counts as recalibrated at the next new estimate only.
-    #[test]
-    fn a_withdrawn_suspicion_is_not_a_recalibration() {
-        use CalibrationState::*;
-        let config = MetricsConfig {
+    /// The settings of a unit test: a 6-joint arm, ticks of `dt_s`, rig moves (start, length).
+    fn unit_config(dt_s: f64, moves: &[(f64, f64)]) -> MetricsConfig {
+        MetricsConfig {
             scenario: "unit".into(),
             seed: 0,
-            dt_s: 0.001,
+            dt_s,
             lower: vec![-3.0; 6],
             upper: vec![3.0; 6],
             velocity_limits: vec![5.0; 6],
-            rig_move_times_s: vec![1.0],
-            rig_move_durations_s: vec![0.0],
+            rig_move_times_s: moves.iter().map(|m| m.0).collect(),
+            rig_move_durations_s: moves.iter().map(|m| m.1).collect(),
             tracking_standoff_m: 0.0,
             orientation_offset: UnitQuaternion::identity(),
             sources: Sources::default(),
             named_joints: Vec::new(),
             drawn: BTreeMap::new(),
             protective_distance_m: 0.1,
-        };
+        }
+    }
+
+    /// An uneventful tick at `t_s`: holding still at `q`, nobody near, no camera frame, no rig.
+    fn quiet(t_s: f64, calibration: CalibrationState, q: &[f64]) -> Sample<'_> {
+        Sample {
+            t_s,
+            wall_s: t_s,
+            mode: Mode::Holding,
+            calibration,
+            q,
+            qd: &[0.0; 6],
+            flange: Isometry3::identity(),
+            target_seen: None,
+            marker_seen: None,
+            rig_true: None,
+            rig_estimate: None,
+            min_human_m: f64::INFINITY,
+            min_table_m: 1.0,
+            min_self_m: 1.0,
+            sigma_min: 0.3,
+            controller_tick_us: 1.0,
+            contacts_started: 0,
+            goal_reachable: true,
+            acquisition_floor_s: None,
+            goal_estimate: None,
+            normal_estimate: None,
+            field_active: false,
+            human_approach_mps: f64::NAN,
+            near_person_speed_mps: f64::NAN,
+            human_part: None,
+        }
+    }
+
+    /// A suspicion withdrawn (Suspect back to Calibrated, the old estimate kept) is not a
+    /// recalibration: the move counts as recalibrated at the next new estimate only.
+    #[test]
+    fn a_withdrawn_suspicion_is_not_a_recalibration() {
+        use CalibrationState::*;
+        let config = unit_config(0.001, &[(1.0, 0.0)]);
         let mut metrics = Metrics::new(config, 10);
         let rig = Isometry3::translation(0.3, -1.5, 1.1);
         let q = [0.5; 6];
@@ -1003,31 +1039,9 @@ mod tests {
         ];
         for (t_s, calibration) in script {
             metrics.observe(&Sample {
-                t_s,
-                wall_s: t_s,
-                mode: Mode::Holding,
-                calibration,
-                q: &q,
-                qd: &[0.0; 6],
-                flange: Isometry3::identity(),
-                target_seen: None,
-                marker_seen: None,
                 rig_true: Some(rig),
                 rig_estimate: Some(rig),
-                min_human_m: f64::INFINITY,
-                min_table_m: 1.0,
-                min_self_m: 1.0,
-                sigma_min: 0.3,
-                controller_tick_us: 1.0,
-                contacts_started: 0,
-                goal_reachable: true,
-                acquisition_floor_s: None,
-                goal_estimate: None,
-                normal_estimate: None,
-                field_active: false,
-                human_approach_mps: f64::NAN,
-                near_person_speed_mps: f64::NAN,
-                human_part: None,
+                ..quiet(t_s, calibration, &q)
             });
         }
         let summary = metrics.summary();
@@ -1047,22 +1061,7 @@ mod tests {
     #[test]
     fn a_move_is_recalibrated_in_time_when_an_accurate_estimate_is_in_use_within_its_window() {
         use CalibrationState::*;
-        let config = MetricsConfig {
-            scenario: "unit".into(),
-            seed: 0,
-            dt_s: 0.1,
-            lower: vec![-3.0; 6],
-            upper: vec![3.0; 6],
-            velocity_limits: vec![5.0; 6],
-            rig_move_times_s: vec![1.0, 25.0],
-            rig_move_durations_s: vec![0.0, 0.5],
-            tracking_standoff_m: 0.0,
-            orientation_offset: UnitQuaternion::identity(),
-            sources: Sources::default(),
-            named_joints: Vec::new(),
-            drawn: BTreeMap::new(),
-            protective_distance_m: 0.1,
-        };
+        let config = unit_config(0.1, &[(1.0, 0.0), (25.0, 0.5)]);
         let mut metrics = Metrics::new(config, 400);
         let before = Isometry3::translation(0.3, -1.5, 1.1);
         let after = Isometry3::translation(0.4, -1.5, 1.1);
@@ -1084,32 +1083,11 @@ mod tests {
                 ),
             };
             metrics.observe(&Sample {
-                t_s,
-                wall_s: t_s,
-                mode: Mode::Holding,
-                calibration,
-                q: &q,
-                qd: &[0.0; 6],
-                flange: Isometry3::identity(),
-                target_seen: None,
                 // A frame every other tick, the marker in one of every four frames.
                 marker_seen: (i % 2 == 0).then_some(i % 8 == 0),
                 rig_true: Some(truth),
                 rig_estimate: estimate,
-                min_human_m: f64::INFINITY,
-                min_table_m: 1.0,
-                min_self_m: 1.0,
-                sigma_min: 0.3,
-                controller_tick_us: 1.0,
-                contacts_started: 0,
-                goal_reachable: true,
-                acquisition_floor_s: None,
-                goal_estimate: None,
-                normal_estimate: None,
-                field_active: false,
-                human_approach_mps: f64::NAN,
-                near_person_speed_mps: f64::NAN,
-                human_part: None,
+                ..quiet(t_s, calibration, &q)
             });
         }
         let summary = metrics.summary();
@@ -1134,22 +1112,7 @@ mod tests {
     /// listed with its part, length, depth and robot-caused ticks.
     #[test]
     fn protective_ticks_are_split_by_who_closed_the_gap() {
-        let config = MetricsConfig {
-            scenario: "unit".into(),
-            seed: 0,
-            dt_s: 0.001,
-            lower: vec![-3.0; 6],
-            upper: vec![3.0; 6],
-            velocity_limits: vec![5.0; 6],
-            rig_move_times_s: vec![],
-            rig_move_durations_s: vec![],
-            tracking_standoff_m: 0.0,
-            orientation_offset: UnitQuaternion::identity(),
-            sources: Sources::default(),
-            named_joints: Vec::new(),
-            drawn: BTreeMap::new(),
-            protective_distance_m: 0.1,
-        };
+        let config = unit_config(0.001, &[]);
         let mut metrics = Metrics::new(config, 10);
         let q = [0.5; 6];
         // (separation m, approach m/s, speed within 2 d_p m/s, part)
@@ -1167,31 +1130,13 @@ mod tests {
         ];
         for (i, (d, approach, near, part)) in script.into_iter().enumerate() {
             metrics.observe(&Sample {
-                t_s: i as f64 * 0.001,
                 wall_s: 0.0,
                 mode: Mode::Tracking,
-                calibration: CalibrationState::Calibrated,
-                q: &q,
-                qd: &[0.0; 6],
-                flange: Isometry3::identity(),
-                target_seen: None,
-                marker_seen: None,
-                rig_true: None,
-                rig_estimate: None,
                 min_human_m: d,
-                min_table_m: 1.0,
-                min_self_m: 1.0,
-                sigma_min: 0.3,
-                controller_tick_us: 1.0,
-                contacts_started: 0,
-                goal_reachable: true,
-                acquisition_floor_s: None,
-                goal_estimate: None,
-                normal_estimate: None,
-                field_active: false,
                 human_approach_mps: approach,
                 near_person_speed_mps: near,
                 human_part: part,
+                ..quiet(i as f64 * 0.001, CalibrationState::Calibrated, &q)
             });
         }
         let s = metrics.summary().safety;
