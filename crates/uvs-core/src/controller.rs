@@ -684,6 +684,9 @@ pub struct Diagnostics {
     pub calibration: CalibrationState,
     /// Current `base_T_cam` (estimate or fixed).
     pub base_T_cam: Option<Isometry3<f64>>,
+    /// The estimate's 1-σ uncertainty: the camera position (mm) and the rotation (deg) about the
+    /// base axes (`None`: no estimate, or a fixed `base_T_cam`).
+    pub base_T_cam_std: Option<(Vector3<f64>, Vector3<f64>)>,
     /// The calibration outcome of this tick's camera frame.
     pub calibration_update: Option<CalibrationUpdate>,
     /// A deferred re-estimation adopted since the previous tick
@@ -929,6 +932,7 @@ impl Controller {
             mode: Mode::Uncalibrated,
             calibration: CalibrationState::Uncalibrated,
             base_T_cam: config.fixed_base_T_cam,
+            base_T_cam_std: None,
             calibration_update: None,
             calibration_adopted: None,
             target_update: None,
@@ -1294,6 +1298,13 @@ impl Controller {
         }
         let base_T_cam = self.base_T_cam();
         self.diagnostics.base_T_cam = base_T_cam;
+        self.diagnostics.base_T_cam_std = match self.config.fixed_base_T_cam {
+            Some(_) => None,
+            None => self
+                .calibrator
+                .estimate()
+                .map(|e| (e.translation_std_mm, e.rotation_std_deg)),
+        };
         let calibration = if self.config.fixed_base_T_cam.is_some() {
             CalibrationState::Calibrated
         } else {
