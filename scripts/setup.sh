@@ -9,7 +9,8 @@ VENV="${VENV:-.venv}"
 # fonts-dejavu-core: the TrueType font uvs-cli draws its plot labels with (no fontconfig needed).
 # libopencv-dev, libopencv-contrib-dev (ArUco), clang, libclang-dev: uvs-vision's OpenCV 4.6 and
 # the opencv crate's binding generator (it needs the clang binary as well as libclang).
-APT_PACKAGES=(pkg-config python3-venv fonts-dejavu-core libopencv-dev libopencv-contrib-dev clang libclang-dev)
+# chromium: the headless browser the viewer's tests drive (tests/e2e/test_view.py).
+APT_PACKAGES=(pkg-config python3-venv fonts-dejavu-core libopencv-dev libopencv-contrib-dev clang libclang-dev chromium)
 PY_REQUIREMENTS=tests/python/requirements.txt
 
 missing=()

@@ -22,10 +22,12 @@ macro_rules! out {
 
 pub mod demo;
 pub mod feeds;
+pub mod live;
 pub mod log;
 pub mod plots;
 pub mod report;
 pub mod robot;
 pub mod simulate;
 pub mod sweep;
+pub mod view;
 pub mod vision;

@@ -34,6 +34,8 @@ use uvs_sim::episode::{Episode, Event, Recorder, TickRecord};
 use uvs_sim::metrics::{MetricsConfig, NamedJoint, Sources, Summary};
 use uvs_sim::world::ContactOther;
 
+use crate::live::LiveTap;
+
 /// Rate of `/tf` and `/scene` (Hz).
 pub const SCENE_HZ: f64 = 30.0;
 
@@ -55,6 +57,9 @@ pub enum RecordError {
     /// A camera image could not be encoded.
     #[error("encoding a camera image: {0}")]
     Image(String),
+    /// The live server refused a channel.
+    #[error("serving live: {0}")]
+    Live(String),
 }
 
 /// A pose as Foxglove writes it.
@@ -410,6 +415,10 @@ struct FilterOut {
 struct ControllerOut {
     calibration: String,
     base_T_cam: Option<Pose>,
+    /// The estimate's 1-σ uncertainty: camera position (mm) and rotation (deg) about the base
+    /// axes (null: no estimate, or a fixed transform).
+    base_T_cam_std_mm: Option<[Option<f32>; 3]>,
+    base_T_cam_std_deg: Option<[Option<f32>; 3]>,
     mass_goal: [Option<f32>; 3],
     mass_x: [Option<f32>; 3],
     mass_v: [Option<f32>; 3],
@@ -452,6 +461,8 @@ fn controller_out(d: &Diagnostics) -> ControllerOut {
     ControllerOut {
         calibration: d.calibration.to_string(),
         base_T_cam: d.base_T_cam.as_ref().map(Pose::from),
+        base_T_cam_std_mm: d.base_T_cam_std.map(|(t, _)| v3f(&t)),
+        base_T_cam_std_deg: d.base_T_cam_std.map(|(_, r)| v3f(&r)),
         mass_goal: v3f(&d.mass_goal),
         mass_x: v3f(&d.mass.x),
         mass_v: v3f(&d.mass.v),
@@ -846,6 +857,7 @@ fn writer_thread(
     mut w: mcap::Writer<BufWriter<File>>,
     queue: Receiver<Queued>,
     mut sequence: u32,
+    mut live: Option<LiveTap>,
 ) -> Result<(), RecordError> {
     let mut buffer = Vec::with_capacity(16 * 1024);
     let mut result = Ok(());
@@ -859,6 +871,9 @@ fn writer_thread(
         result = encoded.and_then(|()| write_message(&mut w, &mut sequence, channel, t_s, &buffer));
         if result.is_err() {
             break;
+        }
+        if let Some(live) = live.as_mut() {
+            live.forward(channel, t_s, &buffer);
         }
     }
     result.and(close(w))
@@ -1102,7 +1117,22 @@ impl McapRecorder {
         info: &RunInfo,
         interrupt: Arc<AtomicBool>,
     ) -> Result<Self, RecordError> {
-        Self::create_with_queue(path, episode, info, interrupt, WRITER_QUEUE)
+        Self::create_with_queue(path, episode, info, interrupt, WRITER_QUEUE, None)
+    }
+
+    /// [`Self::create`], every message also handed to the live server's `tap` as it is written
+    /// (see [`crate::live`]).
+    ///
+    /// # Errors
+    /// The file cannot be created or written, or the live server refused a channel.
+    pub fn create_live(
+        path: &std::path::Path,
+        episode: &Episode,
+        info: &RunInfo,
+        interrupt: Arc<AtomicBool>,
+        tap: LiveTap,
+    ) -> Result<Self, RecordError> {
+        Self::create_with_queue(path, episode, info, interrupt, WRITER_QUEUE, Some(tap))
     }
 
     fn create_with_queue(
@@ -1111,6 +1141,7 @@ impl McapRecorder {
         info: &RunInfo,
         interrupt: Arc<AtomicBool>,
         queue_len: usize,
+        mut live: Option<LiveTap>,
     ) -> Result<Self, RecordError> {
         let file = File::create(path).map_err(mcap::McapError::Io)?;
         let mut writer = mcap::WriteOptions::new()
@@ -1122,7 +1153,12 @@ impl McapRecorder {
         let mut add = |topic: &str, schema: &str| -> Result<u16, RecordError> {
             let text = serde_json::to_vec(&schema_of(schema))?;
             let sid = writer.add_schema(schema, "jsonschema", &text)?;
-            Ok(writer.add_channel(sid, topic, "json", &BTreeMap::new())?)
+            let id = writer.add_channel(sid, topic, "json", &BTreeMap::new())?;
+            if let Some(live) = live.as_mut() {
+                live.add(id, topic, schema, &text)
+                    .map_err(RecordError::Live)?;
+            }
+            Ok(id)
         };
         let run = add("/uvs/run", "uvs.Run")?;
         let channels = Channels {
@@ -1161,7 +1197,7 @@ impl McapRecorder {
         let (queue, receiver) = sync_channel::<Queued>(queue_len);
         let thread = std::thread::Builder::new()
             .name("mcap-writer".into())
-            .spawn(move || writer_thread(writer, receiver, sequence))
+            .spawn(move || writer_thread(writer, receiver, sequence, live))
             .map_err(mcap::McapError::Io)?;
         let s = episode.scenario();
         let mut me = Self {
@@ -1788,6 +1824,7 @@ mod tests {
                 &info,
                 Arc::new(AtomicBool::new(false)),
                 1,
+                None,
             )
             .expect("log");
             if never_wait {

@@ -11,10 +11,12 @@
 //!
 //! `robot-sim` is a simulated robot controller on TCP and `run` drives a robot over the link
 //! ([`uvs_cli::robot`]).
+//!
+//! `view` serves the browser viewer for a log or a live run ([`uvs_cli::view`]).
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
-use uvs_cli::{demo, robot, simulate, sweep, vision};
+use uvs_cli::{demo, robot, simulate, sweep, view, vision};
 
 #[derive(Parser)]
 #[command(
@@ -55,6 +57,9 @@ enum Command {
     RobotSim(robot::RobotSimArgs),
     /// Run the controller on a robot over TCP (simple_message), as a cell file describes.
     Run(robot::RunArgs),
+    /// Show a run's log, or a live run (ws://HOST:PORT), in the browser: serves the viewer page
+    /// on 127.0.0.1.
+    View(view::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -89,6 +94,7 @@ fn main() -> ExitCode {
         Command::Detect(args) => vision::detect(&args).map(|()| simulate::Outcome::Done),
         Command::RobotSim(args) => robot::robot_sim(&args),
         Command::Run(args) => robot::run(&args),
+        Command::View(args) => view::view(&args),
     };
     match result {
         Ok(simulate::Outcome::Done) => ExitCode::SUCCESS,

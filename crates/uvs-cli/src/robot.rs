@@ -506,6 +506,10 @@ pub struct RunArgs {
     /// No progress and no summary table.
     #[arg(long)]
     pub quiet: bool,
+    /// Serve the run live over the Foxglove WebSocket protocol on IP:PORT (default
+    /// 127.0.0.1:8765; port 0: any free port, printed).
+    #[arg(long, num_args = 0..=1, default_missing_value = "127.0.0.1:8765", value_name = "ADDR")]
+    pub live: Option<String>,
 }
 
 fn load_cell(path: &Path) -> Result<CellFile> {
@@ -531,6 +535,11 @@ fn load_cell(path: &Path) -> Result<CellFile> {
 
 /// `uvs-cli run`.
 pub fn run(args: &RunArgs) -> Result<Outcome> {
+    let live_addr = args
+        .live
+        .as_deref()
+        .map(|text| crate::live::parse_addr(text).map_err(|e| anyhow!("--live {e}")))
+        .transpose()?;
     let cell = load_cell(&args.cell)?;
     let cell_dir = args.cell.parent().map(Path::to_path_buf);
     let name = cell.name.clone().unwrap_or_else(|| {
@@ -667,6 +676,7 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("runs").join(&name));
     let interrupt = termination_flag()?;
+    let live_server = live_addr.map(simulate::start_live).transpose()?;
     let played = simulate::play(
         &mut episode,
         &Play {
@@ -678,8 +688,13 @@ pub fn run(args: &RunArgs) -> Result<Outcome> {
             interrupt,
             command: "run",
             wall_clock: true,
+            live: live_server.as_ref(),
+            pace: None,
         },
     );
+    if let Some(live) = live_server {
+        live.stop();
+    }
     // However the run ended: stop the stream, wait for the arm to stand still (bounded).
     let standstill = stop_and_wait(&link, 2.0);
     let worker = episode.calibration_worker();

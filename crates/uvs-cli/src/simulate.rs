@@ -12,6 +12,7 @@ use uvs_sim::episode::{Episode, EpisodeOptions, Recorder};
 use uvs_sim::metrics::{Summary, safety_bounds};
 use uvs_sim::scenario::{Scenario, builtin_names};
 
+use crate::live::LiveServer;
 use crate::log::{McapRecorder, NoLog, QueueStats, RecordError, RunInfo};
 use crate::report;
 
@@ -46,6 +47,13 @@ pub struct SimulateArgs {
     /// Rendered mode: camera images written into the log per second (0: none).
     #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     pub image_rate: f64,
+    /// Serve the run live over the Foxglove WebSocket protocol on IP:PORT (default
+    /// 127.0.0.1:8765; port 0: any free port, printed). The run is then paced to wall time.
+    #[arg(long, num_args = 0..=1, default_missing_value = "127.0.0.1:8765", value_name = "ADDR")]
+    pub live: Option<String>,
+    /// With --live: simulated seconds per wall-clock second.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub speed: f64,
 }
 
 /// Arguments of `report`.
@@ -347,11 +355,23 @@ fn run_loop<R: Recorder<Error = RecordError>>(
     episode: &mut Episode,
     recorder: &mut R,
     progress: &mut Progress,
+    pace: Option<f64>,
 ) -> Result<(), RecordError> {
     progress.update(episode);
+    let start = Instant::now();
+    let t0 = episode.time_s();
     while !episode.finished() {
         episode.step(recorder)?;
         progress.update(episode);
+        if let Some(speed) = pace {
+            // Sleep off a lead of more than 2 ms (sleeping every tick would cost more than it
+            // paces); behind, run on at full speed.
+            let due = (episode.time_s() - t0) / speed;
+            let lead = due - start.elapsed().as_secs_f64();
+            if lead > 0.002 {
+                std::thread::sleep(std::time::Duration::from_secs_f64(lead));
+            }
+        }
     }
     Ok(())
 }
@@ -365,6 +385,17 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             args.image_rate
         );
     }
+    if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 1000.0) {
+        bail!(
+            "--speed {}: expected simulated seconds per second in (0, 1000]",
+            args.speed
+        );
+    }
+    let live_addr = match &args.live {
+        Some(_) if args.no_log => bail!("--live serves the log's messages: drop --no-log"),
+        Some(text) => Some(crate::live::parse_addr(text).map_err(|e| anyhow!("--live {e}"))?),
+        None => None,
+    };
     let mut episode = episode_for(
         &args.scenario,
         &scenario,
@@ -375,6 +406,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
     let out = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("runs").join(format!("{}-{}", scenario.name, episode.seed()))
     });
+    let live = live_addr.map(start_live).transpose()?;
     let played = play(
         &mut episode,
         &Play {
@@ -386,8 +418,13 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             interrupt: interrupt_flag(),
             command: "simulate",
             wall_clock: false,
+            live: live.as_ref(),
+            pace: live.as_ref().map(|_| args.speed),
         },
     )?;
+    if let Some(live) = live {
+        live.stop();
+    }
     let json = serde_json::to_value(&played.summary)?;
     finish_outputs(&played, json, &out, args.quiet)?;
     if !args.quiet {
@@ -422,6 +459,21 @@ pub(crate) struct Play<'a> {
     /// The loop is on the wall clock (`run`): the log never makes it wait
     /// ([`McapRecorder::never_waiting`]).
     pub wall_clock: bool,
+    /// Serve the log's messages live as they are written.
+    pub live: Option<&'a LiveServer>,
+    /// Pace the episode to wall time at this speed (simulated s per s).
+    pub pace: Option<f64>,
+}
+
+/// Start the live server of `--live ADDR` and say where it listens (on stderr, so that the
+/// tables on stdout stay as they are).
+pub(crate) fn start_live(addr: std::net::SocketAddr) -> Result<LiveServer> {
+    let live = LiveServer::start(addr).map_err(|e| anyhow!("--live {e}"))?;
+    eprintln!(
+        "live: ws://{0} (watch it with `uvs-cli view ws://{0}`)",
+        live.addr()
+    );
+    Ok(live)
 }
 
 /// What [`play`] produced.
@@ -448,9 +500,19 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
         let mut r = NoLog {
             interrupt: how.interrupt.clone(),
         };
-        (run_loop(episode, &mut r, &mut progress), None)
+        (run_loop(episode, &mut r, &mut progress, how.pace), None)
     } else {
-        let mut r = match McapRecorder::create(&mcap_path, episode, &info, how.interrupt.clone()) {
+        let created_log = match how.live {
+            Some(live) => McapRecorder::create_live(
+                &mcap_path,
+                episode,
+                &info,
+                how.interrupt.clone(),
+                live.tap(),
+            ),
+            None => McapRecorder::create(&mcap_path, episode, &info, how.interrupt.clone()),
+        };
+        let mut r = match created_log {
             Ok(r) if how.wall_clock => r.with_image_rate(how.image_rate).never_waiting(),
             Ok(r) => r.with_image_rate(how.image_rate),
             Err(e) => {
@@ -458,7 +520,7 @@ pub(crate) fn play(episode: &mut Episode, how: &Play<'_>) -> Result<Played> {
                 bail!("--out {}: cannot write the log: {e}", out.display());
             }
         };
-        (run_loop(episode, &mut r, &mut progress), Some(r))
+        (run_loop(episode, &mut r, &mut progress, how.pace), Some(r))
     };
     progress.finish();
     let wall_s = wall.elapsed().as_secs_f64();

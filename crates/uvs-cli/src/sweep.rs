@@ -643,6 +643,8 @@ pub fn sweep(args: &SweepArgs) -> Result<Outcome> {
                 interrupt: stop.clone(),
                 command: "sweep",
                 wall_clock: false,
+                live: None,
+                pace: None,
             },
         )?;
         let text = serde_json::to_string_pretty(&played.summary)? + "\n";
