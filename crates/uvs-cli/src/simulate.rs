@@ -906,14 +906,20 @@ pub fn print_table(s: &Summary, info: &RunInfo) {
         opt(s.safety.min_singular_value, 1.0, "", 3),
     );
     for named in &info.named_joints {
+        let min = s.safety.min_abs_named_joint_rad.get(&named.name).copied();
+        let value = opt(min, 1.0, "rad", 3);
+        // Against the filter's margin where it holds one (held within 1 mrad: the damper
+        // brakes at a_max, and one tick's motion at the margin is below that).
+        let value = match (named.margin_rad, min) {
+            (Some(m), Some(x)) => {
+                let held = if x >= m - 1e-3 { "held" } else { "NOT HELD" };
+                format!("{value:<14} margin {m:.3} rad {held}")
+            }
+            _ => value,
+        };
         row(
             &format!("min |q| {} ({})", named.name, named.joint_name),
-            opt(
-                s.safety.min_abs_named_joint_rad.get(&named.name).copied(),
-                1.0,
-                "rad",
-                3,
-            ),
+            value,
         );
     }
     out!("timing");

@@ -242,6 +242,10 @@ pub fn default_ee_marker() -> MarkerModel {
         .expect("a 60 mm marker on a 70 mm block at a finite pose is a valid marker")
 }
 
+/// The TX90's wrist margin (rad): the QP keeps `|q5|` at or above it
+/// ([`SafetyFilterConfig::wrist_margin`]).
+pub const WRIST_SECURITY_RAD: f64 = 0.05;
+
 impl Default for ControllerConfig {
     fn default() -> Self {
         Self {
@@ -265,6 +269,16 @@ impl Default for ControllerConfig {
                     joint: 2,
                     security_rad: 0.2,
                     influence_rad: 0.6,
+                    gain_radps: 0.5,
+                }),
+                // The wrist singularity q5 = 0, where q4 and q6 align: a hard margin as for
+                // the elbow (the impedance's wrist field alone let q5 pass 0 in
+                // `self-collision`, `stress` and `human-avoid`). Narrower than the elbow's: near
+                // it the flange's orientation is what is given up, not its reach.
+                wrist_margin: Some(JointMargin {
+                    joint: 4,
+                    security_rad: WRIST_SECURITY_RAD,
+                    influence_rad: 0.2,
                     gain_radps: 0.5,
                 }),
                 base_column: Some(ColumnMargin {
@@ -313,6 +327,7 @@ impl ControllerConfig {
     /// field.
     pub fn for_model(mut self, model: &RobotModel) -> Self {
         self.safety.elbow_margin = None;
+        self.safety.wrist_margin = None;
         self.impedance.elbow_joint = None;
         self.impedance.wrist_joint = None;
         if model.dof() < 6 {

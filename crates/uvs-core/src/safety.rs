@@ -23,12 +23,13 @@
 //! slowly towards the security distance `d_s`, which it then cannot cross (Faverjon and
 //! Tournassoud's velocity damper, as used by Kanoun et al.). Inside `d_s` it demands a retreat.
 //!
-//! The same damper form keeps three margins that are not distances between shapes, each in a row
-//! of its own (config [`SafetyFilterConfig::elbow_margin`], [`SafetyFilterConfig::base_column`]
-//! and [`SafetyFilterConfig::singular_margin`], all off by default here; the controller's
-//! settings turn on the first two for the TX90, the last two for any other arm): `|q_e|` of one
-//! named joint (the TX90's elbow singularity is `q3 = 0`; the row is exact and linear in q̇,
-//! `±e_e`, so the singular direction of the Jacobian at the stretch does not weaken it), the
+//! The same damper form keeps margins that are not distances between shapes, each in a row
+//! of its own (config [`SafetyFilterConfig::elbow_margin`], [`SafetyFilterConfig::wrist_margin`],
+//! [`SafetyFilterConfig::base_column`] and [`SafetyFilterConfig::singular_margin`], all off by
+//! default here; the controller's settings turn on the first three for the TX90, the last two for
+//! any other arm): `|q_j|` of a named joint (the TX90's elbow singularity is `q3 = 0`, its wrist
+//! singularity `q5 = 0`; the row is exact and linear in q̇, `±e_j`, so the singular direction of
+//! the Jacobian there does not weaken it), the
 //! tip's distance `r` from the base z axis in the xy-plane minus the column radius, with
 //! gradient `u_xyᵀ·J_p(tip)` (`u_xy` the unit radial direction of the tip), and the smallest
 //! singular value σ of the tip Jacobian, with its exact gradient
@@ -285,6 +286,48 @@ pub struct JointMargin {
     pub gain_radps: f64,
 }
 
+/// The config keys of a joint margin's fields, for its errors: joint, security, influence, gain.
+type MarginKeys = [&'static str; 4];
+const ELBOW_KEYS: MarginKeys = [
+    "elbow_margin.joint",
+    "elbow_margin.security_rad",
+    "elbow_margin.influence_rad",
+    "elbow_margin.gain_radps",
+];
+const WRIST_KEYS: MarginKeys = [
+    "wrist_margin.joint",
+    "wrist_margin.security_rad",
+    "wrist_margin.influence_rad",
+    "wrist_margin.gain_radps",
+];
+
+impl JointMargin {
+    fn validate(&self, keys: MarginKeys) -> Result<(), SafetyError> {
+        if !(self.security_rad.is_finite() && self.security_rad >= 0.0) {
+            return Err(SafetyError::BadSetting {
+                key: keys[1],
+                value: self.security_rad,
+                expected: "a finite margin >= 0 rad",
+            });
+        }
+        if !(self.influence_rad.is_finite() && self.influence_rad > self.security_rad) {
+            return Err(SafetyError::BadSetting {
+                key: keys[2],
+                value: self.influence_rad,
+                expected: "a finite margin greater than the security margin",
+            });
+        }
+        if !(self.gain_radps.is_finite() && self.gain_radps > 0.0) {
+            return Err(SafetyError::BadSetting {
+                key: keys[3],
+                value: self.gain_radps,
+                expected: "a positive finite speed",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// A velocity damper on the smallest singular value σ of the tip's 6 × n Jacobian
 /// ([`crate::kinematics::smallest_singular_value`]; linear rows in m/rad, angular in rad/rad):
 /// `∇σ·q̇ ≥ −ξ_σ·(σ − σ_s)/(σ_i − σ_s)` below `σ_i`, the row scaled to unit norm. It keeps an arm
@@ -363,6 +406,9 @@ pub struct SafetyFilterConfig {
     /// Keep one joint away from zero (an elbow singularity) with a row of its own. Default
     /// `None` (the filter knows no robot); the controller's default sets it for the TX90's q3.
     pub elbow_margin: Option<JointMargin>,
+    /// Keep a second joint away from zero (a wrist singularity) the same way, in a row of its
+    /// own. Default `None`; the controller's default sets it for the TX90's q5.
+    pub wrist_margin: Option<JointMargin>,
     /// Keep the tip off the base column with a row of its own. Default `None`; the
     /// controller's default sets it.
     pub base_column: Option<ColumnMargin>,
@@ -414,6 +460,7 @@ impl Default for SafetyFilterConfig {
             solver: QpSolver::ActiveSet,
             constraint_tolerance: 1e-6,
             elbow_margin: None,
+            wrist_margin: None,
             base_column: None,
             singular_margin: None,
             velocity_limit_fraction: 0.95,
@@ -482,27 +529,12 @@ impl SafetyFilterConfig {
                 expected: "at least 1",
             });
         }
-        if let Some(m) = self.elbow_margin {
-            if !(m.security_rad.is_finite() && m.security_rad >= 0.0) {
-                return Err(SafetyError::BadSetting {
-                    key: "elbow_margin.security_rad",
-                    value: m.security_rad,
-                    expected: "a finite margin >= 0 rad",
-                });
-            }
-            if !(m.influence_rad.is_finite() && m.influence_rad > m.security_rad) {
-                return Err(SafetyError::BadSetting {
-                    key: "elbow_margin.influence_rad",
-                    value: m.influence_rad,
-                    expected: "a finite margin greater than the security margin",
-                });
-            }
-            if !(m.gain_radps.is_finite() && m.gain_radps > 0.0) {
-                return Err(SafetyError::BadSetting {
-                    key: "elbow_margin.gain_radps",
-                    value: m.gain_radps,
-                    expected: "a positive finite speed",
-                });
+        for (m, keys) in [
+            (self.elbow_margin, ELBOW_KEYS),
+            (self.wrist_margin, WRIST_KEYS),
+        ] {
+            if let Some(m) = m {
+                m.validate(keys)?;
             }
         }
         let f = self.velocity_limit_fraction;
@@ -851,14 +883,19 @@ impl SafetyFilter {
     pub fn new(model: &RobotModel, config: SafetyFilterConfig) -> Result<Self, SafetyError> {
         config.validate()?;
         let n = model.dof();
-        if let Some(m) = config.elbow_margin
-            && m.joint >= n
-        {
-            return Err(SafetyError::BadSetting {
-                key: "elbow_margin.joint",
-                value: m.joint as f64,
-                expected: "the index of one of the model's joint coordinates",
-            });
+        for (m, keys) in [
+            (config.elbow_margin, ELBOW_KEYS),
+            (config.wrist_margin, WRIST_KEYS),
+        ] {
+            if let Some(m) = m
+                && m.joint >= n
+            {
+                return Err(SafetyError::BadSetting {
+                    key: keys[0],
+                    value: m.joint as f64,
+                    expected: "the index of one of the model's joint coordinates",
+                });
+            }
         }
         if config.singular_margin.is_some() && n < 6 {
             return Err(SafetyError::BadSetting {
@@ -868,6 +905,7 @@ impl SafetyFilter {
             });
         }
         let margins = usize::from(config.elbow_margin.is_some())
+            + usize::from(config.wrist_margin.is_some())
             + usize::from(config.base_column.is_some())
             + usize::from(config.singular_margin.is_some());
         let md = config.max_dampers + margins;
@@ -1201,7 +1239,10 @@ impl SafetyFilter {
     ) -> Result<usize, SafetyError> {
         let n = self.dof;
         let mut k = 0;
-        if let Some(m) = self.config.elbow_margin {
+        for m in [self.config.elbow_margin, self.config.wrist_margin]
+            .into_iter()
+            .flatten()
+        {
             let q = input.q[m.joint];
             if q.abs() < m.influence_rad {
                 let sign = if q < 0.0 { -1.0 } else { 1.0 };

@@ -1808,6 +1808,104 @@ fn elbow_margin() -> JointMargin {
     }
 }
 
+fn wrist_margin() -> JointMargin {
+    JointMargin {
+        joint: 4,
+        security_rad: 0.05,
+        influence_rad: 0.2,
+        gain_radps: 0.5,
+    }
+}
+
+/// Both joint margins at once, each in a row of its own: inside both influence margins and
+/// driven towards both singularities, the command is the projection onto the two half-spaces
+/// (they are orthogonal, `±e_3` and `±e_5`, so each bound binds exactly and alone), and the
+/// other joints are untouched.
+#[test]
+fn the_wrist_margin_is_a_second_joint_half_space_beside_the_elbows() {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        elbow_margin: Some(elbow_margin()),
+        wrist_margin: Some(wrist_margin()),
+        ..wide_box()
+    };
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    assert_eq!(filter.rows(), 2 * 6 + cfg.max_dampers + 2);
+    for (s3, s5) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+        let mut q = Q_MID;
+        q[2] = 0.4 * s3;
+        q[4] = 0.1 * s5;
+        kin.forward(&model, &q).expect("valid");
+        let des = [0.1, -0.2, -2.0 * s3, 0.3, -2.0 * s5, 0.1];
+        let input = FilterInput {
+            q: &q,
+            measured: None,
+            qdot_prev: &[0.0; 6],
+            qdot_desired: &des,
+            pairs: &[],
+            obstacles: &[],
+            dt: DT,
+        };
+        let mut out = [0.0; 6];
+        let report = run(&mut filter, &model, &kin, &input, &mut out);
+        assert_eq!(report.status, FilterStatus::Filtered);
+        assert_eq!(report.margin_rows, 2);
+        let elbow = -0.5 * (0.4 - 0.2) / (0.6 - 0.2);
+        let wrist = -0.5 * (0.1 - 0.05) / (0.2 - 0.05);
+        assert!((out[2] * s3 - elbow).abs() < 1e-9, "q3: {}", out[2]);
+        assert!((out[4] * s5 - wrist).abs() < 1e-9, "q5: {}", out[4]);
+        for j in [0, 1, 3, 5] {
+            assert!((out[j] - des[j]).abs() < 1e-9, "joint {j}: {}", out[j]);
+        }
+    }
+}
+
+/// Closed loop from |q5| = 0.6, the wrist driven through its singularity at 1.5 rad/s: it
+/// brakes within the acceleration limit and never passes below the security margin.
+#[test]
+fn closed_loop_the_wrist_never_crosses_its_security_margin() {
+    let (model, mut kin) = tx90();
+    let cfg = SafetyFilterConfig {
+        wrist_margin: Some(wrist_margin()),
+        ..SafetyFilterConfig::default()
+    };
+    let a_max = cfg.joint_acceleration_limit_radps2;
+    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
+    for sign in [1.0, -1.0] {
+        let mut q = Q_MID.to_vec();
+        q[4] = 0.6 * sign;
+        let (mut prev, mut out) = (vec![0.0; 6], vec![0.0; 6]);
+        let des = [0.0, 0.0, 0.0, 0.0, -1.5 * sign, 0.0];
+        let mut min_q5 = f64::INFINITY;
+        for _ in 0..3000 {
+            kin.forward(&model, &q).expect("valid");
+            let input = FilterInput {
+                q: &q,
+                measured: None,
+                qdot_prev: &prev,
+                qdot_desired: &des,
+                pairs: &[],
+                obstacles: &[],
+                dt: DT,
+            };
+            let report = run(&mut filter, &model, &kin, &input, &mut out);
+            assert!(
+                matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
+                "{report:?}"
+            );
+            assert_within_limits(&model, &q, &prev, &out, a_max);
+            for j in 0..6 {
+                q[j] += out[j] * DT;
+            }
+            prev.copy_from_slice(&out);
+            min_q5 = min_q5.min(q[4] * sign);
+        }
+        assert!(min_q5 >= 0.05 - 1e-9, "{min_q5}");
+        // It got there: within a millimetre-radian of the margin, not stopped far off.
+        assert!(min_q5 < 0.05 + 2e-3, "{min_q5}");
+    }
+}
+
 #[test]
 fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
     let (model, mut kin) = tx90();
@@ -2063,6 +2161,26 @@ fn margin_settings_are_validated() {
         ),
         (
             SafetyFilterConfig {
+                wrist_margin: Some(JointMargin {
+                    security_rad: f64::NAN,
+                    ..wrist_margin()
+                }),
+                ..base
+            },
+            "wrist_margin.security_rad",
+        ),
+        (
+            SafetyFilterConfig {
+                wrist_margin: Some(JointMargin {
+                    influence_rad: 0.01,
+                    ..wrist_margin()
+                }),
+                ..base
+            },
+            "wrist_margin.influence_rad",
+        ),
+        (
+            SafetyFilterConfig {
                 base_column: Some(ColumnMargin {
                     radius_m: -1.0,
                     ..column
@@ -2101,4 +2219,13 @@ fn margin_settings_are_validated() {
         .expect("the joint index is checked against the model");
     let err = SafetyFilter::new(&model, cfg).expect_err("no joint 6");
     assert!(err.to_string().contains("elbow_margin.joint"), "{err}");
+    let cfg = SafetyFilterConfig {
+        wrist_margin: Some(JointMargin {
+            joint: 9,
+            ..wrist_margin()
+        }),
+        ..base
+    };
+    let err = SafetyFilter::new(&model, cfg).expect_err("no joint 9");
+    assert!(err.to_string().contains("wrist_margin.joint"), "{err}");
 }

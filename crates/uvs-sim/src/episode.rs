@@ -489,25 +489,27 @@ fn seconds(since: Instant) -> f64 {
     since.elapsed().as_secs_f64()
 }
 
-/// The joints the controller's settings treat as singularity margins, by name: the elbow of
-/// the QP's elbow margin (or of the impedance's elbow field), the impedance's wrist.
+/// The joints the controller's settings treat as singularity margins, by name: the elbow and
+/// the wrist of the QP's joint margins (or of the impedance's elbow and wrist fields), with the
+/// QP's security margin where it has one.
 fn named_joints(config: &ControllerConfig, model: &RobotModel) -> Vec<NamedJoint> {
-    let elbow = config
-        .safety
-        .elbow_margin
-        .map(|m| m.joint)
-        .or(config.impedance.elbow_joint);
-    [("elbow", elbow), ("wrist", config.impedance.wrist_joint)]
-        .into_iter()
-        .filter_map(|(name, joint)| {
-            let joint = joint?;
-            Some(NamedJoint {
-                name: name.to_string(),
-                joint,
-                joint_name: model.moving_joint(joint)?.name.clone(),
-            })
+    let s = &config.safety;
+    let i = &config.impedance;
+    [
+        ("elbow", s.elbow_margin, i.elbow_joint),
+        ("wrist", s.wrist_margin, i.wrist_joint),
+    ]
+    .into_iter()
+    .filter_map(|(name, margin, field)| {
+        let joint = margin.map(|m| m.joint).or(field)?;
+        Some(NamedJoint {
+            name: name.to_string(),
+            joint,
+            joint_name: model.moving_joint(joint)?.name.clone(),
+            margin_rad: margin.map(|m| m.security_rad),
         })
-        .collect()
+    })
+    .collect()
 }
 
 /// The robot model a scenario names (its URDF, or the built-in TX90).

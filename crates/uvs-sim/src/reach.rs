@@ -187,13 +187,14 @@ impl GoalReach {
     /// Whether the configuration in `q_out` keeps the filter's hard bounds.
     fn within_bounds(&mut self, model: &RobotModel, obstacles: &[Obstacle]) -> bool {
         let s = &self.safety;
-        if let Some(m) = s.elbow_margin
-            && self
+        for m in [s.elbow_margin, s.wrist_margin].into_iter().flatten() {
+            if self
                 .q_out
                 .get(m.joint)
                 .is_some_and(|q| q.abs() < m.security_rad)
-        {
-            return false;
+            {
+                return false;
+            }
         }
         self.kin.forward_unchecked(model, &self.q_out);
         if let Some(c) = s.base_column {

@@ -11,7 +11,7 @@
 use std::collections::BTreeSet;
 
 use uvs_core::controller::CameraFrame;
-use uvs_core::controller::{ControllerConfig, Mode};
+use uvs_core::controller::{ControllerConfig, Mode, WRIST_SECURITY_RAD};
 use uvs_sim::episode::{Episode, EpisodeOptions, Event, Feed, Recorder, TickRecord};
 use uvs_sim::metrics::Source;
 use uvs_sim::metrics::Summary;
@@ -61,6 +61,15 @@ fn assert_safe(s: &Summary) {
     assert!(table >= 0.0, "{}: table clearance {table}", s.scenario);
     let own = f.min_self_distance_m.expect("self pairs");
     assert!(own >= 0.0, "{}: self distance {own}", s.scenario);
+    // The TX90's wrist never reaches its singularity: the filter holds |q5| at its margin, on
+    // the arm itself (within 1 mrad: the arm follows the command a tick behind).
+    if let Some(q5) = f.min_abs_named_joint_rad.get("wrist") {
+        assert!(
+            *q5 >= WRIST_SECURITY_RAD - 1e-3,
+            "{}: min |q5| {q5} below the margin {WRIST_SECURITY_RAD}",
+            s.scenario
+        );
+    }
 }
 
 /// Every scripted rig move detected within 0.5 s (a knocked rig shows in the first frames after

@@ -174,7 +174,7 @@ pub struct MetricsConfig {
 }
 
 /// A joint the summary reports by name ([`SafetySummary::min_abs_named_joint_rad`]).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct NamedJoint {
     /// What it guards (`elbow`, `wrist`).
     pub name: String,
@@ -182,6 +182,10 @@ pub struct NamedJoint {
     pub joint: usize,
     /// The URDF's name of the joint.
     pub joint_name: String,
+    /// The safety filter's security margin on `|q|` (rad; `None`: only a potential field
+    /// guards it, or a log from before margins were recorded).
+    #[serde(default)]
+    pub margin_rad: Option<f64>,
 }
 
 /// Where a sensor's data came from: what the metrics can grade against.
