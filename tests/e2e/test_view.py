@@ -221,6 +221,47 @@ def test_the_timeline_plays_and_marks_the_events(browser, log_run):
     assert browser.errors == []
 
 
+def test_a_moved_rig_shows_as_true_and_last_estimated_frusta_apart(browser, tmp_path):
+    # rig-move: the rig is knocked at 15 s (0.1 m, 5 deg); while the arm recalibrates there is
+    # no estimate, and the page draws the last one beside the true cameras.
+    out = tmp_path / "rig-move"
+    p = cli("simulate", "--scenario", "rig-move", "--seed", 1, "--duration", 18, "--out", out,
+            "--quiet")
+    assert p.returncode in (0, 1), p.stderr
+    frames, estimates = [], []
+    with open(out / "run.mcap", "rb") as f:
+        for _, _, m in make_reader(f).iter_messages(topics=["/tf"]):
+            tf = {x["child_frame_id"]: [x["translation"][k] for k in "xyz"]
+                  for x in json.loads(m.data)["transforms"]}
+            frames.append((m.log_time / 1e9, tf))
+    before = at(frames, 14.0)
+    assert "camera_left_estimate" in before
+    during = [(t, tf) for t, tf in frames if 15.5 <= t <= 17.5 and "camera_left_estimate" not in tf]
+    assert during, "no estimate-less stretch after the knock"
+    t_during = during[len(during) // 2][0]
+    last = [tf for t, tf in frames if t <= t_during and "camera_left_estimate" in tf][-1]
+    clean(browser)
+    with viewer(out / "run.mcap") as url:
+        browser.goto(url)
+        browser.wait_for("window.uvs && window.uvs.ready", timeout_s=90)
+        browser.eval("uvs.seek(14.0)")
+        shown = browser.eval("uvs.visibleFrames()")
+        assert "camera_left_last" not in shown
+        assert np.allclose(shown["camera_left_estimate"], before["camera_left_estimate"], atol=1e-6)
+        assert np.linalg.norm(np.subtract(shown["camera_left_estimate"], shown["camera_left"])) < 0.005
+        browser.eval(f"uvs.seek({t_during})")
+        shown = browser.eval("uvs.visibleFrames()")
+        assert "camera_left_estimate" not in shown, shown.keys()
+        assert np.allclose(shown["camera_left"], at(frames, t_during)["camera_left"], atol=1e-6)
+        assert np.allclose(shown["camera_left_last"], last["camera_left_estimate"], atol=1e-6)
+        apart = np.linalg.norm(np.subtract(shown["camera_left_last"], shown["camera_left"]))
+        assert apart > 0.05, apart
+        # The knock is marked on the timeline.
+        assert browser.eval("[...document.querySelectorAll('#marks i')]"
+                            ".some(i => i.title.includes('rig_move_started'))")
+    assert browser.errors == []
+
+
 def live_simulate(tmp_path, *extra, duration=12):
     return Process(["simulate", "--scenario", "default", "--seed", 2, "--duration", duration,
                     "--out", tmp_path / "live", "--quiet", "--live", "127.0.0.1:0", *extra],

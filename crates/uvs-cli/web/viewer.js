@@ -32,6 +32,9 @@ const uvs = {
   play: () => setPlaying(true),
   pause: () => setPlaying(false),
   resetView: () => resetView(),
+  // The frames drawn now, by name, with their positions (base, m).
+  visibleFrames: () => Object.fromEntries(Object.entries(frames).filter(([, o]) => o.visible)
+    .map(([name, o]) => [name, o.position.toArray()])),
 };
 window.uvs = uvs;
 
@@ -183,7 +186,22 @@ const frames = {
   camera_right: frustum(0xffffff),
   camera_left_estimate: frustum(0x37d6ff),
   camera_right_estimate: frustum(0x37d6ff),
+  // The last estimate while there is none (a recalibration after the rig moved): where the
+  // controller believed the cameras were, beside where they are now.
+  camera_left_last: frustum(0x8a6fbf),
+  camera_right_last: frustum(0x8a6fbf),
 };
+const LAST = { camera_left_estimate: "camera_left_last", camera_right_estimate: "camera_right_last" };
+// Carry the last estimate's transforms into the /tf messages that have none (`tf.last`).
+function carryEstimate() {
+  let last = null;
+  return (tf) => {
+    const est = (tf.transforms || []).filter((f) => f.child_frame_id in LAST);
+    if (est.length) last = est;
+    else if (last) tf.last = last;
+    return tf;
+  };
+}
 const marker = new THREE.Mesh(
   new THREE.BoxGeometry(0.05, 0.05, 0.004),
   new THREE.MeshStandardMaterial({ color: 0xf4f4f4 }),
@@ -200,6 +218,13 @@ function showTf(tf) {
     obj.quaternion.set(f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w);
     obj.visible = true;
     seen.add(f.child_frame_id);
+  }
+  for (const f of tf.last || []) {
+    const obj = frames[LAST[f.child_frame_id]];
+    obj.position.set(f.translation.x, f.translation.y, f.translation.z);
+    obj.quaternion.set(f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w);
+    obj.visible = true;
+    seen.add(LAST[f.child_frame_id]);
   }
   // An estimate that is gone (recalibrating from scratch) is not drawn where it was.
   for (const [name, obj] of Object.entries(frames)) if (!seen.has(name)) obj.visible = false;
@@ -371,6 +396,7 @@ async function loadLog(source) {
     decompressHandlers: { zstd: (data, size) => zstdDecompress(data, new Uint8Array(Number(size))) },
   });
   const decoder = new TextDecoder();
+  const carry = carryEstimate();
   let nextTick = -Infinity;
   for await (const m of reader.readMessages({ topics: TOPICS })) {
     const topic = reader.channelsById.get(m.channelId).topic;
@@ -380,8 +406,9 @@ async function loadLog(source) {
       if (t < nextTick) continue;
       nextTick = t + TICK_EVERY_S;
     }
-    const msg = JSON.parse(decoder.decode(m.data));
     const key = KEY[topic];
+    let msg = JSON.parse(decoder.decode(m.data));
+    if (key === "tf") msg = carry(msg);
     log[key].push({ t, msg });
     if (key === "scene") uvs.scenes++;
     if (key === "tick") pushSeries(msg);
@@ -406,6 +433,7 @@ function connectLive(source) {
   ws.binaryType = "arraybuffer";
   const topicOfSubscription = new Map();
   const decoder = new TextDecoder();
+  const carry = carryEstimate();
   let nextSubscription = 1;
   let latest = {};
   ws.onopen = () => { uvs.connected = true; message("waiting for the run…"); };
@@ -432,8 +460,9 @@ function connectLive(source) {
     if (view.getUint8(0) !== 1) return; // messageData only
     const topic = topicOfSubscription.get(view.getUint32(1, true));
     if (!topic) return;
-    const msg = JSON.parse(decoder.decode(new Uint8Array(event.data, 13)));
     const key = KEY[topic];
+    let msg = JSON.parse(decoder.decode(new Uint8Array(event.data, 13)));
+    if (key === "tf") msg = carry(msg);
     uvs.messages++;
     if (key === "scene") uvs.scenes++;
     if (key === "tick") pushSeries(msg);
