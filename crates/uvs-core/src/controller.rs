@@ -1198,21 +1198,60 @@ impl Controller {
         self.step_inner(input, Some(halt))
     }
 
+    /// One tick as a sequence of stages, each a method below with its inputs and outputs:
+    /// read the joints → sense (camera, skeleton, target filter) → distances at the command →
+    /// supervise (protective separation, calibration, mode) → move the virtual mass towards
+    /// its goal → joint velocities (IK, or homing) → safety filter → integrate. A stage that
+    /// fails ends the tick in a safe stop with its fault.
     fn step_inner(&mut self, input: &TickInput<'_>, halt: Option<Halt>) -> Tick<'_> {
         let dt = self.config.dt_s;
+        self.begin_tick(input.t_s, halt);
+        if let Err(fault) = self.read_joints(input) {
+            return self.fault(fault, dt);
+        }
+        self.sense(input);
+        let flange = match self.distances_at_command() {
+            Ok(flange) => flange,
+            Err(fault) => return self.fault(fault, dt),
+        };
+        self.supervise(input.t_s);
+        if halt.is_some() {
+            return self.hold_reported(input.q);
+        }
+        let mass = match self.move_mass(&flange, input.t_s) {
+            Ok(mass) => mass,
+            Err(fault) => return self.fault(fault, dt),
+        };
+        if let Err(fault) = self.joint_velocities(&mass, &flange) {
+            return self.fault(fault, dt);
+        }
+        self.filter_command(input.q);
+        self.integrate(dt);
+        self.tick_output()
+    }
+
+    /// Clear what the previous tick reported and only it set.
+    fn begin_tick(&mut self, t_s: f64, halt: Option<Halt>) {
         self.diagnostics.halt = halt;
         self.diagnostics.fault = None;
         self.diagnostics.calibration_update = None;
         self.diagnostics.calibration_adopted = self.adopted.take();
         self.diagnostics.target_update = None;
         self.diagnostics.goal_normal = None;
-        self.diagnostics.t_s = input.t_s;
+        self.diagnostics.t_s = t_s;
+    }
+
+    /// The measured joints: checked (finite, as many as the model's, time not going back),
+    /// recorded in the joint history, differenced into the encoder velocities; the first valid
+    /// reading is where the command starts.
+    fn read_joints(&mut self, input: &TickInput<'_>) -> Result<(), Fault> {
+        let dt = self.config.dt_s;
         let q_ok = input.q.len() == self.q_cmd.len() && input.q.iter().all(|v| v.is_finite());
         if !q_ok {
-            return self.fault(Fault::BadJointState, dt);
+            return Err(Fault::BadJointState);
         }
         if !input.t_s.is_finite() || self.last_t_s.is_some_and(|t| input.t_s < t) {
-            return self.fault(Fault::BadTime, dt);
+            return Err(Fault::BadTime);
         }
         if !self.has_command {
             // The first valid reading: the command starts where the arm is.
@@ -1247,8 +1286,12 @@ impl Controller {
             .zip(&self.q_cmd)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
+        Ok(())
+    }
 
-        // Sensors.
+    /// The sensors of this tick: the target filter predicted to now, the camera frame (target,
+    /// calibration pairs) and the skeleton (people as capsules) if one arrived.
+    fn sense(&mut self, input: &TickInput<'_>) {
         let _ = self.ekf.predict_to(input.t_s);
         if let Some(frame) = input.camera {
             self.camera(frame);
@@ -1258,8 +1301,12 @@ impl Controller {
         {
             self.diagnostics.fault = Some(Fault::BadSkeleton);
         }
+    }
 
-        // Kinematics and distances at the command.
+    /// Forward kinematics and every distance (people, table, boxes, the arm itself) at the
+    /// command, the pairs the fields act on, and the smallest distance of each kind. Returns
+    /// the commanded flange pose.
+    fn distances_at_command(&mut self) -> Result<Isometry3<f64>, Fault> {
         self.kin.forward_unchecked(&self.model, &self.q_cmd);
         let flange = *self.kin.tip_pose();
         self.diagnostics.flange = flange;
@@ -1269,7 +1316,7 @@ impl Controller {
             .compute(self.kin.link_poses(), &self.obstacles)
             .is_err()
         {
-            return self.fault(Fault::Distances, dt);
+            return Err(Fault::Distances);
         }
         self.field_pairs.clear();
         let ignored = self.config.table_ignored_links;
@@ -1291,13 +1338,18 @@ impl Controller {
                 .map(|p| p.distance_m)
                 .fold(f64::INFINITY, f64::min)
         };
-        let human_d = kind_min(Some(ObstacleKind::Human));
-        self.diagnostics.min_human_distance_m = human_d;
+        self.diagnostics.min_human_distance_m = kind_min(Some(ObstacleKind::Human));
         self.diagnostics.min_table_distance_m = kind_min(Some(ObstacleKind::Table));
         self.diagnostics.min_self_distance_m = kind_min(None);
         self.diagnostics.pairs = pairs.len();
+        Ok(flange)
+    }
 
-        // Supervisor.
+    /// The supervisor: stop for a person inside the protective distance or separation, the
+    /// calibration's state and whether it is still confirmed, the target in base, and the mode
+    /// they make.
+    fn supervise(&mut self, t_s: f64) {
+        let human_d = self.diagnostics.min_human_distance_m;
         // A person who cannot be placed may be anywhere, inside the protective distance too.
         let shortfall = self.separation_shortfall();
         self.diagnostics.separation_shortfall_m = shortfall;
@@ -1328,17 +1380,17 @@ impl Controller {
         self.diagnostics.calibration = calibration;
         let unverified = self.config.fixed_base_T_cam.is_none()
             && calibration == CalibrationState::Calibrated
-            && input.t_s - self.verified_s > self.config.verify_timeout_s;
+            && t_s - self.verified_s > self.config.verify_timeout_s;
         if unverified && !self.verifying {
             // The trip home to look for the marker starts now (its timeout counts from here).
-            self.waypoint_since_s = input.t_s;
+            self.waypoint_since_s = t_s;
         } else if !unverified && self.verifying {
             self.homing = false;
         }
         if self.stopped && self.homing {
             // Homing waits while a person is inside the protective distance (see below); its
             // timeout must not run out meanwhile.
-            self.waypoint_since_s = input.t_s;
+            self.waypoint_since_s = t_s;
         }
         self.verifying = unverified;
         let target = self.ekf.estimate();
@@ -1370,16 +1422,21 @@ impl Controller {
             }
         };
         self.diagnostics.mode = self.mode;
-        self.watch_calibration(calibration, input.t_s);
-        if halt.is_some() {
-            return self.hold_reported(input.q);
-        }
+        self.watch_calibration(calibration, t_s);
+    }
 
-        // The mass and its goal.
+    /// The virtual mass one tick on: its goal for the mode (the target's standoff, an
+    /// exploration waypoint, a hold), the attraction and every repulsive field. Returns it.
+    ///
+    /// `Stopped` runs the same path with the mass held where it is: no pull towards the
+    /// target, only the fields, so the arm gives way to a person who keeps coming (a frozen arm
+    /// is simply walked into), and the filter's dampers bound every approach.
+    fn move_mass(&mut self, flange: &Isometry3<f64>, t_s: f64) -> Result<VirtualMass, Fault> {
+        let dt = self.config.dt_s;
         let mut mass = self
             .mass
             .unwrap_or_else(|| VirtualMass::at_rest(flange.translation.vector, flange.rotation));
-        let (goal, goal_v, flange_r) = self.mass_goal(&mass, &flange, input.t_s);
+        let (goal, goal_v, flange_r) = self.mass_goal(&mass, flange, t_s);
         self.diagnostics.mass_goal = goal;
         // The mass turns towards `target · orientation_offset`; every goal here is already a
         // flange orientation (the target's is offset in `mass_goal`), so undo the offset. Passing
@@ -1406,17 +1463,23 @@ impl Controller {
         };
         let forces = match mass.step(&self.config.impedance, &goal, &goal_v, &goal_r, &robot, dt) {
             Ok(f) => f,
-            Err(_) => return self.fault(Fault::Motion, dt),
+            Err(_) => return Err(Fault::Motion),
         };
         self.mass = Some(mass);
         self.diagnostics.mass = mass;
         self.diagnostics.forces = forces;
+        Ok(mass)
+    }
 
-        // `Stopped` runs the same path with the mass held where it is: no pull towards the
-        // target, only the fields, so the arm gives way to a person who keeps coming (a frozen
-        // arm is simply walked into), and the filter's dampers bound every approach.
-
-        // Differential IK towards the mass pose, then the safety filter.
+    /// The joint velocities the arm is asked for: the differential IK towards the mass pose
+    /// (the flange pulled onto the mass, on top of the mass's own velocity), or, homing, back
+    /// joint by joint to the home (or the last-seen) configuration.
+    fn joint_velocities(
+        &mut self,
+        mass: &VirtualMass,
+        flange: &Isometry3<f64>,
+    ) -> Result<(), Fault> {
+        let dt = self.config.dt_s;
         let e_p = mass.x - flange.translation.vector;
         let e_r = so3::rotation_error(&mass.orientation, &flange.rotation);
         let cap = |v: Vector3<f64>, max: f64| {
@@ -1462,9 +1525,17 @@ impl Controller {
                 .velocity_step(&self.model, &self.q_cmd, &twist, dt, &mut self.qdot_ik)
             {
                 Ok(report) => self.diagnostics.ik = report,
-                Err(_) => return self.fault(Fault::Motion, dt),
+                Err(_) => return Err(Fault::Motion),
             }
         }
+        Ok(())
+    }
+
+    /// The safety filter: the IK's joint velocities made to keep every bound (joint limits,
+    /// dampers on people, the table, boxes and the arm itself, the joint margins) against the
+    /// measured joints `q_measured`. On failure the filter has written its safe stop.
+    fn filter_command(&mut self, q_measured: &[f64]) {
+        let dt = self.config.dt_s;
         let velocities = &self.people_velocity;
         let kinds = &self.kinds;
         let people_start = self.static_obstacles;
@@ -1477,7 +1548,7 @@ impl Controller {
         let filter_input = FilterInput {
             q: &self.q_cmd,
             measured: Some(MeasuredJoints {
-                q: input.q,
+                q: q_measured,
                 qdot: &self.qdot_measured,
             }),
             qdot_prev: &self.qdot_prev,
@@ -1499,8 +1570,6 @@ impl Controller {
                 self.diagnostics.fault = Some(Fault::SafetyFilter);
             }
         }
-        self.integrate(dt);
-        self.tick_output()
     }
 
     /// Where the mass goes this tick: (position, velocity, desired flange orientation) in base.
