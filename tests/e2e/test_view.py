@@ -411,6 +411,12 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, log_run):
         assert "--live" in line and "in use" in line, line
     assert "--live" in one_line_exit_2(cli("simulate", "--live", "localhost", "--out",
                                            tmp_path / "y", timeout=30))
+    assert "add --live" in one_line_exit_2(cli("simulate", "--speed", 2, "--out", tmp_path / "z",
+                                               timeout=30))
+    assert "--speed" in one_line_exit_2(cli("simulate", "--live", "127.0.0.1:0", "--speed", 0,
+                                            "--out", tmp_path / "z", timeout=30))
+    assert "drop --no-log" in one_line_exit_2(cli("simulate", "--live", "127.0.0.1:0", "--no-log",
+                                                  "--out", tmp_path / "z", timeout=30))
     assert "does not answer" in one_line_exit_2(cli("view", f"ws://127.0.0.1:{free_port()}",
                                                     "--port", 0, timeout=30))
     # An HTTP server that is not a Foxglove WebSocket server.

@@ -51,9 +51,9 @@ pub struct SimulateArgs {
     /// 127.0.0.1:8765; port 0: any free port, printed). The run is then paced to wall time.
     #[arg(long, num_args = 0..=1, default_missing_value = "127.0.0.1:8765", value_name = "ADDR")]
     pub live: Option<String>,
-    /// With --live: simulated seconds per wall-clock second.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    pub speed: f64,
+    /// With --live: simulated seconds per wall-clock second (default 1).
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: Option<f64>,
 }
 
 /// Arguments of `report`.
@@ -385,11 +385,12 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             args.image_rate
         );
     }
-    if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 1000.0) {
-        bail!(
-            "--speed {}: expected simulated seconds per second in (0, 1000]",
-            args.speed
-        );
+    let speed = args.speed.unwrap_or(1.0);
+    if !(speed.is_finite() && speed > 0.0 && speed <= 1000.0) {
+        bail!("--speed {speed}: expected simulated seconds per second in (0, 1000]");
+    }
+    if args.speed.is_some() && args.live.is_none() {
+        bail!("--speed paces a live run: add --live (without it the run goes as fast as it can)");
     }
     let live_addr = match &args.live {
         Some(_) if args.no_log => bail!("--live serves the log's messages: drop --no-log"),
@@ -419,7 +420,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Outcome> {
             command: "simulate",
             wall_clock: false,
             live: live.as_ref(),
-            pace: live.as_ref().map(|_| args.speed),
+            pace: live.as_ref().map(|_| speed),
         },
     )?;
     if let Some(live) = live {
