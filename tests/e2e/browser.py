@@ -8,8 +8,10 @@ uncaught exceptions and failed loads are collected in `errors`.
 
 import base64
 import json
+import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
 import threading
@@ -32,10 +34,14 @@ FLAGS = [
 class Browser:
     def __init__(self, timeout_s=30.0):
         assert CHROMIUM, "chromium not found: run scripts/setup.sh (it installs Debian's chromium)"
-        self.profile = tempfile.TemporaryDirectory(prefix="uvs-chromium-")
+        # Chromium's helper processes may still write into the profile while the browser
+        # exits: they are stopped with it (their own process group), and what they leave is
+        # removed after them without failing the test.
+        self.profile = tempfile.TemporaryDirectory(prefix="uvs-chromium-",
+                                                   ignore_cleanup_errors=True)
         self.proc = subprocess.Popen(
             [CHROMIUM, *FLAGS, f"--user-data-dir={self.profile.name}", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True)
         url = self._devtools_url(timeout_s)
         self.ws = connect(url, max_size=None, open_timeout=timeout_s).__enter__()
         self.next_id = 0
@@ -137,10 +143,26 @@ class Browser:
         try:
             self.ws.close()
         finally:
-            self.proc.terminate()
+            self._signal_group(signal.SIGTERM)
             try:
                 self.proc.wait(timeout=10)
             except subprocess.TimeoutExpired:
-                self.proc.kill()
+                self._signal_group(signal.SIGKILL)
                 self.proc.wait()
+            # The helpers of the group exit a moment after the browser.
+            deadline = time.monotonic() + 5
+            while time.monotonic() < deadline:
+                try:
+                    shutil.rmtree(self.profile.name)
+                    break
+                except FileNotFoundError:
+                    break
+                except OSError:
+                    time.sleep(0.1)
             self.profile.cleanup()
+
+    def _signal_group(self, sig):
+        try:
+            os.killpg(self.proc.pid, sig)
+        except ProcessLookupError:
+            pass
