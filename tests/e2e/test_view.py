@@ -40,6 +40,11 @@ ARM_HUE = (8, 24)
 ARM_POINTS = ["link_2", "link_3", "link_4", "link_5", "flange"]
 
 
+def tick_count(mcap_path):
+    with open(mcap_path, "rb") as f:
+        return sum(1 for _ in make_reader(f).iter_messages(topics=["/uvs/tick"]))
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -292,8 +297,7 @@ def test_a_live_run_is_followed_in_the_browser(browser, tmp_path):
     finally:
         sim.stop()
     # The log of a live run is whole.
-    with open(tmp_path / "live" / "run.mcap", "rb") as f:
-        ticks = sum(1 for _ in make_reader(f).iter_messages(topics=["/uvs/tick"]))
+    ticks = tick_count(tmp_path / "live" / "run.mcap")
     assert ticks == 14000
     assert browser.errors == []
 
@@ -388,8 +392,7 @@ def test_a_viewer_sending_garbage_does_not_disturb_the_run(tmp_path):
         assert sim.p.wait(timeout=60) in (0, 1), sim.lines
     finally:
         sim.stop()
-    with open(tmp_path / "live" / "run.mcap", "rb") as f:
-        ticks = sum(1 for _ in make_reader(f).iter_messages(topics=["/uvs/tick"]))
+    ticks = tick_count(tmp_path / "live" / "run.mcap")
     assert ticks == 6000
 
 
@@ -446,8 +449,7 @@ def test_a_stalled_viewer_does_not_hold_the_run_up(tmp_path):
         assert sim.p.wait(timeout=120) in (0, 1), sim.lines
     finally:
         sim.stop()
-    with open(tmp_path / "live" / "run.mcap", "rb") as f:
-        ticks = sum(1 for _ in make_reader(f).iter_messages(topics=["/uvs/tick"]))
+    ticks = tick_count(tmp_path / "live" / "run.mcap")
     assert ticks == 6000
 
 

@@ -90,12 +90,8 @@ impl LiveServer {
         }
     }
 
-    /// Stop serving (connected viewers are closed).
-    pub fn stop(mut self) {
-        if let Some(h) = self.handle.take() {
-            h.stop().wait_blocking();
-        }
-    }
+    /// Stop serving (connected viewers are closed); dropping the server does the same.
+    pub fn stop(self) {}
 }
 
 impl Drop for LiveServer {

@@ -211,21 +211,16 @@ scene.add(marker);
 frames.flange = marker;
 function showTf(tf) {
   const seen = new Set();
-  for (const f of tf.transforms || []) {
-    const obj = frames[f.child_frame_id];
-    if (!obj) continue;
+  const place = (name, f) => {
+    const obj = frames[name];
+    if (!obj) return;
     obj.position.set(f.translation.x, f.translation.y, f.translation.z);
     obj.quaternion.set(f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w);
     obj.visible = true;
-    seen.add(f.child_frame_id);
-  }
-  for (const f of tf.last || []) {
-    const obj = frames[LAST[f.child_frame_id]];
-    obj.position.set(f.translation.x, f.translation.y, f.translation.z);
-    obj.quaternion.set(f.rotation.x, f.rotation.y, f.rotation.z, f.rotation.w);
-    obj.visible = true;
-    seen.add(LAST[f.child_frame_id]);
-  }
+    seen.add(name);
+  };
+  for (const f of tf.transforms || []) place(f.child_frame_id, f);
+  for (const f of tf.last || []) place(LAST[f.child_frame_id], f);
   // An estimate that is gone (recalibrating from scratch) is not drawn where it was.
   for (const [name, obj] of Object.entries(frames)) if (!seen.has(name)) obj.visible = false;
 }

@@ -1864,44 +1864,17 @@ fn the_wrist_margin_is_a_second_joint_half_space_beside_the_elbows() {
 /// brakes within the acceleration limit and never passes below the security margin.
 #[test]
 fn closed_loop_the_wrist_never_crosses_its_security_margin() {
-    let (model, mut kin) = tx90();
     let cfg = SafetyFilterConfig {
         wrist_margin: Some(wrist_margin()),
         ..SafetyFilterConfig::default()
     };
-    let a_max = cfg.joint_acceleration_limit_radps2;
-    let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
     for sign in [1.0, -1.0] {
-        let mut q = Q_MID.to_vec();
-        q[4] = 0.6 * sign;
-        let (mut prev, mut out) = (vec![0.0; 6], vec![0.0; 6]);
-        let des = [0.0, 0.0, 0.0, 0.0, -1.5 * sign, 0.0];
         let mut min_q5 = f64::INFINITY;
-        for _ in 0..3000 {
-            kin.forward(&model, &q).expect("valid");
-            let input = FilterInput {
-                q: &q,
-                measured: None,
-                qdot_prev: &prev,
-                qdot_desired: &des,
-                pairs: &[],
-                obstacles: &[],
-                dt: DT,
-            };
-            let report = run(&mut filter, &model, &kin, &input, &mut out);
-            assert!(
-                matches!(report.status, FilterStatus::Passed | FilterStatus::Filtered),
-                "{report:?}"
-            );
-            assert_within_limits(&model, &q, &prev, &out, a_max);
-            for j in 0..6 {
-                q[j] += out[j] * DT;
-            }
-            prev.copy_from_slice(&out);
+        drive_towards_zero(cfg, 4, 0.6 * sign, 3000, |_, _, q, _| {
             min_q5 = min_q5.min(q[4] * sign);
-        }
+        });
         assert!(min_q5 >= 0.05 - 1e-9, "{min_q5}");
-        // It got there: within a millimetre-radian of the margin, not stopped far off.
+        // It got there: within 2 mrad of the margin, not stopped far off.
         assert!(min_q5 < 0.05 + 2e-3, "{min_q5}");
     }
 }
@@ -1981,15 +1954,27 @@ fn the_elbow_margin_is_the_projection_onto_its_joint_half_space() {
 fn drive_to_the_stretch(
     cfg: SafetyFilterConfig,
     ticks: usize,
+    observe: impl FnMut(&RobotModel, &mut Kinematics, &[f64], &FilterReport),
+) {
+    drive_towards_zero(cfg, 2, 0.9, ticks, observe);
+}
+
+/// As [`drive_to_the_stretch`], for joint `joint` started at `q0` and driven towards 0.
+fn drive_towards_zero(
+    cfg: SafetyFilterConfig,
+    joint: usize,
+    q0: f64,
+    ticks: usize,
     mut observe: impl FnMut(&RobotModel, &mut Kinematics, &[f64], &FilterReport),
 ) {
     let (model, mut kin) = tx90();
     let a_max = cfg.joint_acceleration_limit_radps2;
     let mut filter = SafetyFilter::new(&model, cfg).expect("valid");
     let mut q = Q_MID.to_vec();
-    q[2] = 0.9;
+    q[joint] = q0;
     let (mut prev, mut out) = (vec![0.0; 6], vec![0.0; 6]);
-    let des = [0.0, 0.0, -1.5, 0.0, 0.0, 0.0];
+    let mut des = [0.0; 6];
+    des[joint] = -1.5 * q0.signum();
     for _ in 0..ticks {
         kin.forward(&model, &q).expect("valid");
         let input = FilterInput {
