@@ -66,7 +66,7 @@ def workspace_error_mm(A, B, centre):
 
 
 class Cell:
-    def __init__(self, seed, sigma=0.3):
+    def __init__(self, seed, sigma=0.3, **config):
         self.robot = uvs.RobotModel.tx90()
         self.rig = rig()
         flange = self.robot.fk(Q0)[:3, 3]
@@ -75,7 +75,7 @@ class Cell:
         self.rng = np.random.default_rng(seed)
         self.sigma = sigma
         self.cal = uvs.OnlineCalibrator(
-            self.rig, self.robot, marker_side=SIDE, flange_T_marker=FLANGE_T_MARKER, pixel_sigma=0.3
+            self.rig, self.robot, marker_side=SIDE, flange_T_marker=FLANGE_T_MARKER, pixel_sigma=0.3, **config
         )
         self.t = 0.0
         self.cal.push_joints(0.0, joints(0.0))
@@ -121,6 +121,53 @@ def test_converges_to_the_simulated_truth_and_reports_its_uncertainty():
     assert est["covariance"].shape == (9, 9)
     assert np.all(np.linalg.eigvalsh(est["covariance"][:6, :6]) > 0)
     assert 0.15 < est["rms_reprojection_px"] < 0.5
+
+
+def so3_exp(w):
+    """Rotation matrices of the rotation vectors w (n, 3)."""
+    theta = np.linalg.norm(w, axis=1)[:, None, None]
+    k = np.zeros((len(w), 3, 3))
+    k[:, 0, 1], k[:, 0, 2], k[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
+    k -= np.transpose(k, (0, 2, 1))
+    t = np.maximum(theta, 1e-12)
+    return np.eye(3) + np.sin(t) / t * k + (1 - np.cos(t)) / t**2 * (k @ k)
+
+
+def test_an_imprecise_candidate_is_held_back_and_the_prediction_is_the_mapping_error():
+    # A limit no estimate meets, and no patience: the calibrator keeps asking for exploration.
+    cell = Cell(seed=11, max_predicted_error=1e-6, imprecise_patience=np.inf)
+    updates = cell.run(20.0)
+    cal = cell.cal
+    assert cal.state == "collecting" and cal.estimate() is None
+    assert "imprecise" in [u["reestimation"] for u in updates]
+    assert cal.conditioning()["well_conditioned"] and cal.needs_exploration
+    assert cal.imprecise_candidate > 1e-6
+    # The default limit (2 mm over the TX90's front box) is met, and the prediction is what
+    # pose errors drawn from the reported covariance do to the box's points (numpy Monte Carlo,
+    # the estimate's convention: R exp(w), t + R v).
+    cell = Cell(seed=11)
+    cell.run(40.0, until=lambda c: c.state == "calibrated")
+    cal = cell.cal
+    assert cal.imprecise_candidate is None
+    box = np.array([[0.2, -0.6, 0.0], [1.0, 0.6, 1.2]])
+    predicted = cal.predicted_error()
+    assert predicted == cal.predicted_error(box) and 0 < predicted <= 2e-3
+    est = cal.estimate()
+    T, cov = est["base_T_cam"], est["covariance"][:6, :6]
+    rng = np.random.default_rng(3)
+    n = 20000
+    d = rng.multivariate_normal(np.zeros(6), cov, size=n)
+    p = box[0] + rng.random((n, 3)) * (box[1] - box[0])
+    R, t = T[:3, :3], T[:3, 3]
+    p_cam = (p - t) @ R
+    moved = np.einsum("ij,njk,nk->ni", R, so3_exp(d[:, 3:]), p_cam) + t + d[:, :3] @ R.T
+    monte_carlo = np.sqrt(np.mean(np.sum((moved - p) ** 2, axis=1)))
+    print(f"predicted {1e3 * predicted:.3f} mm, numpy Monte Carlo {1e3 * monte_carlo:.3f} mm")
+    assert abs(monte_carlo / predicted - 1) < 0.03
+    with pytest.raises(ValueError, match="workspace"):
+        cal.predicted_error(box[::-1])
+    with pytest.raises(ValueError, match="max_predicted_error"):
+        Cell(seed=1, max_predicted_error=0.0)
 
 
 def test_a_moved_rig_is_detected_and_recalibrated():

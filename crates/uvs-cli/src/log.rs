@@ -1368,6 +1368,13 @@ impl McapRecorder {
                             v["spread_m"] = json!(fin(*spread_m));
                             v["rotation_spread_rad"] = json!(fin(*rotation_spread_rad));
                         }
+                        CalibrationStall::EstimateImprecise {
+                            predicted_error_m,
+                            limit_m,
+                        } => {
+                            v["predicted_error_m"] = json!(fin(*predicted_error_m));
+                            v["limit_m"] = json!(fin(*limit_m));
+                        }
                         CalibrationStall::EstimateNotAccepted => {}
                     }
                     v

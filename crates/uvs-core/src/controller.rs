@@ -45,7 +45,7 @@ use crate::calibration::{Adoption, ReestimationJob};
 use crate::calibration::{
     CalibrationError, CalibrationState, CalibrationUpdate, CalibratorConfig, Exploration,
     ExplorationConfig, ExplorationStatus, JointHistory, MAX_MARKER_POINTS, MarkerModel,
-    MarkerObservation, OnlineCalibrator,
+    MarkerObservation, OnlineCalibrator, WorkspaceBox,
 };
 use crate::distance::{
     DistanceError, DistanceQuery, DistanceSettings, Obstacle, ObstacleKind, ObstacleShape,
@@ -356,6 +356,12 @@ impl ControllerConfig {
         if let Some(c) = &mut self.safety.base_column {
             c.radius_m = radius;
         }
+        // The box a calibration must map accurately, scaled with the arm's reach.
+        let reach = RobotModel::tx90().reach_bound();
+        if reach > 0.0 {
+            self.calibrator.workspace =
+                WorkspaceBox::TX90_FRONT.scaled(model.reach_bound() / reach);
+        }
         self
     }
 
@@ -482,6 +488,14 @@ pub enum CalibrationStall {
         /// Their orientation spread (rad).
         rotation_spread_rad: f64,
     },
+    /// The pairs are well spread and the estimate consistent, but it would map the workspace
+    /// less accurately than the calibrator requires: the arm explores on, in wider patterns.
+    EstimateImprecise {
+        /// The last candidate's predicted workspace error (m).
+        predicted_error_m: f64,
+        /// The calibrator's limit (m).
+        limit_m: f64,
+    },
     /// The pairs are well spread, but no estimate has passed its checks (consistent fit,
     /// stable halves, confirming frames): the rig may still be moving, or the marker model
     /// does not match the marker.
@@ -489,11 +503,13 @@ pub enum CalibrationStall {
 }
 
 impl CalibrationStall {
-    /// A short name (`marker_rarely_seen`, `pairs_not_spread`, `estimate_not_accepted`).
+    /// A short name (`marker_rarely_seen`, `pairs_not_spread`, `estimate_imprecise`,
+    /// `estimate_not_accepted`).
     pub fn name(&self) -> &'static str {
         match self {
             Self::MarkerRarelySeen { .. } => "marker_rarely_seen",
             Self::PairsNotSpread { .. } => "pairs_not_spread",
+            Self::EstimateImprecise { .. } => "estimate_imprecise",
             Self::EstimateNotAccepted => "estimate_not_accepted",
         }
     }
@@ -516,6 +532,16 @@ impl std::fmt::Display for CalibrationStall {
                  not yet enough",
                 1e3 * spread_m,
                 rotation_spread_rad
+            ),
+            Self::EstimateImprecise {
+                predicted_error_m,
+                limit_m,
+            } => write!(
+                f,
+                "the estimate would map the workspace to {:.1} mm, more than the {:.1} mm \
+                 required: exploring wider",
+                1e3 * predicted_error_m,
+                1e3 * limit_m
             ),
             Self::EstimateNotAccepted => write!(
                 f,
@@ -1673,7 +1699,7 @@ impl Controller {
                     }
                 }
                 self.searching = false;
-                let conditioning = *self.calibrator.conditioning();
+                let needs_pairs = self.calibrator.needs_exploration();
                 let Some(exploration) = self.exploration.as_mut() else {
                     return hold;
                 };
@@ -1707,7 +1733,7 @@ impl Controller {
                     self.waypoint_index = exploration.current_index();
                     self.waypoint_since_s = t_s;
                 }
-                match exploration.next(flange, &conditioning) {
+                match exploration.next(flange, needs_pairs) {
                     Some(w) => (w.translation.vector, Vector3::zeros(), w.rotation),
                     None => hold,
                 }
@@ -1834,6 +1860,11 @@ impl Controller {
                 CalibrationStall::PairsNotSpread {
                     spread_m: c.spread_m.z,
                     rotation_spread_rad: c.rotation_spread_rad,
+                }
+            } else if let Some(predicted_error_m) = self.calibrator.imprecise_candidate_m() {
+                CalibrationStall::EstimateImprecise {
+                    predicted_error_m,
+                    limit_m: self.calibrator.config().max_predicted_error_m,
                 }
             } else {
                 CalibrationStall::EstimateNotAccepted

@@ -11,13 +11,13 @@ use nalgebra::{
 };
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use rand_distr::{Distribution, Normal};
+use rand_distr::{Distribution, Normal, StandardNormal};
 use uvs_core::calibration::{
     Adoption, CalibrationError, CalibrationPair, CalibrationState, CalibratorConfig, Conditioning,
     Exploration, ExplorationConfig, ExplorationStatus, FitStatus, JointHistory, KeepOutBox,
     MarkerModel, MarkerObservation, Method, OffsetStatus, OnlineCalibrator, PairOutcome, PairSet,
-    PairSetConfig, ReestimationJob, ReestimationOutcome, SolverConfig, calibrate_extrinsics,
-    calibrate_extrinsics_from_pairs,
+    PairSetConfig, ReestimationJob, ReestimationOutcome, SolverConfig, WorkspaceBox,
+    calibrate_extrinsics, calibrate_extrinsics_from_pairs,
 };
 use uvs_core::camera::{Distortion, PinholeCamera};
 use uvs_core::ik::{IkSettings, IkSolver};
@@ -27,6 +27,8 @@ use uvs_core::so3;
 use uvs_core::stereo::{StereoPixels, StereoRig};
 
 const SIGMA_PX: f64 = 0.3;
+/// The recalibration promise (mm over the workspace; `uvs_sim::metrics::RECALIBRATION_TOLERANCE_MM`).
+const PROMISE_MM: f64 = 2.0;
 /// A start configuration away from every singularity, flange facing +x (towards the rig).
 const Q0: [f64; 6] = [0.0, 0.1, 1.8, 0.0, -0.5, 0.0];
 /// Direction from the working volume to the rig (base frame), before normalisation.
@@ -866,23 +868,18 @@ fn exploration_spans_a_volume_respects_keep_out_and_stops_when_well_conditioned(
             "{w:?}"
         );
     }
-    let mut conditioning = uvs_core::calibration::Conditioning::empty();
-    let first = exploration.next(&start, &conditioning).expect("a waypoint");
+    let first = exploration.next(&start, true).expect("a waypoint");
     // Reaching a waypoint moves on to the next.
-    let second = exploration
-        .next(&first, &conditioning)
-        .expect("another waypoint");
+    let second = exploration.next(&first, true).expect("another waypoint");
     assert_ne!(first, second);
     assert_eq!(exploration.current_index(), 1);
     // Orientation varies between waypoints (for the offset).
     assert!(first.rotation.angle_to(&second.rotation) > 0.1);
-    conditioning.well_conditioned = true;
-    assert!(exploration.next(&second, &conditioning).is_none());
+    assert!(exploration.next(&second, false).is_none());
     assert_eq!(exploration.status(), ExplorationStatus::WellConditioned);
-    // The calibrator dropped pairs (a fit that disagreed): the set is no longer well
-    // conditioned, and the exploration goes on where it paused instead of holding the arm.
-    conditioning.well_conditioned = false;
-    assert_eq!(exploration.next(&first, &conditioning), Some(second));
+    // The calibrator needs pairs again (it dropped a fit that disagreed, or refused an
+    // imprecise candidate): the exploration goes on where it paused instead of holding the arm.
+    assert_eq!(exploration.next(&first, true), Some(second));
     assert_eq!(exploration.status(), ExplorationStatus::Exploring);
     let bad = ExplorationConfig {
         half_size_m: f64::NAN,
@@ -1109,7 +1106,7 @@ impl Supervisor {
             let target = self
                 .exploration
                 .as_mut()
-                .and_then(|e| e.next(&flange, self.cal.conditioning()));
+                .and_then(|e| e.next(&flange, self.cal.needs_exploration()));
             if target.is_none() {
                 self.exploration = None;
             }
@@ -1191,7 +1188,7 @@ fn rig_moved_scenario(
         &sup.cal,
         &mut cell,
     );
-    assert!(rot <= 0.1 && ws <= 1.0);
+    assert!(rot <= 0.1 && ws <= PROMISE_MM, "{rot} deg, {ws} mm");
     // Still rig for 2 s: nothing happens.
     assert!(!sup.run(&mut cell, 2.0, |_| None, |c| !calibrated(c)));
     let t_move = cell.t();
@@ -1223,7 +1220,10 @@ fn rig_moved_scenario(
         &sup.cal,
         &mut cell,
     );
-    assert!(rot <= 0.1 && ws <= 1.0, "recalibration {rot} deg, {ws} mm");
+    assert!(
+        rot <= 0.1 && ws <= PROMISE_MM,
+        "recalibration {rot} deg, {ws} mm"
+    );
     let states: Vec<String> = sup
         .cal
         .transitions()
@@ -1452,7 +1452,7 @@ fn a_rig_carried_for_seconds_never_locks_in_half_moved() {
         "locked in during the carry: {relocks:?}"
     );
     let (rot, ws) = report_estimate("after the carry", &sup.cal, &mut cell);
-    assert!(rot <= 0.1 && ws <= 1.0, "{rot} deg, {ws} mm");
+    assert!(rot <= 0.1 && ws <= PROMISE_MM, "{rot} deg, {ws} mm");
 }
 
 #[test]
@@ -1700,6 +1700,35 @@ fn online_calibrator_refuses_bad_input_and_bad_config() {
     )
     .expect_err("min_pairs > capacity");
     assert!(err.to_string().contains("pairs.min_pairs"), "{err}");
+    for (config, name) in [
+        (
+            CalibratorConfig {
+                max_predicted_error_m: 0.0,
+                ..CalibratorConfig::default()
+            },
+            "max_predicted_error_m",
+        ),
+        (
+            CalibratorConfig {
+                imprecise_patience_s: f64::NAN,
+                ..CalibratorConfig::default()
+            },
+            "imprecise_patience_s",
+        ),
+        (
+            CalibratorConfig {
+                workspace: WorkspaceBox {
+                    min_base: Vector3::new(0.0, 1.0, 0.0),
+                    max_base: Vector3::new(1.0, 0.0, 1.0),
+                },
+                ..CalibratorConfig::default()
+            },
+            "workspace",
+        ),
+    ] {
+        let err = OnlineCalibrator::new(rig, marker_nominal(), &model, config).expect_err(name);
+        assert!(err.to_string().contains(name), "{err}");
+    }
 
     // A one-point marker cannot hold an observation of four corners.
     let one = MarkerModel::from_points_flange(&[Vector3::zeros()]).expect("valid");
@@ -1733,11 +1762,13 @@ fn online_calibrator_refuses_bad_input_and_bad_config() {
 }
 
 /// Accuracy of the online calibration from scratch over 40 seeds (about a second): every seed
-/// calibrates (none is skipped), and the workspace error over the seeds is what the scenario
-/// bounds rest on. Measured: rotation median 0.036° / p90 0.071°, workspace median 0.63 mm /
-/// p90 1.17 mm, calibrated after 8.4 s (median) on 70 pairs. Asserted: every seed within 60 s;
-/// median ≤ 1 mm and p90 ≤ 1.5 mm (the requirement the simulated recalibrations are held to,
-/// `uvs-sim/tests/episode.rs`).
+/// calibrates (none is skipped). The estimate is taken as soon as its predicted error over the
+/// workspace box is within 2 mm (`CalibratorConfig::max_predicted_error_m`); the arm of this
+/// harness stops there, so nothing refines it later. Measured: rotation median 0.038° / p90
+/// 0.072°, workspace median 0.70 mm / p90 1.65 mm (max 2.24), calibrated after 7.2 s (median)
+/// on 60 pairs (with the spread threshold of 0.08 m the precision check replaced: 0.63 / 1.17 mm
+/// after 8.4 s). Asserted: every seed within 60 s; median ≤ 1 mm and p90 ≤ 2 mm, the
+/// recalibration promise (`uvs_sim::metrics::RECALIBRATION_TOLERANCE_MM`).
 #[test]
 fn online_calibration_accuracy_over_seeds() {
     let (mut rot, mut ws, mut times, mut pairs) = (vec![], vec![], vec![], vec![]);
@@ -1775,7 +1806,174 @@ fn online_calibration_accuracy_over_seeds() {
         median(&mut pairs)
     );
     assert!(ws_median <= 1.0, "workspace error median {ws_median} mm");
-    assert!(ws_p90 <= 1.5, "workspace error p90 {ws_p90} mm");
+    assert!(ws_p90 <= PROMISE_MM, "workspace error p90 {ws_p90} mm");
+}
+
+/// `predicted_error_m` against two independent routes: the mean of `point_covariance_base`'s
+/// trace over the box by Simpson's rule (exact for the quadratic it is), and Monte Carlo: pose
+/// errors drawn from the covariance and applied in the estimate's own convention
+/// (`R·exp(ω)`, `t + R·v`), the mapping error averaged over random points of the box.
+#[test]
+fn predicted_error_is_the_rms_mapping_error_over_the_box() {
+    let mut rng = StdRng::seed_from_u64(21);
+    let s = scene(&mut rng, 30, 0.1, 0.3, &marker_nominal());
+    let e = calibrate_extrinsics_from_pairs(
+        &rig(),
+        &marker_nominal(),
+        &s.pairs,
+        Method::MaximumLikelihood,
+        &SolverConfig::default(),
+    )
+    .expect("valid")
+    .estimate
+    .expect("an estimate");
+    let region = WorkspaceBox::TX90_FRONT;
+    let predicted = e.predicted_error_m(&region);
+    let size = region.max_base - region.min_base;
+
+    let weights = [1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0];
+    let mut simpson = 0.0;
+    for (i, wi) in weights.iter().enumerate() {
+        for (j, wj) in weights.iter().enumerate() {
+            for (k, wk) in weights.iter().enumerate() {
+                let f = Vector3::new(i as f64, j as f64, k as f64) * 0.5;
+                let p = Point3::from(region.min_base + size.component_mul(&f));
+                let p_cam = e.base_T_cam.inverse_transform_point(&p);
+                simpson += wi * wj * wk * e.point_covariance_base(&p_cam.coords).trace();
+            }
+        }
+    }
+    assert!(
+        (predicted * predicted - simpson).abs() <= 1e-9 * simpson,
+        "closed form {predicted} m, Simpson {} m",
+        simpson.sqrt()
+    );
+
+    let chol = e.pose_covariance().cholesky().expect("positive definite");
+    let (n, mut sum) = (20_000, 0.0);
+    let r = e.base_T_cam.rotation;
+    for _ in 0..n {
+        let z = nalgebra::Vector6::from_fn(|_, _| StandardNormal.sample(&mut rng));
+        let d = chol.l() * z;
+        let v = Vector3::new(d[0], d[1], d[2]);
+        let w = Vector3::new(d[3], d[4], d[5]);
+        let perturbed = Isometry3::from_parts(
+            Translation3::from(e.base_T_cam.translation.vector + r * v),
+            r * so3::exp(&w),
+        );
+        let f = Vector3::from_fn(|_, _| rng.random_range(0.0..1.0));
+        let p = Point3::from(region.min_base + size.component_mul(&f));
+        let p_cam = e.base_T_cam.inverse_transform_point(&p);
+        sum += (perturbed * p_cam - p).norm_squared();
+    }
+    let monte_carlo = (sum / f64::from(n)).sqrt();
+    println!(
+        "predicted {:.3} mm, Simpson {:.3} mm, Monte Carlo {:.3} mm",
+        predicted * 1e3,
+        simpson.sqrt() * 1e3,
+        monte_carlo * 1e3
+    );
+    assert!(
+        (monte_carlo / predicted - 1.0).abs() < 0.03,
+        "Monte Carlo {monte_carlo} m against {predicted} m"
+    );
+    // A box twice the size around the same centre is mapped worse (the rotation's lever arm).
+    let centre = (region.min_base + region.max_base) * 0.5;
+    let wider = WorkspaceBox {
+        min_base: centre - size,
+        max_base: centre + size,
+    };
+    assert!(e.predicted_error_m(&wider) > 1.2 * predicted);
+}
+
+/// Feeds `pairs` one per 0.1 s to a calibrator with `config`; returns what every
+/// re-estimation did (capture time, outcome, whether exploration was asked for after it) and
+/// the calibrator.
+fn feed(
+    pairs: &[CalibrationPair],
+    config: CalibratorConfig,
+) -> (Vec<(f64, ReestimationOutcome, bool)>, OnlineCalibrator) {
+    let model = RobotModel::tx90();
+    let mut cal = OnlineCalibrator::new(rig(), marker_nominal(), &model, config).expect("valid");
+    let mut log = vec![];
+    for (k, pair) in pairs.iter().enumerate() {
+        let t = 0.1 * k as f64;
+        let obs = pair.observation().with_capture_time(t).expect("finite");
+        let update = cal.observe_pose(pair.base_T_flange(), &obs).expect("valid");
+        if let Some(r) = update.reestimation {
+            log.push((t, r, cal.needs_exploration()));
+        }
+    }
+    (log, cal)
+}
+
+/// The precision check (module docs, check 4). A consistent, stable candidate predicted to map
+/// the workspace worse than the limit is refused, nothing is dropped, and the calibrator keeps
+/// asking for exploration although its pairs are well conditioned; once the predicted error
+/// has gone `imprecise_patience_s` without improving by 5 %, the latest is taken and
+/// confirmed; with an infinite patience never; under the default limit the first candidate
+/// below it is taken.
+#[test]
+fn an_imprecise_candidate_is_refused_until_exploring_stops_improving_it() {
+    let mut rng = StdRng::seed_from_u64(31);
+    let s = scene(&mut rng, 300, 0.15, 0.6, &marker_nominal());
+    let strict = CalibratorConfig {
+        max_predicted_error_m: 1e-6,
+        imprecise_patience_s: 1.0,
+        ..CalibratorConfig::default()
+    };
+    let (log, cal) = feed(&s.pairs, strict);
+    let taken = log
+        .iter()
+        .position(|(_, r, _)| matches!(r, ReestimationOutcome::ImpreciseCandidate { .. }))
+        .unwrap_or_else(|| panic!("never taken: {log:?}"));
+    assert!(taken > 0, "{log:?}");
+    let (mut best, mut best_t) = (f64::INFINITY, f64::NAN);
+    for (t, r, explore) in &log[..taken] {
+        let ReestimationOutcome::Imprecise { predicted_error_m } = *r else {
+            panic!("{r:?} before the candidate was taken");
+        };
+        assert!(*explore, "exploration not asked for at {t} s");
+        if predicted_error_m < 0.95 * best {
+            (best, best_t) = (predicted_error_m, *t);
+        }
+        assert!(
+            t - best_t < 1.0,
+            "refused at {t} s, no gain since {best_t} s"
+        );
+    }
+    let (t_taken, _, explore) = log[taken];
+    assert!(t_taken - best_t >= 1.0 && !explore);
+    println!(
+        "refused {taken} imprecise candidates (best {:.3} mm), took one at {t_taken:.1} s",
+        best * 1e3
+    );
+    assert_eq!(cal.state(), CalibrationState::Calibrated);
+    assert_eq!(cal.imprecise_candidate_m(), None);
+
+    let patient = CalibratorConfig {
+        imprecise_patience_s: f64::INFINITY,
+        ..strict
+    };
+    let (log, cal) = feed(&s.pairs, patient);
+    assert!(
+        log.iter()
+            .all(|(_, r, _)| matches!(r, ReestimationOutcome::Imprecise { .. })),
+        "{log:?}"
+    );
+    assert_eq!(cal.state(), CalibrationState::Collecting);
+    assert!(cal.conditioning().well_conditioned && cal.needs_exploration());
+    assert!(cal.imprecise_candidate_m().is_some_and(|e| e > 1e-6));
+
+    let (log, cal) = feed(&s.pairs, CalibratorConfig::default());
+    let limit = CalibratorConfig::default().max_predicted_error_m;
+    for (_, r, _) in &log {
+        if let ReestimationOutcome::Imprecise { predicted_error_m } = r {
+            assert!(*predicted_error_m > limit);
+        }
+    }
+    let e = cal.estimate().expect("calibrated under the default limit");
+    assert!(e.predicted_error_m(&WorkspaceBox::TX90_FRONT) <= limit);
 }
 
 #[test]

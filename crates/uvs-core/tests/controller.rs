@@ -796,6 +796,31 @@ fn a_calibration_without_the_marker_in_view_reports_why_it_stalls() {
     assert_eq!(stall.name(), "marker_rarely_seen");
 }
 
+/// A calibration whose estimates never get precise enough (a limit no estimate meets, and no
+/// patience) explores on and says so, with the predicted error and the limit.
+#[test]
+fn a_calibration_that_is_never_precise_enough_reports_why_it_stalls() {
+    let mut config = ControllerConfig::default();
+    config.calibrator.max_predicted_error_m = 1e-6;
+    config.calibrator.imprecise_patience_s = f64::INFINITY;
+    let mut sim = Sim::new(config, 7);
+    let rec = sim.run(STALL_AFTER_S + 1.0, 0.0, hold_target, no_people);
+    assert!(rec.modes.iter().all(|m| *m != Mode::Tracking));
+    assert!(sim.ctrl.calibrator().conditioning().well_conditioned);
+    let (t, stall) = rec.first_stall.expect("a stall reported");
+    assert!((t - STALL_AFTER_S).abs() < 2.0 * DT, "reported at {t} s");
+    let CalibrationStall::EstimateImprecise {
+        predicted_error_m,
+        limit_m,
+    } = stall
+    else {
+        panic!("{stall:?}");
+    };
+    assert!(predicted_error_m > 1e-6 && predicted_error_m < 0.01 && limit_m == 1e-6);
+    assert_eq!(stall.name(), "estimate_imprecise");
+    assert!(stall.to_string().contains("exploring wider"), "{stall}");
+}
+
 /// A calibration the marker has not confirmed for `verify_timeout_s` is in doubt: the arm stops
 /// chasing the target and goes back to where it calibrated, and tracks again once a frame
 /// confirms it. With no timeout the arm would follow the target on an unchecked calibration for
@@ -1022,4 +1047,43 @@ fn a_person_with_lost_joints_is_never_forgotten() {
         "a third person cannot be watched"
     );
     assert_eq!(tick.diagnostics.mode, Mode::Stopped);
+}
+
+/// `for_model` scales the box a calibration must map accurately with the arm's reach: the
+/// TX90's is the default box, an arm half its size (every origin of the TX90's URDF halved) gets
+/// the box halved about the base.
+#[test]
+fn the_calibration_workspace_scales_with_the_arm() {
+    use uvs_core::calibration::WorkspaceBox;
+    let tx90 = ControllerConfig::default().for_model(&RobotModel::tx90());
+    assert_eq!(tx90.calibrator.workspace, WorkspaceBox::TX90_FRONT);
+    let urdf = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/robots/tx90.urdf"
+    ))
+    .expect("the shipped URDF");
+    let mut half = String::new();
+    let mut rest = urdf.as_str();
+    while let Some(i) = rest.find("xyz=\"") {
+        let (head, tail) = rest.split_at(i + 5);
+        let end = tail.find('"').expect("closed attribute");
+        let scaled: Vec<String> = tail[..end]
+            .split_whitespace()
+            .map(|v| (0.5 * v.parse::<f64>().expect("a number")).to_string())
+            .collect();
+        half.push_str(head);
+        half.push_str(&scaled.join(" "));
+        rest = &tail[end..];
+    }
+    half.push_str(rest);
+    let small = RobotModel::from_urdf_str(&half, "half.urdf", Some("base_link"), Some("flange"))
+        .expect("valid");
+    assert!((small.reach_bound() - 0.5 * RobotModel::tx90().reach_bound()).abs() < 1e-12);
+    let w = ControllerConfig::default()
+        .for_model(&small)
+        .calibrator
+        .workspace;
+    let expected = WorkspaceBox::TX90_FRONT.scaled(0.5);
+    assert!((w.min_base - expected.min_base).norm() < 1e-12, "{w:?}");
+    assert!((w.max_base - expected.max_base).norm() < 1e-12, "{w:?}");
 }

@@ -291,7 +291,7 @@ impl Controller {
     /// nothing to command from and `fault` says why), `mode`, `calibration`, `fault` (None or
     /// a name), `untracked_joints`, `unplaced_people` (of the latest skeleton frame),
     /// `calibration_stall` (None, or why a calibration is unfinished 20 s after it began:
-    /// `marker_rarely_seen`, `pairs_not_spread`, `estimate_not_accepted`),
+    /// `marker_rarely_seen`, `pairs_not_spread`, `estimate_imprecise`, `estimate_not_accepted`),
     /// `separation_shortfall` (m: how far the closest person is inside the protective
     /// separation their and the arm's speeds call for; negative: outside; -inf: nobody near),
     /// `flange`

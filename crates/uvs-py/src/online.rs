@@ -9,7 +9,7 @@ use pyo3::types::{PyDict, PyDictMethods};
 use uvs_core::calibration::{
     CalibrationEstimate, CalibrationState, CalibrationUpdate, CalibratorConfig, Conditioning,
     FitStatus, JointHistory, MAX_MARKER_POINTS, MarkerModel, MarkerObservation, OffsetStatus,
-    OnlineCalibrator as CoreCalibrator, PairOutcome, ReestimationOutcome, Transition,
+    OnlineCalibrator as CoreCalibrator, PairOutcome, ReestimationOutcome, Transition, WorkspaceBox,
 };
 use uvs_core::robot::RobotModel as CoreModel;
 use uvs_core::stereo::StereoPixels;
@@ -82,12 +82,26 @@ fn pair_outcome_name(p: PairOutcome) -> &'static str {
     }
 }
 
+/// A (2, 3) array of a box's lower and upper corners (m, base).
+fn workspace_box(a: &ArrayIn<'_>) -> PyResult<WorkspaceBox> {
+    let w = shaped(a, "workspace", &[Some(2), Some(3)])?;
+    let corner = |i: usize| Vector3::new(w[[i, 0]], w[[i, 1]], w[[i, 2]]);
+    let region = WorkspaceBox {
+        min_base: corner(0),
+        max_base: corner(1),
+    };
+    region.validate("workspace").map_err(err)?;
+    Ok(region)
+}
+
 fn reestimation_name(r: ReestimationOutcome) -> String {
     match r {
         ReestimationOutcome::Candidate => "candidate".into(),
         ReestimationOutcome::Refined => "refined".into(),
         ReestimationOutcome::FitInconsistent { .. } => "fit_inconsistent".into(),
         ReestimationOutcome::Unstable { .. } => "unstable".into(),
+        ReestimationOutcome::Imprecise { .. } => "imprecise".into(),
+        ReestimationOutcome::ImpreciseCandidate { .. } => "imprecise_candidate".into(),
         ReestimationOutcome::Failed(s) => format!("failed:{}", fit_status_name(s)),
     }
 }
@@ -210,14 +224,16 @@ impl OnlineCalibrator {
     /// `pixel_sigma` (px), `estimate_offset` (the marker's offset on the flange),
     /// `capacity` and `min_pairs` (pair set), `min_spread` (m, thinnest axis),
     /// `min_rotation_spread` (rad), `false_alarm_probability`, `consecutive_failures`,
-    /// `confirm_frames`; `history_len` is the number of joint samples kept (it must cover the
-    /// camera latency).
+    /// `confirm_frames`, `max_predicted_error` (m, over `workspace`: the (2, 3) lower and upper
+    /// corners of a box in base; `inf`: no check) and `imprecise_patience` (s);
+    /// `history_len` is the number of joint samples kept (it must cover the camera latency).
     #[new]
     #[pyo3(signature = (
         rig, model, *, marker_side=0.06, flange_T_marker=None, pixel_sigma=None,
         estimate_offset=None, capacity=None, min_pairs=None, min_spread=None,
         min_rotation_spread=None, false_alarm_probability=None, consecutive_failures=None,
-        confirm_frames=None, history_len=None
+        confirm_frames=None, max_predicted_error=None, workspace=None, imprecise_patience=None,
+        history_len=None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -234,6 +250,9 @@ impl OnlineCalibrator {
         false_alarm_probability: Option<f64>,
         consecutive_failures: Option<&Bound<'_, PyAny>>,
         confirm_frames: Option<&Bound<'_, PyAny>>,
+        max_predicted_error: Option<f64>,
+        workspace: Option<ArrayIn<'_>>,
+        imprecise_patience: Option<f64>,
         history_len: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let pose = match &flange_T_marker {
@@ -268,6 +287,15 @@ impl OnlineCalibrator {
         }
         if let Some(v) = count("confirm_frames", confirm_frames)? {
             c.confirm_frames = v;
+        }
+        if let Some(v) = max_predicted_error {
+            c.max_predicted_error_m = v;
+        }
+        if let Some(a) = &workspace {
+            c.workspace = workspace_box(a)?;
+        }
+        if let Some(v) = imprecise_patience {
+            c.imprecise_patience_s = v;
         }
         let core_model = model.model.clone();
         let cal = CoreCalibrator::new(rig.rig, marker, &core_model, c).map_err(err)?;
@@ -380,10 +408,29 @@ impl OnlineCalibrator {
         conditioning_dict(py, self.cal.conditioning())
     }
 
-    /// Whether the arm should make an exploratory motion (collecting, not yet well conditioned).
+    /// Whether the arm should make an exploratory motion (collecting, and the pairs not yet
+    /// well conditioned or the last candidate refused as imprecise).
     #[getter]
     fn needs_exploration(&self) -> bool {
         self.cal.needs_exploration()
+    }
+
+    /// Collecting: the predicted workspace error (m) of the last candidate refused as
+    /// imprecise, or None.
+    #[getter]
+    fn imprecise_candidate(&self) -> Option<f64> {
+        self.cal.imprecise_candidate_m()
+    }
+
+    /// The predicted RMS error (m) with which the valid estimate maps the calibrator's
+    /// workspace box (or `workspace`, (2, 3) lower and upper corners in base), or None.
+    #[pyo3(signature = (workspace=None))]
+    fn predicted_error(&self, workspace: Option<ArrayIn<'_>>) -> PyResult<Option<f64>> {
+        let region = match &workspace {
+            None => self.cal.config().workspace,
+            Some(a) => workspace_box(a)?,
+        };
+        Ok(self.cal.estimate().map(|e| e.predicted_error_m(&region)))
     }
 
     /// The logged transitions, oldest first, as `(t, from, to)` tuples.

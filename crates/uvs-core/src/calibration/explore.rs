@@ -12,14 +12,13 @@
 //! Waypoints inside a keep-out box (inflated by `clearance_m`), or whose straight path from the
 //! previous waypoint crosses one, are skipped.
 //!
-//! [`Exploration::next`] returns the waypoint to head for, and `None` as soon as the pair set
-//! is well conditioned (or when every waypoint has been visited). The controller that follows
+//! [`Exploration::next`] returns the waypoint to head for, and `None` as soon as the calibration
+//! needs no more pairs (or when every waypoint has been visited). The controller that follows
 //! the waypoints is not part of this module.
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use super::CalibrationError;
-use super::pairs::Conditioning;
 
 /// Most keep-out boxes an [`ExplorationConfig`] may hold.
 pub const MAX_KEEP_OUT_BOXES: usize = 8;
@@ -179,8 +178,9 @@ impl ExplorationConfig {
 pub enum ExplorationStatus {
     /// Heading for a waypoint.
     Exploring,
-    /// Paused: the pair set is well conditioned. If it stops being so (the calibrator dropped
-    /// pairs that disagreed), the exploration resumes where it paused.
+    /// Paused: the pair set is well conditioned. If the calibration needs pairs again (it dropped
+    /// pairs that disagreed, or refused an imprecise candidate), the exploration resumes where it
+    /// paused.
     WellConditioned,
     /// Stopped: every feasible waypoint was visited and the set is still not well conditioned
     /// (start a larger exploration elsewhere).
@@ -312,22 +312,23 @@ impl Exploration {
         }
     }
 
-    /// The flange pose to head for, given the current flange pose and the pair set's
-    /// conditioning: `None` while the set is well conditioned (status
-    /// [`ExplorationStatus::WellConditioned`], left again when it no longer is) or once every
-    /// waypoint was reached ([`ExplorationStatus::Exhausted`]). A waypoint within the tolerances of `base_T_flange`
-    /// counts as reached and the next one is returned.
+    /// The flange pose to head for, given the current flange pose and whether the calibration
+    /// needs more pairs ([`crate::calibration::OnlineCalibrator::needs_exploration`]): `None`
+    /// while it does not (status [`ExplorationStatus::WellConditioned`], left again when it
+    /// does) or once every waypoint was reached ([`ExplorationStatus::Exhausted`]). A waypoint
+    /// within the tolerances of `base_T_flange` counts as reached and the next one is returned.
     pub fn next(
         &mut self,
         base_T_flange: &Isometry3<f64>,
-        conditioning: &Conditioning,
+        needs_pairs: bool,
     ) -> Option<Isometry3<f64>> {
-        if conditioning.well_conditioned {
+        if !needs_pairs {
             self.status = ExplorationStatus::WellConditioned;
             return None;
         }
         // A set that was well conditioned and no longer is lost pairs (a fit that disagreed,
-        // a candidate the next frames refuted): the arm must move on, not hold where it paused.
+        // a candidate the next frames refuted), or its candidate was refused as imprecise: the
+        // arm must move on, not hold where it paused.
         if self.status == ExplorationStatus::WellConditioned {
             self.status = ExplorationStatus::Exploring;
         }

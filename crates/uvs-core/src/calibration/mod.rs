@@ -39,7 +39,8 @@
 //!   collecting, estimating, watching the residuals, and recalibrating when the rig was moved,
 //!   with its [`online::CalibrationState`] and transition times observable from outside.
 //! - [`explore::Exploration`] generates a small exploratory motion around the flange that stops
-//!   as soon as the pair set is well conditioned.
+//!   as soon as the calibration needs no more pairs (well conditioned, and the candidate precise
+//!   enough).
 //!
 //! # Frames and units
 //!
@@ -74,7 +75,9 @@ pub use online::{
     ReestimationJob, ReestimationOutcome, Transition,
 };
 pub use pairs::{CalibrationPair, Conditioning, PairOutcome, PairSet, PairSetConfig};
-pub use solver::{CalibrationEstimate, Covariance9, FitStatus, Method, OffsetStatus, SolverConfig};
+pub use solver::{
+    CalibrationEstimate, Covariance9, FitStatus, Method, OffsetStatus, SolverConfig, WorkspaceBox,
+};
 
 use crate::kinematics::KinematicsError;
 use crate::stereo::StereoError;

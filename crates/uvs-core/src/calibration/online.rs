@@ -45,7 +45,19 @@
 //!    pairs, so their agreement says little and needs new pairs (motion) to be tested at all,
 //!    whereas the two halves are independent (the summed covariance is exact) and test directly
 //!    whether the rig moved during the collection. Otherwise the older half is dropped.
-//! 3. **Confirmation**: the next [`CalibratorConfig::confirm_frames`] frames (which need not
+//! 3. **Precision**: the error with which the candidate's covariance predicts it maps the
+//!    workspace box ([`CalibrationEstimate::predicted_error_m`] over
+//!    [`CalibratorConfig::workspace`]) is at most [`CalibratorConfig::max_predicted_error_m`]
+//!    (2 mm, the recalibration promise). Otherwise nothing is dropped, and the calibrator asks
+//!    for exploration ([`OnlineCalibrator::needs_exploration`]) although its pairs are well
+//!    conditioned. Where the rig sees the arm so badly that no motion gets there, the refused
+//!    candidates stop improving: once [`CalibratorConfig::imprecise_patience_s`] (3 s) went by
+//!    without lowering the prediction by [`PRECISION_GAIN`] (5 %), the latest is taken
+//!    ([`ReestimationOutcome::ImpreciseCandidate`]). Measured on 81 randomized cells that held
+//!    every miss of a 1,000-cell study: with the thinnest spread of 0.08 m as the only
+//!    criterion, 11 did not recalibrate to 2 mm within 20 s; with this check and a 0.05 m
+//!    floor, 1 (at 1.5 mm instead of 2 mm, 4: the longer exploration made others late).
+//! 4. **Confirmation**: the next [`CalibratorConfig::confirm_frames`] frames (which need not
 //!    become pairs, so a still arm confirms too) are consistent with the candidate under the
 //!    residual test above. A frame failing it `consecutive_failures` times in a row drops every
 //!    pair (the rig is moving now).
@@ -84,7 +96,7 @@ use super::marker::{MAX_MARKER_POINTS, MarkerModel, MarkerObservation};
 use super::pairs::{CalibrationPair, Conditioning, PairOutcome, PairSet, PairSetConfig};
 use super::solver::{
     self, CalibrationEstimate, Corner, FitStatus, Method, PairCorners, Scratch, SolverConfig,
-    TimeWindow,
+    TimeWindow, WorkspaceBox,
 };
 use super::stats::chi2_upper_quantile;
 use crate::kinematics::Kinematics;
@@ -119,6 +131,32 @@ pub struct CalibratorConfig {
     pub refine_every_pairs: usize,
     /// Transitions kept in the log (the oldest are overwritten). Default 64.
     pub transition_log_capacity: usize,
+    /// The region (base frame) over which an estimate must be accurate. Default
+    /// [`WorkspaceBox::TX90_FRONT`].
+    pub workspace: WorkspaceBox,
+    /// Largest [`CalibrationEstimate::predicted_error_m`] over `workspace` (m) for a candidate
+    /// to be accepted; a candidate above it is refused as [`ReestimationOutcome::Imprecise`] and
+    /// the arm explores on. Default 2 mm; infinity turns the check off.
+    pub max_predicted_error_m: f64,
+    /// How long (s) the refused candidates may go without lowering their predicted error by
+    /// [`PRECISION_GAIN`] before the latest is taken anyway
+    /// ([`ReestimationOutcome::ImpreciseCandidate`]): where the rig sees the arm badly, no
+    /// motion reaches the limit, and the arm must not explore forever. Default 3 s.
+    pub imprecise_patience_s: f64,
+}
+
+/// The relative improvement of the predicted error (5 %) that counts as exploration still
+/// making a refused candidate better ([`CalibratorConfig::imprecise_patience_s`]).
+pub const PRECISION_GAIN: f64 = 0.05;
+
+/// The refused candidates of a collection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Imprecision {
+    /// Predicted error of the latest (m).
+    last_m: f64,
+    /// The lowest, and the capture time of the frame that asked for it (s).
+    best_m: f64,
+    best_s: f64,
 }
 
 impl Default for CalibratorConfig {
@@ -133,6 +171,9 @@ impl Default for CalibratorConfig {
             stability_probability: 1e-3,
             refine_every_pairs: 10,
             transition_log_capacity: 64,
+            workspace: WorkspaceBox::TX90_FRONT,
+            max_predicted_error_m: 2e-3,
+            imprecise_patience_s: 3.0,
         }
     }
 }
@@ -156,6 +197,23 @@ impl CalibratorConfig {
                     requirement: "in [1e-15, 0.5]",
                 });
             }
+        }
+        self.workspace.validate("workspace")?;
+        let e = self.max_predicted_error_m;
+        if e.is_nan() || e <= 0.0 {
+            return Err(CalibrationError::InvalidSetting {
+                name: "max_predicted_error_m",
+                value: e,
+                requirement: "positive (infinity: no check)",
+            });
+        }
+        let p = self.imprecise_patience_s;
+        if p.is_nan() || p < 0.0 {
+            return Err(CalibrationError::InvalidSetting {
+                name: "imprecise_patience_s",
+                value: p,
+                requirement: ">= 0 (infinity: wait for the precision)",
+            });
         }
         let r = self.max_fit_sigma_ratio;
         if !(r.is_finite() && r >= 1.0) {
@@ -257,6 +315,20 @@ pub enum ReestimationOutcome {
         /// Squared Mahalanobis distance between the halves' estimates (χ²₆ under stability).
         mahalanobis_sq: f64,
     },
+    /// Collecting: the candidate is consistent and stable but would map the workspace less
+    /// accurately than [`CalibratorConfig::max_predicted_error_m`]: refused, nothing dropped,
+    /// and the calibrator asks for exploration until a candidate is precise enough.
+    Imprecise {
+        /// Its [`CalibrationEstimate::predicted_error_m`] (m).
+        predicted_error_m: f64,
+    },
+    /// Collecting: as [`Self::Imprecise`], but exploring has not lowered the predicted error
+    /// by [`PRECISION_GAIN`] for [`CalibratorConfig::imprecise_patience_s`]: the best estimate
+    /// this rig and motion give, now a candidate awaiting its confirmation frames.
+    ImpreciseCandidate {
+        /// Its [`CalibrationEstimate::predicted_error_m`] (m).
+        predicted_error_m: f64,
+    },
     /// No estimate could be computed (status given); nothing dropped.
     Failed(FitStatus),
 }
@@ -299,6 +371,11 @@ enum Verdict {
         t_split: f64,
     },
     Refined(CalibrationEstimate),
+    /// Collecting: consistent and stable, but above the precision limit.
+    Imprecise {
+        estimate: CalibrationEstimate,
+        predicted_error_m: f64,
+    },
     /// Nothing changes (a failed fit, a rejected refinement).
     Keep(ReestimationOutcome),
 }
@@ -368,6 +445,14 @@ impl Estimator {
             return Verdict::DropOlder {
                 outcome: ReestimationOutcome::Unstable { mahalanobis_sq },
                 t_split,
+            };
+        }
+        let predicted_error_m = estimate.predicted_error_m(&self.config.workspace);
+        // NaN-safe: an estimate whose precision cannot be told is not precise.
+        if predicted_error_m.is_nan() || predicted_error_m > self.config.max_predicted_error_m {
+            return Verdict::Imprecise {
+                estimate,
+                predicted_error_m,
             };
         }
         Verdict::Candidate(estimate)
@@ -525,6 +610,9 @@ pub struct OnlineCalibrator {
     confirmations: usize,
     failures: usize,
     pairs_since_estimate: usize,
+    /// Collecting: the candidates refused as imprecise, until one is accepted or the pairs are
+    /// dropped.
+    imprecise: Option<Imprecision>,
     /// Frame-test thresholds by number of corners (index 0 unused).
     frame_thresholds: [f64; FRAME_TEST_CORNERS + 1],
     log: Vec<Transition>,
@@ -590,6 +678,7 @@ impl OnlineCalibrator {
             confirmations: 0,
             failures: 0,
             pairs_since_estimate: 0,
+            imprecise: None,
             frame_thresholds,
             log: Vec::with_capacity(config.transition_log_capacity),
             log_head: 0,
@@ -641,13 +730,13 @@ impl OnlineCalibrator {
         if self.job.is_some() || job.pairs.capacity() != self.estimator.config.pairs.capacity {
             return Adoption::Foreign;
         }
-        let verdict = job.verdict;
+        let (verdict, t_s) = (job.verdict, job.t_s);
         let current = job.generation == self.generation;
         self.job = Some(job);
         let adoption = match verdict {
             None => Adoption::NotRun,
             Some(_) if !current => Adoption::Stale,
-            Some(v) => Adoption::Applied(self.apply(v)),
+            Some(v) => Adoption::Applied(self.apply(v, t_s)),
         };
         if let Some((kind, t_s)) = self.job_pending.take()
             && self.wants(kind)
@@ -699,14 +788,21 @@ impl OnlineCalibrator {
     }
 
     /// Whether the arm should make an exploratory motion: the calibrator is collecting and its
-    /// pairs are not yet well conditioned.
+    /// pairs are not yet well conditioned, or the last candidate was refused as imprecise.
     pub fn needs_exploration(&self) -> bool {
         matches!(
             self.state,
             CalibrationState::Uncalibrated
                 | CalibrationState::Collecting
                 | CalibrationState::Recalibrating
-        ) && !self.pairs.conditioning().well_conditioned
+        ) && (!self.pairs.conditioning().well_conditioned || self.imprecise.is_some())
+    }
+
+    /// Collecting: the predicted workspace error (m) of the last candidate refused as
+    /// [`ReestimationOutcome::Imprecise`], until a candidate is accepted or the pairs are
+    /// dropped.
+    pub fn imprecise_candidate_m(&self) -> Option<f64> {
+        self.imprecise.map(|i| i.last_m)
     }
 
     /// Forgets everything and returns to `Uncalibrated` (logged at `t_s`).
@@ -846,6 +942,7 @@ impl OnlineCalibrator {
                 self.pairs.clear();
                 self.generation += 1;
                 self.candidate = None;
+                self.imprecise = None;
                 self.failures = 0;
             }
         }
@@ -861,6 +958,7 @@ impl OnlineCalibrator {
             self.confirmations = 0;
             self.failures = 0;
             self.pairs_since_estimate = 0;
+            self.imprecise = None;
             self.transition(t_s, CalibrationState::Calibrated, update);
         }
     }
@@ -875,7 +973,7 @@ impl OnlineCalibrator {
         let verdict = self
             .estimator
             .run(kind, self.pairs.pairs(), self.pairs.conditioning());
-        Some(self.apply(verdict))
+        Some(self.apply(verdict, t_s))
     }
 
     /// Whether a re-estimation of `kind` still makes sense now.
@@ -913,15 +1011,46 @@ impl OnlineCalibrator {
         self.job_ready = true;
     }
 
-    /// Applies a re-estimation's verdict to the calibrator.
-    fn apply(&mut self, verdict: Verdict) -> ReestimationOutcome {
+    /// Applies the verdict of the re-estimation the frame at `t_s` asked for.
+    fn apply(&mut self, verdict: Verdict, t_s: f64) -> ReestimationOutcome {
         match verdict {
             Verdict::Candidate(estimate) => {
                 if self.candidate.is_none() {
                     self.confirmations = 0;
                 }
                 self.candidate = Some(estimate);
+                self.imprecise = None;
                 ReestimationOutcome::Candidate
+            }
+            // A candidate awaiting its confirmation stays: a later fit on a few more pairs
+            // that lands above the limit says nothing against it.
+            Verdict::Imprecise {
+                predicted_error_m, ..
+            } if self.candidate.is_some() => ReestimationOutcome::Imprecise { predicted_error_m },
+            Verdict::Imprecise {
+                estimate,
+                predicted_error_m,
+            } => {
+                let i = self.imprecise.get_or_insert(Imprecision {
+                    last_m: predicted_error_m,
+                    best_m: predicted_error_m,
+                    best_s: t_s,
+                });
+                i.last_m = predicted_error_m;
+                if predicted_error_m < (1.0 - PRECISION_GAIN) * i.best_m {
+                    i.best_m = predicted_error_m;
+                    i.best_s = t_s;
+                }
+                if t_s - i.best_s < self.estimator.config.imprecise_patience_s {
+                    return ReestimationOutcome::Imprecise { predicted_error_m };
+                }
+                // Exploring no longer improves it: the best this rig and pattern give.
+                if self.candidate.is_none() {
+                    self.confirmations = 0;
+                }
+                self.candidate = Some(estimate);
+                self.imprecise = None;
+                ReestimationOutcome::ImpreciseCandidate { predicted_error_m }
             }
             Verdict::DropOlder { outcome, t_split } => {
                 self.drop_candidate();
@@ -1006,6 +1135,7 @@ impl OnlineCalibrator {
         self.confirmations = 0;
         self.failures = 0;
         self.pairs_since_estimate = 0;
+        self.imprecise = None;
     }
 
     fn transition(&mut self, t_s: f64, to: CalibrationState, update: &mut CalibrationUpdate) {

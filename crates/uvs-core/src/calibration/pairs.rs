@@ -81,9 +81,11 @@ pub struct PairSetConfig {
     /// Fewest pairs for the set to count as well conditioned. Default 20.
     pub min_pairs: usize,
     /// Smallest RMS spread (m) of the marker positions along their thinnest principal axis for
-    /// the set to count as well conditioned. Default 0.08 m, which the default exploration
-    /// (a 0.36 m cube) reaches on the simulated TX90 after about 9 s; at 0.05 m the online estimate
-    /// rests on too few, too close pairs for a 1 mm workspace error.
+    /// the set to count as well conditioned. Default 0.05 m: a floor under which no estimate is
+    /// tried. Whether an estimate is good enough is the online calibrator's precision check
+    /// ([`crate::calibration::CalibratorConfig::max_predicted_error_m`]); as the only criterion,
+    /// 0.08 m was out of reach for some moved rigs (0.06–0.076 m after 20 s of exploring) and
+    /// let others through with estimates 2.3–2.8 mm off.
     pub min_spread_m: f64,
     /// Smallest [`Conditioning::rotation_spread_rad`] of the flange orientations for the set to
     /// count as well conditioned, so that the marker offset is observable. Default 0.2 rad;
@@ -98,7 +100,7 @@ impl Default for PairSetConfig {
             min_pair_distance_m: 0.03,
             min_pair_angle_rad: 0.05,
             min_pairs: 20,
-            min_spread_m: 0.08,
+            min_spread_m: 0.05,
             min_rotation_spread_rad: 0.2,
         }
     }

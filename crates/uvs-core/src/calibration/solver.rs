@@ -218,6 +218,76 @@ impl CalibrationEstimate {
     pub fn pose_covariance(&self) -> Matrix6<f64> {
         self.covariance.fixed_view::<6, 6>(0, 0).into_owned()
     }
+
+    /// Predicted RMS error (m) with which the estimate maps the points of `region` seen by the
+    /// cameras: `√E‖δp‖²` over the estimate's uncertainty and over points uniformly distributed
+    /// in the box. What the first-order covariance says the workspace error is, so an estimate
+    /// can be judged before it is used; it leaves out errors the model does not have (the
+    /// kinematics', the camera model's).
+    ///
+    /// Closed form: a point `c + d` (`c` the box centre) moves by `δp(c) + Ω × d`, with
+    /// `Ω = R·ω` the rotation error in base, so
+    /// `E‖δp‖² = tr Σₚ(c) + tr((tr Σ_Ω · I − Σ_Ω) · S)`, `Σₚ(c)` from
+    /// [`Self::point_covariance_base`] and `S = diag(size²/12)` the box's spread.
+    pub fn predicted_error_m(&self, region: &WorkspaceBox) -> f64 {
+        let centre = (region.min_base + region.max_base) * 0.5;
+        let size = region.max_base - region.min_base;
+        let p_cam = self.base_T_cam.inverse_transform_point(&centre.into());
+        let at_centre = self.point_covariance_base(&p_cam.coords).trace();
+        let r = self.base_T_cam.rotation.to_rotation_matrix().into_inner();
+        let omega = r * self.covariance.fixed_view::<3, 3>(3, 3) * r.transpose();
+        let spread = Matrix3::from_diagonal(&size.map(|s| s * s / 12.0));
+        let rotational = ((Matrix3::identity() * omega.trace() - omega) * spread).trace();
+        (at_centre + rotational).max(0.0).sqrt()
+    }
+}
+
+/// An axis-aligned box in the base frame: the region an estimate must map accurately
+/// ([`CalibrationEstimate::predicted_error_m`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WorkspaceBox {
+    /// Lower corner (m, base).
+    pub min_base: Vector3<f64>,
+    /// Upper corner (m, base).
+    pub max_base: Vector3<f64>,
+}
+
+impl WorkspaceBox {
+    /// The box in front of a TX90-sized arm where it works with a person's target: x in
+    /// [0.2, 1.0], y in [−0.6, 0.6], z in [0, 1.2] m (the simulator measures the workspace
+    /// error over the same box).
+    pub const TX90_FRONT: Self = Self {
+        min_base: Vector3::new(0.2, -0.6, 0.0),
+        max_base: Vector3::new(1.0, 0.6, 1.2),
+    };
+
+    /// The box scaled about the base origin by `factor` (for an arm of another reach).
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self {
+            min_base: self.min_base * factor,
+            max_base: self.max_base * factor,
+        }
+    }
+
+    /// Checks that the corners are finite and ordered.
+    ///
+    /// # Errors
+    /// [`CalibrationError::InvalidSetting`] naming `name`.
+    pub fn validate(&self, name: &'static str) -> Result<(), CalibrationError> {
+        let finite = self
+            .min_base
+            .iter()
+            .chain(self.max_base.iter())
+            .all(|v| v.is_finite());
+        if let Some(i) = (0..3).find(|&i| !(finite && self.min_base[i] <= self.max_base[i])) {
+            return Err(CalibrationError::InvalidSetting {
+                name,
+                value: self.max_base[i] - self.min_base[i],
+                requirement: "finite corners with min_base <= max_base on every axis",
+            });
+        }
+        Ok(())
+    }
 }
 
 /// One corner as the solver sees it.
