@@ -56,7 +56,7 @@
 //!    ([`ReestimationOutcome::ImpreciseCandidate`]). Measured on 81 randomized cells that held
 //!    every miss of a 1,000-cell study: with the thinnest spread of 0.08 m as the only
 //!    criterion, 11 did not recalibrate to 2 mm within 20 s; with this check and a 0.05 m
-//!    floor, 1 (at 1.5 mm instead of 2 mm, 4: the longer exploration made others late).
+//!    floor, 1; with a 1.5 mm limit, 4 (the longer exploration made others late).
 //! 4. **Confirmation**: the next [`CalibratorConfig::confirm_frames`] frames (which need not
 //!    become pairs, so a still arm confirms too) are consistent with the candidate under the
 //!    residual test above. A frame failing it `consecutive_failures` times in a row drops every
