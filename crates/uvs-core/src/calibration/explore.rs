@@ -156,12 +156,7 @@ impl ExplorationConfig {
             });
         }
         for (index, b) in self.keep_out.iter().enumerate() {
-            let finite = b
-                .min_base
-                .iter()
-                .chain(b.max_base.iter())
-                .all(|v| v.is_finite());
-            if !(finite && (0..3).all(|i| b.min_base[i] <= b.max_base[i])) {
+            if !super::is_box(&b.min_base, &b.max_base) {
                 return Err(CalibrationError::InvalidKeepOutBox {
                     index,
                     min_base: [b.min_base.x, b.min_base.y, b.min_base.z],

@@ -186,6 +186,12 @@ pub enum CalibrationError {
     Stereo(#[from] StereoError),
 }
 
+/// Whether `min`–`max` (m, base) is an axis-aligned box: finite corners, `min ≤ max` on every
+/// axis (the keep-out boxes' and the workspace box's check).
+pub(crate) fn is_box(min: &nalgebra::Vector3<f64>, max: &nalgebra::Vector3<f64>) -> bool {
+    min.iter().chain(max.iter()).all(|v| v.is_finite()) && (0..3).all(|i| min[i] <= max[i])
+}
+
 /// Checks that `value` is positive and finite, naming the field otherwise.
 pub(crate) fn check_positive(name: &'static str, value: f64) -> Result<(), CalibrationError> {
     if value.is_finite() && value > 0.0 {

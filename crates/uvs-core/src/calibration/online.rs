@@ -1015,11 +1015,7 @@ impl OnlineCalibrator {
     fn apply(&mut self, verdict: Verdict, t_s: f64) -> ReestimationOutcome {
         match verdict {
             Verdict::Candidate(estimate) => {
-                if self.candidate.is_none() {
-                    self.confirmations = 0;
-                }
-                self.candidate = Some(estimate);
-                self.imprecise = None;
+                self.hold_candidate(estimate);
                 ReestimationOutcome::Candidate
             }
             // A candidate awaiting its confirmation stays: a later fit on a few more pairs
@@ -1045,11 +1041,7 @@ impl OnlineCalibrator {
                     return ReestimationOutcome::Imprecise { predicted_error_m };
                 }
                 // Exploring no longer improves it: the best this rig and pattern give.
-                if self.candidate.is_none() {
-                    self.confirmations = 0;
-                }
-                self.candidate = Some(estimate);
-                self.imprecise = None;
+                self.hold_candidate(estimate);
                 ReestimationOutcome::ImpreciseCandidate { predicted_error_m }
             }
             Verdict::DropOlder { outcome, t_split } => {
@@ -1117,6 +1109,16 @@ impl OnlineCalibrator {
             threshold,
             consistent: statistic <= threshold,
         }
+    }
+
+    /// `estimate` becomes the candidate awaiting its confirmation frames (a new one starts the
+    /// count; a newer fit of a waiting one keeps it).
+    fn hold_candidate(&mut self, estimate: CalibrationEstimate) {
+        if self.candidate.is_none() {
+            self.confirmations = 0;
+        }
+        self.candidate = Some(estimate);
+        self.imprecise = None;
     }
 
     fn drop_candidate(&mut self) {

@@ -274,19 +274,15 @@ impl WorkspaceBox {
     /// # Errors
     /// [`CalibrationError::InvalidSetting`] naming `name`.
     pub fn validate(&self, name: &'static str) -> Result<(), CalibrationError> {
-        let finite = self
-            .min_base
-            .iter()
-            .chain(self.max_base.iter())
-            .all(|v| v.is_finite());
-        if let Some(i) = (0..3).find(|&i| !(finite && self.min_base[i] <= self.max_base[i])) {
-            return Err(CalibrationError::InvalidSetting {
-                name,
-                value: self.max_base[i] - self.min_base[i],
-                requirement: "finite corners with min_base <= max_base on every axis",
-            });
+        if super::is_box(&self.min_base, &self.max_base) {
+            return Ok(());
         }
-        Ok(())
+        Err(CalibrationError::InvalidSetting {
+            name,
+            // The smallest extent: negative for corners out of order.
+            value: (self.max_base - self.min_base).min(),
+            requirement: "finite corners with min_base <= max_base on every axis",
+        })
     }
 }
 
